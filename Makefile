@@ -1,0 +1,135 @@
+# XBase/LUKAS on LCM — top-level build.  Non-recursive: every module adds its
+# targets through a module.mk fragment (lib/, procs/*/, firmware/, test/).
+#
+#   make            build everything for the host
+#   make test       unit tests (Check), integration tests (scripts/netns-run), 30 s fuzz
+#   make run        the closed loop in simulation, recorded to logs/
+#   make asan       the tests under AddressSanitizer + UBSan (build/asan)
+#   make fuzz       libFuzzer targets, FUZZ_TIME seconds each (default 600)
+#   make bench      benchmarks, with their baselines in the same run
+#   make firmware   the STM32F405 image;  make qemu-test  runs it in QEMU
+#   make spy        lcm-spy with our types decoded
+
+BUILD ?= build
+SAN ?=
+CC := gcc
+CXX := g++
+ifeq ($(SAN),1)
+CC := clang-14
+CXX := clang++-14
+SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+endif
+
+PKGS := lcm libconfig check libserialport
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+LCM_LIBS = $(shell pkg-config --libs lcm 2>/dev/null)
+CONFIG_LIBS = $(shell pkg-config --libs libconfig 2>/dev/null)
+CHECK_LIBS = $(shell pkg-config --libs check 2>/dev/null)
+SERIAL_LIBS = $(shell pkg-config --libs libserialport 2>/dev/null)
+OPENCV_CFLAGS = $(shell pkg-config --cflags opencv4 2>/dev/null)
+OPENCV_LIBS = $(shell pkg-config --libs opencv4 2>/dev/null)
+EIGEN_CFLAGS = $(shell pkg-config --cflags eigen3 2>/dev/null)
+
+GEN := $(BUILD)/gen
+INCLUDES := -Ilib -I$(GEN) -I$(GEN)/c -I$(GEN)/cpp
+WARN := -Wall -Wextra -Werror=implicit-function-declaration
+CFLAGS := -std=c11 -O2 -g $(WARN) -D_DEFAULT_SOURCE $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) \
+          -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"'
+CXXFLAGS := -std=c++17 -O2 -g $(WARN) $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) $(OPENCV_CFLAGS) $(EIGEN_CFLAGS) \
+          -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"'
+LDFLAGS := $(SANFLAGS)
+DEPFLAGS = -MMD -MP
+
+# Filled by the module fragments.
+BINS :=
+UNIT_TESTS :=
+INTEG_TESTS :=
+BENCHES :=
+FUZZERS :=
+JARS :=
+
+DEPS_STAMP := $(BUILD)/.deps-ok
+GEN_STAMP := $(GEN)/.stamp
+
+.PHONY: all test unit integ asan fuzz bench run firmware qemu-test spy clean deps
+all: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+
+# System packages first: pkg-config answers are only right after this.
+$(DEPS_STAMP): scripts/deps.sh
+	@scripts/deps.sh
+	@mkdir -p $(@D) && touch $@
+
+deps:
+	@scripts/deps.sh
+
+# ---- generated LCM bindings (never committed) ----
+LCMTYPES := $(wildcard lcmtypes/*.lcm)
+$(GEN_STAMP): $(LCMTYPES) | $(DEPS_STAMP)
+	@rm -rf $(GEN) && mkdir -p $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java
+	lcm-gen -c --c-cpath $(GEN)/c --c-hpath $(GEN)/c $(LCMTYPES)
+	lcm-gen -x --cpp-hpath $(GEN)/cpp $(LCMTYPES)
+	lcm-gen -p --ppath $(GEN)/py $(LCMTYPES)
+	lcm-gen -j --jpath $(GEN)/java $(LCMTYPES)
+	@touch $@
+
+GEN_C_SRCS = $(patsubst lcmtypes/%.lcm,$(GEN)/c/%.c,$(LCMTYPES))
+GEN_C_OBJS = $(patsubst $(GEN)/c/%.c,$(BUILD)/obj/gen/%.o,$(GEN_C_SRCS))
+$(GEN)/c/%.c: $(GEN_STAMP) ;
+$(BUILD)/obj/gen/%.o: $(GEN)/c/%.c $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -w -c $< -o $@
+
+# ---- generic compile rules ----
+$(BUILD)/obj/%.o: %.c | $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
+$(BUILD)/obj/%.o: %.cpp | $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
+
+# objs(dir): objects of every .c/.cpp directly in dir
+objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard $(1)/*.c)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard $(1)/*.cpp))
+
+include lib/module.mk
+include $(sort $(wildcard firmware/module.mk procs/*/module.mk))
+include test/module.mk
+
+build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)
+
+# ---- tests ----
+export XB_BUILD := $(abspath $(BUILD))
+test: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@scripts/run-tests --fuzz-seconds $(or $(TEST_FUZZ_TIME),30) $(UNIT_TESTS) -- $(INTEG_TESTS)
+
+unit: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@scripts/run-tests --fuzz-seconds 0 $(UNIT_TESTS) --
+
+integ: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@scripts/run-tests --fuzz-seconds 0 -- $(INTEG_TESTS)
+
+asan: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory SAN=1 BUILD=build/asan TEST_FUZZ_TIME=0 test
+
+FUZZ_TIME ?= 600
+fuzz: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory fuzzers
+	@scripts/run-fuzz $(FUZZ_TIME) $(FUZZERS)
+
+bench: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@scripts/run-bench $(BENCHES)
+
+spy: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	CLASSPATH=$(BUILD)/xbtypes.jar:/usr/share/java/lcm.jar lcm-spy
+
+clean:
+	rm -rf build
+
+.SECONDARY:
+
+-include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

@@ -1,0 +1,26 @@
+# lib/: code shared by several processes.
+#   libxbcore.a  no LCM, no heap: codec, CRC, geometry, kinematics (also linked by the firmware)
+#   libxb.a      host only: config loading, process harness, generated LCM types
+XBCORE_SRCS := lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c lib/xb_geom.c lib/xb_kinematics.c
+XBCORE_OBJS := $(XBCORE_SRCS:%.c=$(BUILD)/obj/%.o)
+XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o
+
+$(BUILD)/libxbcore.a: $(XBCORE_OBJS)
+	@rm -f $@; ar rcs $@ $^
+$(BUILD)/libxb.a: $(XBHOST_OBJS) $(GEN_C_OBJS)
+	@rm -f $@; ar rcs $@ $^
+
+# Link order: callers put their own objects first, then $(XB_LIBS) $(XB_LDLIBS).
+XB_LIBS := $(BUILD)/libxb.a $(BUILD)/libxbcore.a
+XB_LDLIBS = $(LCM_LIBS) $(CONFIG_LIBS) -lm
+
+# Java bindings for lcm-spy and lcm-dump.
+$(BUILD)/xbtypes.jar: $(GEN_STAMP)
+	@mkdir -p $(BUILD)/java-classes
+	javac -nowarn -d $(BUILD)/java-classes -cp /usr/share/java/lcm.jar $$(find $(GEN)/java -name '*.java')
+	jar cf $@ -C $(BUILD)/java-classes .
+JARS += $(BUILD)/xbtypes.jar
+
+# The robot parameters compiled into the firmware: generated from the same config file.
+$(GEN)/xb_robot_defaults.h: config/robot-lukas.cfg $(BUILD)/bin/xb-cfg2h
+	$(BUILD)/bin/xb-cfg2h $< > $@.tmp && mv $@.tmp $@

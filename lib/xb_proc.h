@@ -1,0 +1,69 @@
+/* The harness every process shares (DESIGN.md §7): one LCM handle, an event
+ * loop over the LCM file descriptor and periodic timers, clean exit on
+ * SIGINT/SIGTERM, counters for bad input and sequence gaps, and the 1 Hz
+ * PROC_STATUS report.  Host only; C11, usable from C++. */
+#ifndef XB_PROC_H
+#define XB_PROC_H
+#include <lcm/lcm.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define XB_MAX_TIMERS 8
+
+typedef void (*xb_timer_fn)(void *ctx, int64_t now_utime);
+
+typedef struct {
+    int64_t period_us;
+    int64_t next_utime;
+    xb_timer_fn fn;
+    void *ctx;
+} xb_timer_t;
+
+typedef struct {
+    char name[64];
+    lcm_t *lcm;
+    int64_t messages_in, messages_out, bad_input, seq_gaps;
+    char last_error[256];
+    /* handler time statistics over the current 1 s window */
+    double busy_sum, busy_max;
+    int64_t window_in, status_seq;
+    int64_t last_status_utime;
+    xb_timer_t timers[XB_MAX_TIMERS];
+    int num_timers;
+} xb_proc_t;
+
+/* Per-channel sequence tracking: counts messages missed between seq values. */
+typedef struct {
+    int64_t last;
+    bool seen;
+} xb_seq_t;
+
+int64_t xb_now_utime(void);
+
+/* Opens LCM on url (NULL = LCM_DEFAULT_URL) and installs signal handlers.
+ * Returns 0, or -1 after printing a one-line error. */
+int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url);
+void xb_proc_destroy(xb_proc_t *p);
+
+/* Counts and reports one bad input on stderr and in the next PROC_STATUS. */
+void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Records one received message on a channel; returns messages missed. */
+int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq);
+
+int xb_proc_add_timer(xb_proc_t *p, double period_s, xb_timer_fn fn, void *ctx);
+/* Runs until SIGINT/SIGTERM or xb_proc_stop(); returns 0 on a clean stop. */
+int xb_proc_run(xb_proc_t *p);
+void xb_proc_stop(void);
+bool xb_proc_stopping(void);
+
+/* Publishes PROC_STATUS now (the loop also does it once a second). */
+void xb_proc_publish_status(xb_proc_t *p, int64_t now_utime);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,17 @@
+# test/: Check unit tests of lib/, integration tests of process sets, fuzz targets.
+LIB_UNIT_TESTS := $(patsubst test/unit/%.c,$(BUILD)/test/%,$(wildcard test/unit/test_*.c))
+$(BUILD)/test/%: $(BUILD)/obj/test/unit/%.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(LIB_UNIT_TESTS)
+INTEG_TESTS += $(sort $(wildcard test/integ/test_*.sh))
+
+# libFuzzer targets: always clang with ASan + UBSan, built from the sources.
+FUZZ_CC := clang-14
+FUZZ_FLAGS := -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Ilib
+$(BUILD)/fuzz/fuzz_deframer: test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) lib/*.h
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) -lm
+FUZZERS += $(BUILD)/fuzz/fuzz_deframer
+.PHONY: fuzzers
+fuzzers: $(FUZZERS)

@@ -75,6 +75,7 @@ int xb_load_robot_params(const char *path, xb_robot_params_t *p, char *err, size
     p->motor.rotor_inertia = get_num(&r, "robot.motor.rotor_inertia");
     p->motor.viscous = get_num(&r, "robot.motor.viscous");
     p->motor.coulomb = get_num(&r, "robot.motor.coulomb");
+    p->motor.encoder_cpr = (int)get_num(&r, "robot.motor.encoder_cpr");
     p->adhesion.mu_max = get_num(&r, "robot.adhesion.mu_max");
     p->adhesion.slip_at_max = get_num(&r, "robot.adhesion.slip_at_max");
     p->adhesion.mu_slide = get_num(&r, "robot.adhesion.mu_slide");

@@ -7,6 +7,7 @@
 
 typedef struct {
     double resistance, torque_constant, gear_ratio, rotor_inertia, viscous, coulomb;
+    int encoder_cpr;
 } xb_motor_params_t;
 
 typedef struct {

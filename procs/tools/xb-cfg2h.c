@@ -38,6 +38,7 @@ int main(int argc, char **argv)
     def("MOTOR_ROTOR_INERTIA", p.motor.rotor_inertia);
     def("MOTOR_VISCOUS", p.motor.viscous);
     def("MOTOR_COULOMB", p.motor.coulomb);
+    printf("#define XB_ROBOT_ENCODER_CPR %d\n", p.motor.encoder_cpr);
     def("MU_MAX", p.adhesion.mu_max);
     def("SLIP_AT_MAX", p.adhesion.slip_at_max);
     def("MU_SLIDE", p.adhesion.mu_slide);

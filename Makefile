@@ -92,7 +92,7 @@ $(BUILD)/obj/%.o: %.cpp | $(GEN_STAMP)
 objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard $(1)/*.c)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard $(1)/*.cpp))
 
 include lib/module.mk
-include $(sort $(wildcard firmware/module.mk procs/*/module.mk))
+include $(sort $(wildcard firmware/module.mk procs/*/module.mk procs/*/*/module.mk))
 include test/module.mk
 
 build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)

@@ -5,6 +5,14 @@
 #define XB_GEOM_H
 #include "xb_real.h"
 
+#define xb_wrap_angle XB_REAL_FN(xb_wrap_angle)
+#define xb_pose_compose XB_REAL_FN(xb_pose_compose)
+#define xb_pose_inverse XB_REAL_FN(xb_pose_inverse)
+#define xb_pose_relative XB_REAL_FN(xb_pose_relative)
+#define xb_rotate XB_REAL_FN(xb_rotate)
+#define xb_to_global XB_REAL_FN(xb_to_global)
+#define xb_to_local XB_REAL_FN(xb_to_local)
+
 typedef struct { xb_real x, y; } xb_vec2_t;
 typedef struct { xb_real x, y, phi; } xb_pose_t;
 

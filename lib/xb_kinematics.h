@@ -14,6 +14,21 @@
 #define XB_KINEMATICS_H
 #include "xb_real.h"
 
+#define xb_kin_C XB_REAL_FN(xb_kin_C)
+#define xb_kin_C_inv XB_REAL_FN(xb_kin_C_inv)
+#define xb_kin_C_cog XB_REAL_FN(xb_kin_C_cog)
+#define xb_kin_D XB_REAL_FN(xb_kin_D)
+#define xb_kin_D_inv XB_REAL_FN(xb_kin_D_inv)
+#define xb_kin_D_dot XB_REAL_FN(xb_kin_D_dot)
+#define xb_kin_D_inv_dot XB_REAL_FN(xb_kin_D_inv_dot)
+#define xb_mat3_mul XB_REAL_FN(xb_mat3_mul)
+#define xb_mat3_apply XB_REAL_FN(xb_mat3_apply)
+#define xb_kin_wheels_to_local XB_REAL_FN(xb_kin_wheels_to_local)
+#define xb_kin_local_to_wheels XB_REAL_FN(xb_kin_local_to_wheels)
+#define xb_kin_from_robot XB_REAL_FN(xb_kin_from_robot)
+#define xb_kin_to_robot XB_REAL_FN(xb_kin_to_robot)
+#define xb_kin_circle XB_REAL_FN(xb_kin_circle)
+
 typedef xb_real xb_mat3[3][3];
 typedef xb_real xb_vec3[3];
 

@@ -27,4 +27,13 @@ typedef double xb_real;
 #endif
 
 #define XB_PI XB_R(3.14159265358979323846)
+
+/* The float build gets its own symbol names (xb_kin_C_f32 ...), so a host
+ * program that links both the double library and the firmware's float one
+ * (the simulator does) can never call the wrong precision. */
+#ifdef XB_REAL_FLOAT
+#define XB_REAL_FN(name) name##_f32
+#else
+#define XB_REAL_FN(name) name
+#endif
 #endif

@@ -1,0 +1,25 @@
+# procs/vision/: vision-capture, teach-colors, vision (§4.6).
+#   libxbvision.a   plain C core: LUT, classification + segmentation, jersey (no LCM, no OpenCV)
+#   libxbvisionpp.a C++ around it: teaching, pixel->field, frame pipeline (OpenCV)
+XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o \
+              $(BUILD)/obj/procs/vision/xbv_jersey.o
+XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/pixel_to_field.o \
+               $(BUILD)/obj/procs/vision/pipeline.o
+$(BUILD)/obj/procs/vision/%.o $(BUILD)/obj/procs/vision/test/%.o: CFLAGS += -O3
+$(BUILD)/obj/procs/vision/%.o $(BUILD)/obj/procs/vision/test/%.o: CXXFLAGS += -O3
+
+$(BUILD)/libxbvision.a: $(XBV_C_OBJS)
+	@rm -f $@; ar rcs $@ $^
+$(BUILD)/libxbvisionpp.a: $(XBV_PP_OBJS)
+	@rm -f $@; ar rcs $@ $^
+XBV_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libxbcamera.a
+XBV_TEST_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libsimrender.a
+
+# Unit tests: procs/vision/test/test_*.cpp, each linked with the renderer.
+XBV_UNIT_TESTS := $(patsubst procs/vision/test/%.cpp,$(BUILD)/test/%,$(wildcard procs/vision/test/test_*.cpp))
+$(XBV_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/vision/test/%.o $(BUILD)/obj/procs/vision/test/scenes.o \
+                   $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
+	    $(OPENCV_LIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(XBV_UNIT_TESTS)

@@ -1,0 +1,42 @@
+/* Test and benchmark scenes: the field and default camera of
+ * config/field-ssl2008.cfg, random robots of both teams moving at constant
+ * velocity (bouncing off the field edge), the renderer, and labelled regions
+ * derived from the true poses to teach colours from rendered frames. */
+#ifndef XBV_TEST_SCENES_HPP
+#define XBV_TEST_SCENES_HPP
+#include <random>
+#include <string>
+#include <vector>
+
+#include "../../sim/render/render.h"
+#include "../pipeline.hpp"
+#include "../teach.hpp"
+
+namespace xbv_test {
+
+struct World {
+    xb_field_params_t field;
+    xb_camera_params_t cp;
+    xb_camera_model_t cam;
+    xb_renderer_t *renderer = nullptr;
+    World(int width = 0, int height = 0); /* 0 = the config's size */
+    ~World();
+    World(const World &) = delete;
+    World &operator=(const World &) = delete;
+    std::vector<uint8_t> render(const xb_render_scene_t &s) const;
+};
+
+/* n_per_team robots of each team with distinct random IDs, speeds in
+ * [min_speed, max_speed], kept at least 0.22 m apart; a ball if ball. */
+xb_render_scene_t random_scene(std::mt19937 &rng, int n_per_team, double min_speed, double max_speed, bool ball);
+/* Moves every robot and the ball by dt at their velocities, bouncing at the field edge. */
+void advance(xb_render_scene_t &s, double dt, const xb_field_params_t &f);
+
+/* Regions inside the markers, the robot tops, the ball and free carpet. */
+std::vector<xbv::Region> truth_regions(const World &w, const xb_render_scene_t &s);
+
+/* LUT taught (teach.hpp) on a few rendered frames of slow robots. */
+xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits = 5, double threshold = 6.0);
+
+} // namespace xbv_test
+#endif

@@ -1,0 +1,168 @@
+/* The vision on rendered frames (issue 5, first "must show"): colours
+ * taught from rendered frames, then sequences of 50 fps frames with 8
+ * robots of each team at random poses, speeds and turn rates, default
+ * motion blur (1/120 s).  Per speed band it prints and asserts the share
+ * of robot-frames found with the right team and ID, the position and
+ * orientation errors against the true mid-exposure pose, and that no robot
+ * is reported that is not there. */
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "../../sim/render/jersey_layout.h"
+#include "scenes.hpp"
+/* check.h last: it defines a macro named fail. */
+#include <check.h>
+
+using namespace xbv_test;
+
+namespace {
+struct Figures {
+    long robot_frames = 0, found = 0, false_robots = 0, reconstructed = 0;
+    std::vector<double> pos_err, ang_err;
+};
+
+double quantile(std::vector<double> v, double q)
+{
+    if (v.empty())
+        return NAN;
+    std::sort(v.begin(), v.end());
+    return v[(size_t)std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5))];
+}
+
+bool overlapping(const xb_render_scene_t &s)
+{
+    for (int i = 0; i < s.num_robots; i++)
+        for (int j = i + 1; j < s.num_robots; j++)
+            if (std::hypot(s.robots[i].x - s.robots[j].x, s.robots[i].y - s.robots[j].y) < 0.2)
+                return true;
+    return false;
+}
+
+void score(const xb_render_scene_t &s, const xbv::Result &res, Figures &f)
+{
+    std::vector<bool> used(res.robots.size(), false);
+    for (int k = 0; k < s.num_robots; k++) {
+        const xb_render_robot_t &t = s.robots[k];
+        f.robot_frames++;
+        for (size_t i = 0; i < res.robots.size(); i++) {
+            const xbv_robot_t &d = res.robots[i];
+            double e = std::hypot(d.x - t.x, d.y - t.y);
+            if (used[i] || d.team != t.team || d.id != t.id || e > 0.05)
+                continue;
+            used[i] = true;
+            f.found++;
+            f.reconstructed += d.reconstructed;
+            f.pos_err.push_back(e * 1000);
+            f.ang_err.push_back(std::fabs(std::remainder(d.phi - t.phi, 2 * M_PI)) * 180 / M_PI);
+            break;
+        }
+    }
+    for (bool u : used)
+        f.false_robots += !u;
+}
+
+Figures run_band(const World &w, const xbv_lut_t &lut_src, double vmin, double vmax, int sequences, int frames,
+                 unsigned seed)
+{
+    xbv_lut_t lut;
+    xbv_lut_init(&lut, lut_src.bits);
+    std::copy(lut_src.table, lut_src.table + lut.size, lut.table);
+    xbv::Pipeline pipe(w.cam, lut, xbv::PipelineOptions{});
+    std::mt19937 rng(seed);
+    Figures f;
+    for (int q = 0; q < sequences; q++) {
+        xb_render_scene_t s = random_scene(rng, 8, vmin, vmax, true);
+        pipe.reset_tracking();
+        for (int k = 0; k < frames; k++, advance(s, 0.02, w.field)) {
+            std::vector<uint8_t> img = w.render(s);
+            const xbv::Result &res = pipe.process_rgb(img.data(), (size_t)w.cam.width * 3, XBV_RGB);
+            if (!overlapping(s))
+                score(s, res, f);
+        }
+    }
+    return f;
+}
+
+void report(const char *band, const Figures &f)
+{
+    printf("%s: %ld robot-frames, found with right team+ID %.3f %% (%ld reconstructed), false robots %ld\n", band,
+           f.robot_frames, 100.0 * f.found / f.robot_frames, f.reconstructed, f.false_robots);
+    printf("%s: position error median %.2f mm p95 %.2f mm; orientation error median %.2f deg p95 %.2f deg\n", band,
+           quantile(f.pos_err, 0.5), quantile(f.pos_err, 0.95), quantile(f.ang_err, 0.5), quantile(f.ang_err, 0.95));
+}
+
+void assert_accuracy(const Figures &f, double min_rate)
+{
+    ck_assert_msg(f.found >= min_rate * f.robot_frames, "found %ld of %ld", f.found, f.robot_frames);
+    ck_assert_int_eq(f.false_robots, 0);
+    ck_assert_msg(quantile(f.pos_err, 0.5) <= 5.0, "position median %.2f mm", quantile(f.pos_err, 0.5));
+    ck_assert_msg(quantile(f.pos_err, 0.95) <= 10.0, "position p95 %.2f mm", quantile(f.pos_err, 0.95));
+    ck_assert_msg(quantile(f.ang_err, 0.5) <= 1.0, "orientation median %.2f deg", quantile(f.ang_err, 0.5));
+    ck_assert_msg(quantile(f.ang_err, 0.95) <= 3.0, "orientation p95 %.2f deg", quantile(f.ang_err, 0.95));
+}
+
+World *g_world;
+xbv_lut_t g_lut;
+
+void setup()
+{
+    g_world = new World();
+    g_lut = teach_rendered(*g_world, 4, 1);
+}
+void teardown()
+{
+    xbv_lut_free(&g_lut);
+    delete g_world;
+}
+} // namespace
+
+START_TEST(up_to_2_mps)
+{
+    Figures f = run_band(*g_world, g_lut, 0.0, 2.0, 12, 25, 21);
+    report("0-2 m/s", f);
+    assert_accuracy(f, 0.999);
+}
+END_TEST
+
+START_TEST(from_2_to_4_mps)
+{
+    Figures f = run_band(*g_world, g_lut, 2.0, 4.0, 12, 25, 22);
+    report("2-4 m/s", f);
+    assert_accuracy(f, 0.99);
+}
+END_TEST
+
+START_TEST(empty_field_has_no_robots)
+{
+    xb_render_scene_t s{};
+    s.seed = 5;
+    xbv_lut_t lut;
+    xbv_lut_init(&lut, g_lut.bits);
+    std::copy(g_lut.table, g_lut.table + lut.size, lut.table);
+    xbv::Pipeline pipe(g_world->cam, lut, xbv::PipelineOptions{});
+    std::vector<uint8_t> img = g_world->render(s);
+    const xbv::Result &res = pipe.process_rgb(img.data(), (size_t)g_world->cam.width * 3, XBV_RGB);
+    ck_assert_int_eq((int)res.robots.size(), 0);
+    ck_assert(!res.has_ball);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("vision_rendered");
+    TCase *tc = tcase_create("rendered");
+    tcase_add_unchecked_fixture(tc, setup, teardown);
+    tcase_set_timeout(tc, 120);
+    tcase_add_test(tc, up_to_2_mps);
+    tcase_add_test(tc, from_2_to_4_mps);
+    tcase_add_test(tc, empty_field_has_no_robots);
+    suite_add_tcase(s, tc);
+    SRunner *sr = srunner_create(s);
+    srunner_set_fork_status(sr, CK_NOFORK);
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? 1 : 0;
+}

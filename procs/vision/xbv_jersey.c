@@ -1,0 +1,242 @@
+/* Jersey fit, ID, orientation and reconstruction of xbv_jersey.h. */
+#include "xbv_jersey.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "../sim/render/jersey_layout.h"
+
+#define MAX_CAND 6
+
+typedef struct {
+    double x, y;  /* field, relative to the robot centre */
+    int green;
+} cand_t;
+
+void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ball)
+{
+    double team = M_PI * pow(XB_TEAM_MARKER_RADIUS * s_top, 2), bit = M_PI * pow(XB_BIT_MARKER_RADIUS * s_top, 2);
+    double ball = M_PI * pow(XB_BALL_RADIUS * s_ball, 2);
+    p->team_area_min = 0.15 * team;
+    p->team_area_max = 2.5 * team;
+    p->bit_area_min = 0.1 * bit;
+    p->bit_area_max = 2.5 * bit;
+    p->ball_area_min = 0.25 * ball;
+    p->ball_area_max = 3.0 * ball;
+    p->ball_area_nominal = ball;
+    p->marker_dist_min = 0.035;
+    p->marker_dist_max = 0.090;
+    p->max_rms_residual = 0.012;
+    p->reconstruct_dist = 0.15;
+}
+
+static int in_range(double a, double lo, double hi) { return a >= lo && a <= hi; }
+
+/* Best rotation of the model markers roles[] onto cands[] (Procrustes), and the residual. */
+static double fit(const cand_t *c, const int *roles, int n, double *phi)
+{
+    double sc = 0, sd = 0;
+    for (int i = 0; i < n; i++) {
+        const double *m = XB_BIT_MARKER_POS[roles[i]];
+        sd += m[0] * c[i].x + m[1] * c[i].y;
+        sc += m[0] * c[i].y - m[1] * c[i].x;
+    }
+    *phi = atan2(sc, sd);
+    double cs = cos(*phi), sn = sin(*phi), e = 0;
+    for (int i = 0; i < n; i++) {
+        const double *m = XB_BIT_MARKER_POS[roles[i]];
+        double ex = c[i].x - (cs * m[0] - sn * m[1]), ey = c[i].y - (sn * m[0] + cs * m[1]);
+        e += ex * ex + ey * ey;
+    }
+    return sqrt(e / n);
+}
+
+typedef struct {
+    double rms, phi;
+    int n;
+    int idx[4];   /* candidate of each chosen marker */
+    int roles[4]; /* its place on the jersey */
+} match_t;
+
+/* Tries every injective assignment of k of the candidates to k places. */
+static void search(const cand_t *c, int nc, int k, match_t *best)
+{
+    int idx[4], roles[4];
+    cand_t sel[4];
+    /* candidate subsets of size k (nc <= MAX_CAND) */
+    for (unsigned set = 0; set < (1u << nc); set++) {
+        if (__builtin_popcount(set) != k)
+            continue;
+        int m = 0;
+        for (int i = 0; i < nc; i++)
+            if (set & (1u << i))
+                idx[m++] = i;
+        for (int i = 0; i < k; i++)
+            sel[i] = c[idx[i]];
+        /* role tuples: all k-permutations of {0..3} */
+        for (int code = 0; code < 256; code++) {
+            unsigned used = 0;
+            int ok = 1;
+            for (int i = 0; i < k && ok; i++) {
+                roles[i] = (code >> (2 * i)) & 3;
+                ok = !(used & (1u << roles[i]));
+                used |= 1u << roles[i];
+            }
+            if (!ok || (k < 4 && (code >> (2 * k)) != 0))
+                continue;
+            double phi, rms = fit(sel, roles, k, &phi);
+            if (rms < best->rms) {
+                best->rms = rms;
+                best->phi = phi;
+                best->n = k;
+                memcpy(best->idx, idx, sizeof idx);
+                memcpy(best->roles, roles, sizeof roles);
+            }
+        }
+    }
+}
+
+static const xbv_robot_t *previous(const xbv_jersey_state_t *st, int team, double x, double y, double maxd)
+{
+    const xbv_robot_t *best = NULL;
+    double bd = maxd;
+    for (int i = 0; i < st->num_prev; i++) {
+        const xbv_robot_t *r = &st->prev[i];
+        double d = hypot(r->x - x, r->y - y);
+        if (r->team == team && d <= bd) {
+            bd = d;
+            best = r;
+        }
+    }
+    return best;
+}
+
+/* Orientation from the sum of the diagonals (§4.6.5); needs all four markers. */
+static double diagonal_angle(const cand_t *c, const match_t *m)
+{
+    const cand_t *at[4];
+    for (int i = 0; i < 4; i++)
+        at[m->roles[i]] = &c[m->idx[i]];
+    double vx = (at[0]->x - at[2]->x) + (at[1]->x - at[3]->x);
+    double vy = (at[0]->y - at[2]->y) + (at[1]->y - at[3]->y);
+    return atan2(vy, vx);
+}
+
+/* Fills r from the markers around it; 0 if the robot is known, -1 if dropped. */
+static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, const cand_t *c, int nc, xbv_robot_t *r)
+{
+    match_t best = {.rms = 1e9};
+    if (nc >= 4)
+        search(c, nc, 4, &best);
+    if (best.rms > p->max_rms_residual && nc >= 3) {
+        best.rms = 1e9;
+        search(c, nc, 3, &best);
+    }
+    const xbv_robot_t *prev = previous(st, r->team, r->x, r->y, p->reconstruct_dist);
+    if (best.rms <= p->max_rms_residual) {
+        int id = 0, seen = 0;
+        for (int i = 0; i < best.n; i++) {
+            seen |= 1 << best.roles[i];
+            id |= c[best.idx[i]].green << best.roles[i];
+        }
+        r->markers_seen |= seen;
+        r->rms = best.rms;
+        if (best.n == 4) {
+            r->id = id;
+            r->phi = diagonal_angle(c, &best);
+            r->confidence = 1.0;
+            return 0;
+        }
+        if (!prev)
+            return -1;
+        int missing = 0xf & ~seen;
+        r->id = id | (prev->id & missing);
+        r->phi = best.phi;
+        r->reconstructed = 1;
+        r->confidence = 0.7;
+        return 0;
+    }
+    if (!prev)
+        return -1;
+    r->id = prev->id;
+    r->phi = prev->phi;
+    r->reconstructed = 1;
+    r->confidence = 0.4;
+    return 0;
+}
+
+int xbv_find_robots(const xbv_jersey_params_t *p, xbv_jersey_state_t *st, const xbv_region_t *reg, size_t n,
+                    xbv_to_field_fn to_field, void *ctx, xbv_robot_t *out, int max_out)
+{
+    enum { MAX_BITS = 256 };
+    double bx[MAX_BITS], by[MAX_BITS];
+    int bgreen[MAX_BITS], nb = 0;
+    for (size_t i = 0; i < n && nb < MAX_BITS; i++) {
+        const xbv_region_t *g = &reg[i];
+        if ((g->cls == XB_CLASS_WHITE || g->cls == XB_CLASS_GREEN) &&
+            in_range(g->area, p->bit_area_min, p->bit_area_max) &&
+            to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &bx[nb], &by[nb]) == 0) {
+            bgreen[nb] = g->cls == XB_CLASS_GREEN;
+            nb++;
+        }
+    }
+    int nout = 0;
+    for (size_t i = 0; i < n && nout < max_out; i++) {
+        const xbv_region_t *g = &reg[i];
+        if ((g->cls != XB_CLASS_YELLOW && g->cls != XB_CLASS_BLUE) ||
+            !in_range(g->area, p->team_area_min, p->team_area_max))
+            continue;
+        xbv_robot_t r = {.team = g->cls == XB_CLASS_BLUE, .markers_seen = 1 << 4, .px = g->cx, .py = g->cy};
+        if (to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &r.x, &r.y))
+            continue;
+        cand_t c[MAX_CAND];
+        int nc = 0;
+        for (int k = 0; k < nb && nc < MAX_CAND; k++) {
+            double dx = bx[k] - r.x, dy = by[k] - r.y, d = hypot(dx, dy);
+            if (in_range(d, p->marker_dist_min, p->marker_dist_max))
+                c[nc++] = (cand_t){dx, dy, bgreen[k]};
+        }
+        if (resolve(p, st, c, nc, &r) == 0)
+            out[nout++] = r;
+    }
+    st->num_prev = nout < XBV_MAX_ROBOTS ? nout : XBV_MAX_ROBOTS;
+    memcpy(st->prev, out, (size_t)st->num_prev * sizeof *out);
+    return nout;
+}
+
+static int inside(const double (*poly)[2], int n, double x, double y)
+{
+    int in = 0;
+    for (int i = 0, j = n - 1; i < n; j = i++)
+        if ((poly[i][1] > y) != (poly[j][1] > y) &&
+            x < poly[j][0] + (poly[i][0] - poly[j][0]) * (y - poly[j][1]) / (poly[i][1] - poly[j][1]))
+            in = !in;
+    return in;
+}
+
+int xbv_find_ball(const xbv_jersey_params_t *p, const xbv_region_t *reg, size_t n, const double (*boundary)[2],
+                  int nbound, xbv_to_field_fn to_field, void *ctx, xbv_ball_t *out)
+{
+    const xbv_region_t *best = NULL;
+    for (size_t i = 0; i < n; i++) {
+        const xbv_region_t *g = &reg[i];
+        if (g->cls != XB_CLASS_ORANGE || !in_range(g->area, p->ball_area_min, p->ball_area_max))
+            continue;
+        if (nbound >= 3 && !inside(boundary, nbound, g->cx, g->cy))
+            continue;
+        if (!best || g->area > best->area)
+            best = g;
+    }
+    if (!best)
+        return 0;
+    memset(out, 0, sizeof *out);
+    out->z = XB_BALL_RADIUS;
+    out->area = best->area;
+    out->px = best->cx;
+    out->py = best->cy;
+    double a = best->area / p->ball_area_nominal;
+    out->confidence = a > 1 ? 1 / a : a;
+    if (to_field && to_field(ctx, best->cx, best->cy, XB_BALL_RADIUS, &out->x, &out->y))
+        return 0;
+    return 1;
+}

@@ -1,0 +1,105 @@
+/* LUT storage and file format of xbv_lut.h. */
+#include "xbv_lut.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char kMagic[8] = {'X', 'B', 'L', 'U', 'T', 0, 0, 0};
+
+int xbv_lut_init(xbv_lut_t *lut, int bits)
+{
+    memset(lut, 0, sizeof *lut);
+    if (bits < XBV_LUT_MIN_BITS || bits > XBV_LUT_MAX_BITS)
+        return -1;
+    lut->bits = bits;
+    lut->size = (size_t)1 << (3 * bits);
+    /* 64-byte alignment keeps the table on as few cache lines as possible. */
+    lut->table = aligned_alloc(64, lut->size < 64 ? 64 : lut->size);
+    if (!lut->table)
+        return -1;
+    memset(lut->table, XBV_LUT_NONE, lut->size);
+    return 0;
+}
+
+void xbv_lut_free(xbv_lut_t *lut)
+{
+    free(lut->table);
+    memset(lut, 0, sizeof *lut);
+}
+
+void xbv_lut_cell_rgb(const xbv_lut_t *lut, size_t index, double rgb[3])
+{
+    int b = lut->bits;
+    size_t m = ((size_t)1 << b) - 1;
+    double step = (double)(1 << (8 - b));
+    rgb[0] = ((index >> (2 * b)) & m) * step + (step - 1) / 2;
+    rgb[1] = ((index >> b) & m) * step + (step - 1) / 2;
+    rgb[2] = (index & m) * step + (step - 1) / 2;
+}
+
+static void put32(uint8_t *p, uint32_t v)
+{
+    for (int i = 0; i < 4; i++)
+        p[i] = (uint8_t)(v >> (8 * i));
+}
+
+static uint32_t get32(const uint8_t *p) { return p[0] | p[1] << 8 | p[2] << 16 | (uint32_t)p[3] << 24; }
+
+int xbv_lut_save(const xbv_lut_t *lut, const char *path, char *err, size_t errlen)
+{
+    uint8_t hdr[16];
+    memcpy(hdr, kMagic, 8);
+    put32(hdr + 8, XBV_LUT_VERSION);
+    put32(hdr + 12, (uint32_t)lut->bits);
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        snprintf(err, errlen, "cannot write LUT '%s': %s", path, strerror(errno));
+        return -1;
+    }
+    int ok = fwrite(hdr, 1, 16, f) == 16 && fwrite(lut->table, 1, lut->size, f) == lut->size;
+    ok = (fclose(f) == 0) && ok;
+    if (!ok) {
+        snprintf(err, errlen, "cannot write LUT '%s': %s", path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+int xbv_lut_load(xbv_lut_t *lut, const char *path, char *err, size_t errlen)
+{
+    memset(lut, 0, sizeof *lut);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, errlen, "cannot open LUT '%s': %s", path, strerror(errno));
+        return -1;
+    }
+    uint8_t hdr[16];
+    int rc = -1;
+    if (fread(hdr, 1, 16, f) != 16 || memcmp(hdr, kMagic, 8) != 0) {
+        snprintf(err, errlen, "LUT '%s': not a LUT file (bad magic)", path);
+    } else if (get32(hdr + 8) != XBV_LUT_VERSION) {
+        snprintf(err, errlen, "LUT '%s': version %u, expected %d", path, get32(hdr + 8), XBV_LUT_VERSION);
+    } else if (xbv_lut_init(lut, (int)get32(hdr + 12)) != 0) {
+        snprintf(err, errlen, "LUT '%s': %u bits per channel, expected %d..%d", path, get32(hdr + 12),
+                 XBV_LUT_MIN_BITS, XBV_LUT_MAX_BITS);
+    } else {
+        size_t got = fread(lut->table, 1, lut->size, f);
+        int extra = fgetc(f) != EOF;
+        if (got != lut->size || extra)
+            snprintf(err, errlen, "LUT '%s': wrong size (%s %zu table bytes for %d bits)", path,
+                     extra ? "more than" : "fewer than", lut->size, lut->bits);
+        else
+            rc = 0;
+        for (size_t i = 0; rc == 0 && i < lut->size; i++)
+            if (lut->table[i] >= 7 && lut->table[i] != XBV_LUT_NONE) {
+                snprintf(err, errlen, "LUT '%s': entry %zu has unknown class %u", path, i, lut->table[i]);
+                rc = -1;
+            }
+    }
+    fclose(f);
+    if (rc)
+        xbv_lut_free(lut);
+    return rc;
+}

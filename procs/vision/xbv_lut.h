@@ -1,0 +1,46 @@
+/* Colour look-up table (§4.6.2-4.6.3): RGB quantised to `bits` bits per
+ * channel -> colour class (XB_CLASS_*, or XBV_LUT_NONE).  Index =
+ * (r >> (8-bits)) << 2*bits | (g >> (8-bits)) << bits | (b >> (8-bits)).
+ * File: 16-byte header "XBLUT\0\0\0", uint32 version (1), uint32 bits
+ * (little endian), then 2^(3*bits) class bytes.  Plain C11, no LCM. */
+#ifndef XBV_LUT_H
+#define XBV_LUT_H
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define XBV_LUT_VERSION 1
+#define XBV_LUT_NONE 255
+#define XBV_LUT_MIN_BITS 4
+#define XBV_LUT_MAX_BITS 7
+
+typedef struct {
+    int bits;
+    size_t size;       /* 2^(3*bits) */
+    uint8_t *table;
+} xbv_lut_t;
+
+/* 0, or -1 on bad bits / no memory.  Every entry starts as NONE. */
+int xbv_lut_init(xbv_lut_t *lut, int bits);
+void xbv_lut_free(xbv_lut_t *lut);
+
+static inline size_t xbv_lut_index(const xbv_lut_t *lut, unsigned r, unsigned g, unsigned b)
+{
+    int s = 8 - lut->bits;
+    return ((size_t)(r >> s) << (2 * lut->bits)) | ((size_t)(g >> s) << lut->bits) | (b >> s);
+}
+/* Centre of a LUT cell in RGB (the colour the cell is classified as). */
+void xbv_lut_cell_rgb(const xbv_lut_t *lut, size_t index, double rgb[3]);
+
+/* 0, or -1 with a one-line reason naming the file (missing, wrong magic,
+ * version, bits, or size) in err. */
+int xbv_lut_load(xbv_lut_t *lut, const char *path, char *err, size_t errlen);
+int xbv_lut_save(const xbv_lut_t *lut, const char *path, char *err, size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

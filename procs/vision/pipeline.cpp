@@ -91,34 +91,49 @@ const Result &Pipeline::process_rgb(const uint8_t *img, size_t stride, xbv_order
     return res_;
 }
 
+bool frame_to_rgb(const xb_frame_t &f, cv::Mat &rgb, std::string &err)
+{
+    switch (f.pixel_format) {
+    case XB_FRAME_T_PIXEL_RGB8:
+        cv::Mat(f.height, f.width, CV_8UC3, f.data, f.stride).copyTo(rgb);
+        return true;
+    case XB_FRAME_T_PIXEL_BGR8:
+        cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC3, f.data, f.stride), rgb, cv::COLOR_BGR2RGB);
+        return true;
+    case XB_FRAME_T_PIXEL_YUYV:
+        cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC2, f.data, f.stride), rgb, cv::COLOR_YUV2RGB_YUYV);
+        return true;
+    case XB_FRAME_T_PIXEL_BAYER_RGGB8:
+        /* OpenCV names Bayer patterns by the second row's first two pixels: RGGB is "BG". */
+        cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC1, f.data, f.stride), rgb, cv::COLOR_BayerBG2RGB);
+        return true;
+    case XB_FRAME_T_PIXEL_JPEG: {
+        cv::Mat bgr = cv::imdecode(cv::Mat(1, f.size, CV_8U, f.data), cv::IMREAD_COLOR);
+        if (bgr.empty() || bgr.cols != f.width || bgr.rows != f.height) {
+            err = "frame " + std::to_string(f.seq) + ": JPEG does not decode to " + std::to_string(f.width) + "x" +
+                  std::to_string(f.height);
+            return false;
+        }
+        cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+        return true;
+    }
+    }
+    err = "frame " + std::to_string(f.seq) + ": unknown pixel format " + std::to_string(f.pixel_format);
+    return false;
+}
+
 bool Pipeline::process_frame(const xb_frame_t &f, std::string &err)
 {
     err = check_frame(f, cam_.width, cam_.height);
     if (!err.empty())
         return false;
-    cv::Mat src;
-    switch (f.pixel_format) {
-    case XB_FRAME_T_PIXEL_RGB8:
-    case XB_FRAME_T_PIXEL_BGR8:
+    if (f.pixel_format == XB_FRAME_T_PIXEL_RGB8 || f.pixel_format == XB_FRAME_T_PIXEL_BGR8) {
+        /* Classified in place: the LUT lookup reads the channels in either order. */
         process_rgb(f.data, (size_t)f.stride, f.pixel_format == XB_FRAME_T_PIXEL_BGR8 ? XBV_BGR : XBV_RGB);
         return true;
-    case XB_FRAME_T_PIXEL_YUYV:
-        cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC2, f.data, f.stride), rgb_, cv::COLOR_YUV2RGB_YUYV);
-        break;
-    case XB_FRAME_T_PIXEL_BAYER_RGGB8:
-        /* OpenCV names Bayer patterns by the second row's first two pixels: RGGB is "BG". */
-        cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC1, f.data, f.stride), rgb_, cv::COLOR_BayerBG2RGB);
-        break;
-    case XB_FRAME_T_PIXEL_JPEG: {
-        cv::Mat bgr = cv::imdecode(cv::Mat(1, f.size, CV_8U, f.data), cv::IMREAD_COLOR);
-        if (bgr.empty() || bgr.cols != cam_.width || bgr.rows != cam_.height) {
-            err = "frame " + std::to_string(f.seq) + ": JPEG does not decode to the calibrated size";
-            return false;
-        }
-        cv::cvtColor(bgr, rgb_, cv::COLOR_BGR2RGB);
-        break;
     }
-    }
+    if (!frame_to_rgb(f, rgb_, err))
+        return false;
     process_rgb(rgb_.data, rgb_.step, XBV_RGB);
     return true;
 }

@@ -36,6 +36,8 @@ struct Result {
 
 /* "" if the frame can be processed at width x height, else what is wrong. */
 std::string check_frame(const xb_frame_t &f, int width, int height);
+/* A checked frame of any format as RGB8 (a copy); false with the reason. */
+bool frame_to_rgb(const xb_frame_t &f, cv::Mat &rgb, std::string &err);
 
 class Pipeline {
   public:

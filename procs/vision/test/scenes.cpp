@@ -148,14 +148,15 @@ std::vector<xbv::Region> truth_regions(const World &w, const xb_render_scene_t &
     return out;
 }
 
-xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits, double threshold)
+xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits, double threshold, const Convert &convert)
 {
     std::mt19937 rng(seed);
     xbv::Teacher t;
     for (int f = 0; f < frames; f++) {
         xb_render_scene_t s = random_scene(rng, 8, 0.0, 0.5, true);
         std::vector<uint8_t> img = w.render(s);
-        t.add(cv::Mat(w.cam.height, w.cam.width, CV_8UC3, img.data()), truth_regions(w, s));
+        cv::Mat m = convert ? convert(img) : cv::Mat(w.cam.height, w.cam.width, CV_8UC3, img.data());
+        t.add(m, truth_regions(w, s));
     }
     xbv_lut_t lut;
     if (xbv_lut_init(&lut, bits))

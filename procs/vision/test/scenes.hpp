@@ -4,6 +4,7 @@
  * derived from the true poses to teach colours from rendered frames. */
 #ifndef XBV_TEST_SCENES_HPP
 #define XBV_TEST_SCENES_HPP
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -35,8 +36,11 @@ void advance(xb_render_scene_t &s, double dt, const xb_field_params_t &f);
 /* Regions inside the markers, the robot tops, the ball and free carpet. */
 std::vector<xbv::Region> truth_regions(const World &w, const xb_render_scene_t &s);
 
-/* LUT taught (teach.hpp) on a few rendered frames of slow robots. */
-xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits = 5, double threshold = 6.0);
+/* LUT taught (teach.hpp) on a few rendered frames of slow robots, each
+ * passed through convert (e.g. to another pixel format and back) if given. */
+typedef std::function<cv::Mat(std::vector<uint8_t> &rgb)> Convert;
+xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits = 5, double threshold = 6.0,
+                         const Convert &convert = nullptr);
 
 } // namespace xbv_test
 #endif

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "../xbv_segment.h"
-#include <check.h>
+#include "../../sim/render/test/check_main.hpp"
 
 namespace {
 typedef std::tuple<int, int, int, int, int, long, long> Comp; /* area, x0, y0, x1, y1, cx*1e6, cy*1e6 */
@@ -162,19 +162,4 @@ START_TEST(capacity_and_bad_arguments)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("segment");
-    TCase *tc = tcase_create("segment");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, same_as_opencv);
-    tcase_add_test(tc, class_mask_and_min_area);
-    tcase_add_test(tc, rgb_path_matches_lookup);
-    tcase_add_test(tc, capacity_and_bad_arguments);
-    suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
-}
+int main(void) { return xb_check_run("segment", {same_as_opencv, class_mask_and_min_area, rgb_path_matches_lookup, capacity_and_bad_arguments}); }

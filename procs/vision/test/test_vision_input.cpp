@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "scenes.hpp"
-#include <check.h>
+#include "../../sim/render/test/check_main.hpp"
 
 using namespace xbv_test;
 
@@ -259,19 +259,4 @@ START_TEST(pixel_formats)
 }
 END_TEST
 
-int main(void)
-{
-    setvbuf(stdout, NULL, _IONBF, 0);
-    Suite *s = suite_create("vision_input");
-    TCase *tc = tcase_create("input");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, lut_files);
-    tcase_add_test(tc, bad_frames);
-    tcase_add_test(tc, pixel_formats);
-    suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
-}
+int main(void) { return xb_check_run("vision_input", {lut_files, bad_frames, pixel_formats}); }

@@ -13,7 +13,7 @@
 #include "../../sim/render/jersey_layout.h"
 #include "scenes.hpp"
 /* check.h last: it defines a macro named fail. */
-#include <check.h>
+#include "../../sim/render/test/check_main.hpp"
 
 using namespace xbv_test;
 
@@ -151,18 +151,10 @@ END_TEST
 
 int main(void)
 {
-    Suite *s = suite_create("vision_rendered");
-    TCase *tc = tcase_create("rendered");
-    tcase_add_unchecked_fixture(tc, setup, teardown);
-    tcase_set_timeout(tc, 120);
-    tcase_add_test(tc, up_to_2_mps);
-    tcase_add_test(tc, from_2_to_4_mps);
-    tcase_add_test(tc, empty_field_has_no_robots);
-    suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
+    XbCheckOptions o;
+    o.timeout = 120;
+    o.nofork = true;
+    o.setup = setup;
+    o.teardown = teardown;
+    return xb_check_run("vision_rendered", {up_to_2_mps, from_2_to_4_mps, empty_field_has_no_robots}, o);
 }

@@ -2,7 +2,7 @@
  * jersey marker where the projection of the true pose puts it (centroid of
  * the pixels nearest to the marker colour within 1 px), with and without
  * motion blur. */
-#include <check.h>
+#include "check_main.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -216,19 +216,4 @@ START_TEST(deterministic)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("render");
-    TCase *tc = tcase_create("render");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, yaml_round_trip);
-    tcase_add_test(tc, markers_static);
-    tcase_add_test(tc, markers_blurred);
-    tcase_add_test(tc, deterministic);
-    suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
-}
+int main(void) { return xb_check_run("render", {yaml_round_trip, markers_static, markers_blurred, deterministic}); }

@@ -23,3 +23,8 @@ $(XBV_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/vision/test/%.o $(BUILD)/
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
 	    $(OPENCV_LIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(XBV_UNIT_TESTS)
+
+$(BUILD)/bin/teach-colors: $(BUILD)/obj/procs/vision/teach_colors_main.o $(XBV_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/bin/teach-colors

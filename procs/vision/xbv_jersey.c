@@ -28,6 +28,8 @@ void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ba
     p->marker_dist_max = 0.090;
     p->max_rms_residual = 0.012;
     p->reconstruct_dist = 0.15;
+    /* A ball touching a robot has its centre 0.11 m from the robot's; bit markers are within 0.09 m. */
+    p->ball_robot_exclusion = 0.08 * s_top;
 }
 
 static int in_range(double a, double lo, double hi) { return a >= lo && a <= hi; }
@@ -214,6 +216,18 @@ static int inside(const double (*poly)[2], int n, double x, double y)
     return in;
 }
 
+static int on_robot(const xbv_jersey_params_t *p, const xbv_region_t *reg, size_t n, const xbv_region_t *ball)
+{
+    for (size_t i = 0; i < n; i++) {
+        const xbv_region_t *g = &reg[i];
+        if ((g->cls == XB_CLASS_YELLOW || g->cls == XB_CLASS_BLUE) &&
+            in_range(g->area, p->team_area_min, p->team_area_max) &&
+            hypot(g->cx - ball->cx, g->cy - ball->cy) < p->ball_robot_exclusion)
+            return 1;
+    }
+    return 0;
+}
+
 int xbv_find_ball(const xbv_jersey_params_t *p, const xbv_region_t *reg, size_t n, const double (*boundary)[2],
                   int nbound, xbv_to_field_fn to_field, void *ctx, xbv_ball_t *out)
 {
@@ -222,7 +236,7 @@ int xbv_find_ball(const xbv_jersey_params_t *p, const xbv_region_t *reg, size_t 
         const xbv_region_t *g = &reg[i];
         if (g->cls != XB_CLASS_ORANGE || !in_range(g->area, p->ball_area_min, p->ball_area_max))
             continue;
-        if (nbound >= 3 && !inside(boundary, nbound, g->cx, g->cy))
+        if ((nbound >= 3 && !inside(boundary, nbound, g->cx, g->cy)) || on_robot(p, reg, n, g))
             continue;
         if (!best || g->area > best->area)
             best = g;

@@ -31,6 +31,7 @@ typedef struct {
     double marker_dist_min, marker_dist_max; /* m, bit marker centre from the team marker */
     double max_rms_residual;             /* m, jersey fit */
     double reconstruct_dist;             /* m, previous-frame robot to take ID/angle from */
+    double ball_robot_exclusion;         /* pixels: no ball this close to a team marker (jersey colours) */
 } xbv_jersey_params_t;
 
 #define XBV_MAX_ROBOTS 64
@@ -65,7 +66,8 @@ int xbv_find_robots(const xbv_jersey_params_t *p, xbv_jersey_state_t *state, con
 
 /* The best ball: the largest orange region within the area limits whose
  * centroid is inside the polygon (pixels, num_boundary corners; 0 = whole
- * image).  1 if found, 0 if not. */
+ * image) and not on a robot top (within ball_robot_exclusion of a team
+ * marker, where reddish jersey patches of other teams sit).  1 if found. */
 int xbv_find_ball(const xbv_jersey_params_t *p, const xbv_region_t *regions, size_t n, const double (*boundary)[2],
                   int num_boundary, xbv_to_field_fn to_field, void *ctx, xbv_ball_t *out);
 

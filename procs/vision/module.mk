@@ -1,12 +1,12 @@
 # procs/vision/: vision-capture, teach-colors, vision (§4.6).
 #   libxbvision.a   plain C core: LUT, classification + segmentation, jersey (no LCM, no OpenCV)
 #   libxbvisionpp.a C++ around it: teaching, pixel->field, frame pipeline (OpenCV)
-XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o \
+XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o $(BUILD)/obj/procs/vision/xbv_classify.o \
               $(BUILD)/obj/procs/vision/xbv_jersey.o
 XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
-$(BUILD)/obj/procs/vision/%.o $(BUILD)/obj/procs/vision/test/%.o: CFLAGS += -O3
-$(BUILD)/obj/procs/vision/%.o $(BUILD)/obj/procs/vision/test/%.o: CXXFLAGS += -O3
+$(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
+$(BUILD)/obj/procs/vision/%.o: CXXFLAGS += -O3
 
 $(BUILD)/libxbvision.a: $(XBV_C_OBJS)
 	@rm -f $@; ar rcs $@ $^
@@ -28,3 +28,9 @@ $(BUILD)/bin/teach-colors: $(BUILD)/obj/procs/vision/teach_colors_main.o $(XBV_L
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BINS += $(BUILD)/bin/teach-colors
+
+$(BUILD)/bench/bench_vision: $(BUILD)/obj/procs/vision/bench/bench_vision.o $(BUILD)/obj/procs/vision/test/scenes.o \
+                             $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BENCHES += $(BUILD)/bench/bench_vision

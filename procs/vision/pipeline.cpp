@@ -61,6 +61,10 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
     : cam_(cam), lut_(lut), opt_(opt), p2f_(cam)
 {
     xbv_jersey_params_default(&jp_, p2f_.scale_at_centre(XB_ROBOT_TOP), p2f_.scale_at_centre(XB_BALL_RADIUS));
+    /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
+    for (size_t i = 0; i < lut_.size; i++)
+        if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
+            lut_.table[i] = XBV_LUT_NONE;
     size_t px = (size_t)cam.width * cam.height;
     if (xbv_seg_init(&seg_, cam.width, cam.height, px / 4 + 4096, px / 16 + 1024))
         throw std::bad_alloc();

@@ -15,8 +15,8 @@ int xbv_lut_init(xbv_lut_t *lut, int bits)
         return -1;
     lut->bits = bits;
     lut->size = (size_t)1 << (3 * bits);
-    /* 64-byte alignment keeps the table on as few cache lines as possible. */
-    lut->table = aligned_alloc(64, lut->size < 64 ? 64 : lut->size);
+    /* 64-byte aligned; 64 bytes of padding let vector code read 32-bit words at any entry. */
+    lut->table = aligned_alloc(64, lut->size + 64);
     if (!lut->table)
         return -1;
     memset(lut->table, XBV_LUT_NONE, lut->size);

@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "xbv_classify.h"
+
 int xbv_seg_init(xbv_seg_t *s, int max_width, int max_height, size_t max_runs, size_t max_regions)
 {
     memset(s, 0, sizeof *s);
@@ -121,22 +123,6 @@ int xbv_seg_runs_classes(xbv_seg_t *s, const uint8_t *cls, int w, int h, size_t 
     return 0;
 }
 
-/* Classify one row into s->row; the channel order is a compile-time choice per loop. */
-static void classify_row(const uint8_t *restrict p, uint8_t *restrict out, int w, const uint8_t *restrict table,
-                         int bits, int ri, int bi)
-{
-    const int sh = 8 - bits, s1 = bits, s2 = 2 * bits;
-    for (int x = 0; x < w; x++, p += 3)
-        out[x] = table[((unsigned)(p[ri] >> sh) << s2) | ((unsigned)(p[1] >> sh) << s1) | (unsigned)(p[bi] >> sh)];
-}
-
-static void classify_row5_rgb(const uint8_t *restrict p, uint8_t *restrict out, int w, const uint8_t *restrict t)
-{
-    /* The default 5-bit RGB layout with constant shifts and masks. */
-    for (int x = 0; x < w; x++, p += 3)
-        out[x] = t[((unsigned)(p[0] & 0xf8) << 7) | ((unsigned)(p[1] & 0xf8) << 2) | (unsigned)(p[2] >> 3)];
-}
-
 int xbv_seg_runs_rgb(xbv_seg_t *s, const xbv_lut_t *lut, const uint8_t *img, int w, int h, size_t stride,
                      xbv_order_t order, uint32_t mask)
 {
@@ -144,13 +130,14 @@ int xbv_seg_runs_rgb(xbv_seg_t *s, const xbv_lut_t *lut, const uint8_t *img, int
         return -1;
     size_t n = 0, prev = 0;
     s->overflow = 0;
-    int ri = order == XBV_BGR ? 2 : 0, bi = order == XBV_BGR ? 0 : 2;
+    const int ahead = 4; /* rows: enough to hide the memory latency of a fresh frame behind the work on this one */
     for (int y = 0; y < h; y++) {
-        const uint8_t *p = img + (size_t)y * stride;
-        if (lut->bits == 5 && order == XBV_RGB)
-            classify_row5_rgb(p, s->row, w, lut->table);
-        else
-            classify_row(p, s->row, w, lut->table, lut->bits, ri, bi);
+        if (y + ahead < h) {
+            const char *next = (const char *)img + (size_t)(y + ahead) * stride;
+            for (size_t off = 0; off < (size_t)w * 3; off += 64)
+                __builtin_prefetch(next + off);
+        }
+        xbv_classify_row(lut, img + (size_t)y * stride, w, order, s->row);
         size_t cur = n;
         n = row_runs(s, s->row, w, y, mask, n);
         join_rows(s->runs, prev, cur, n);

@@ -1,0 +1,140 @@
+/* make bench: classify + segment + jersey (+ ball) per frame, single thread,
+ * at 768x576 and 1920x1200 with 16 robots and a ball, against two
+ * baselines measured in the same run: one memcpy of the frame, and an
+ * OpenCV reference (cv::LUT quantisation, the class image, then
+ * cv::connectedComponentsWithStats per class).  Frames come from a pool
+ * larger than the last-level cache, each used once per pass, so every frame
+ * arrives in memory the cache has not seen recently. */
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+#include "../test/scenes.hpp"
+
+using namespace xbv_test;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+size_t llc_bytes()
+{
+    std::ifstream f("/sys/devices/system/cpu/cpu0/cache/index3/size");
+    size_t kb = 0;
+    if (f >> kb)
+        return kb * 1024;
+    return 64u << 20;
+}
+
+struct Stats {
+    double median, p95, mean;
+};
+
+Stats stats(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    double sum = 0;
+    for (double x : v)
+        sum += x;
+    return {v[v.size() / 2], v[std::min(v.size() - 1, (size_t)(0.95 * (v.size() - 1) + 0.5))], sum / v.size()};
+}
+
+template <class F> std::vector<double> time_each(size_t first, size_t count, size_t pool, F f)
+{
+    std::vector<double> ms;
+    for (size_t k = 0; k < count; k++) {
+        size_t i = (first + k) % pool;
+        auto t0 = Clock::now();
+        f(i);
+        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    return ms;
+}
+
+/* The OpenCV reference: quantise with cv::LUT, gather the class image, one
+ * connectedComponentsWithStats (4-connectivity) per segmented class. */
+int opencv_reference(const cv::Mat &rgb, const xbv_lut_t &lut, uint32_t mask, cv::Mat &q, cv::Mat &cls)
+{
+    static const cv::Mat quant = [] {
+        cv::Mat t(1, 256, CV_8U);
+        for (int i = 0; i < 256; i++)
+            t.at<uint8_t>(i) = (uint8_t)(i >> 3);
+        return t;
+    }();
+    cv::LUT(rgb, quant, q);
+    cls.create(rgb.size(), CV_8U);
+    for (int y = 0; y < rgb.rows; y++) {
+        const uint8_t *p = q.ptr<uint8_t>(y);
+        uint8_t *o = cls.ptr<uint8_t>(y);
+        for (int x = 0; x < rgb.cols; x++, p += 3)
+            o[x] = lut.table[(p[0] << 10) | (p[1] << 5) | p[2]];
+    }
+    int n = 0;
+    cv::Mat labels, st, cents;
+    for (int c = 0; c < 7; c++)
+        if (mask & (1u << c))
+            n += cv::connectedComponentsWithStats(cls == c, labels, st, cents, 4, CV_32S) - 1;
+    return n;
+}
+
+void bench_size(int w, int h)
+{
+    World world(w, h);
+    xbv_lut_t lut = teach_rendered(world, 2, 3);
+    xbv_lut_t lut_ref;
+    xbv_lut_init(&lut_ref, lut.bits);
+    std::memcpy(lut_ref.table, lut.table, lut.size);
+    xbv::PipelineOptions opt;
+    xbv::Pipeline pipe(world.cam, lut, opt);
+    size_t frame = (size_t)w * h * 3;
+    size_t pool = std::max<size_t>(24, (size_t)(1.3 * llc_bytes()) / frame + 1);
+    std::vector<std::vector<uint8_t>> distinct;
+    std::mt19937 rng(1234);
+    for (int k = 0; k < 16; k++)
+        distinct.push_back(world.render(random_scene(rng, 8, 0.0, 3.0, true)));
+    std::vector<uint8_t *> frames(pool);
+    for (size_t i = 0; i < pool; i++) {
+        frames[i] = static_cast<uint8_t *>(aligned_alloc(64, frame));
+        std::memcpy(frames[i], distinct[i % distinct.size()].data(), frame);
+    }
+    std::vector<uint8_t> dst(frame);
+    /* Pass 1: memcpy; pass 2: ours; pass 3: OpenCV on frames touched longest ago. */
+    std::vector<double> t_copy = time_each(0, pool, pool, [&](size_t i) { std::memcpy(dst.data(), frames[i], frame); });
+    long robots = 0, balls = 0;
+    std::vector<double> t_ours = time_each(0, pool, pool, [&](size_t i) {
+        pipe.reset_tracking();
+        const xbv::Result &r = pipe.process_rgb(frames[i], (size_t)w * 3, XBV_RGB);
+        robots += (long)r.robots.size();
+        balls += r.has_ball;
+    });
+    cv::Mat q, cls;
+    long comps = 0;
+    size_t nref = std::min<size_t>(pool / 4, w > 1000 ? 10 : 30);
+    std::vector<double> t_ref = time_each(0, nref, pool, [&](size_t i) {
+        comps += opencv_reference(cv::Mat(h, w, CV_8UC3, frames[i]), lut_ref, opt.class_mask, q, cls);
+    });
+    Stats c = stats(t_copy), o = stats(t_ours), r = stats(t_ref);
+    printf("%dx%d, 16 robots + ball, pool of %zu frames (%.0f MB > LLC %.0f MB), single thread\n", w, h, pool,
+           pool * frame / 1e6, llc_bytes() / 1e6);
+    printf("  memcpy of one frame           median %7.3f ms  p95 %7.3f ms\n", c.median, c.p95);
+    printf("  classify+segment+jersey+ball  median %7.3f ms  p95 %7.3f ms  %7.0f fps  = %.2fx memcpy (target <= 3x)\n",
+           o.median, o.p95, 1000.0 / o.mean, o.median / c.median);
+    printf("  OpenCV reference (%zu frames)  median %7.3f ms  p95 %7.3f ms  %7.0f fps  = %.0fx memcpy\n", nref, r.median,
+           r.p95, 1000.0 / r.mean, r.median / c.median);
+    printf("  found per frame: %.2f robots, %.2f balls; OpenCV components per frame %.0f\n", (double)robots / pool,
+           (double)balls / pool, (double)comps / nref);
+    for (uint8_t *f : frames)
+        free(f);
+    xbv_lut_free(&lut_ref);
+}
+} // namespace
+
+int main()
+{
+    bench_size(768, 576);
+    bench_size(1920, 1200);
+    return 0;
+}

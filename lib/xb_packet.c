@@ -97,12 +97,19 @@ int xb_deframer_push(xb_deframer_t *d, uint8_t byte, xb_packet_t *out)
     while (d->len == XB_FRAME_LEN) {
         int rc = xb_packet_unpack(d->buf + 1, out);
         if (rc == XB_OK) {
-            d->len = 0;
+            /* A packet truncated by its last byte completes with the next
+             * sync byte when its CRC ends in 0xA5; so a CRC byte 0xA5 may
+             * also be the sync of the next packet: keep it as a tentative start. */
+            d->borrowed = d->buf[XB_FRAME_LEN - 1] == XB_SYNC;
+            d->len = d->borrowed ? 1 : 0;
             d->packets++;
             return 1;
         }
-        d->rejected++;
-        d->last_error = rc;
+        if (!d->borrowed) {
+            d->rejected++;
+            d->last_error = rc;
+        }
+        d->borrowed = false;
         resync(d);
     }
     return 0;

@@ -7,7 +7,9 @@
  * takes bytes one at a time and returns only packets whose CRC and header are
  * valid; after a bad candidate it rescans the bytes it already holds, so it
  * resynchronises on the next real sync byte without losing the packet behind
- * a truncated one.  Plain C11, no heap: the firmware links this file. */
+ * a truncated one.  A packet's last byte can double as the next sync byte
+ * (a packet truncated by one byte whose CRC ends in 0xA5 is recovered, and so
+ * is the one after it).  Plain C11, no heap: the firmware links this file. */
 #ifndef XB_PACKET_H
 #define XB_PACKET_H
 #include <stdbool.h>
@@ -77,6 +79,7 @@ void xb_frame_packet(const xb_packet_t *p, uint8_t out[XB_FRAME_LEN]);
 typedef struct {
     uint8_t buf[XB_FRAME_LEN];
     uint8_t len;
+    bool borrowed;      /* buf[0] is the last CRC byte of the previous packet */
     uint32_t packets;   /* valid packets returned */
     uint32_t rejected;  /* candidates with a sync byte that failed CRC or header checks */
     uint32_t skipped;   /* bytes discarded while hunting for a sync byte */

@@ -11,6 +11,9 @@
 #   make spy        lcm-spy with our types decoded
 
 BUILD ?= build
+# V=1 shows every compiler command.
+V ?= 0
+Q := $(if $(filter 1,$(V)),,@)
 SAN ?=
 CC := gcc
 CXX := g++
@@ -78,15 +81,17 @@ GEN_C_OBJS = $(patsubst $(GEN)/c/%.c,$(BUILD)/obj/gen/%.o,$(GEN_C_SRCS))
 $(GEN)/c/%.c: $(GEN_STAMP) ;
 $(BUILD)/obj/gen/%.o: $(GEN)/c/%.c $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -w -c $< -o $@
+	$(Q)$(CC) $(CFLAGS) -w -c $< -o $@
 
 # ---- generic compile rules ----
 $(BUILD)/obj/%.o: %.c | $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
+	@echo "  CC   $<"
+	$(Q)$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/obj/%.o: %.cpp | $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
+	@echo "  CXX  $<"
+	$(Q)$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 # objs(dir): objects of every .c/.cpp directly in dir
 objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard $(1)/*.c)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard $(1)/*.cpp))

@@ -3,3 +3,18 @@ $(BUILD)/bin/xb-cfg2h: $(BUILD)/obj/procs/tools/xb-cfg2h.o $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-cfg2h
+
+$(BUILD)/lcm-dump.jar: procs/tools/lcm-dump/LcmDump.java $(BUILD)/xbtypes.jar
+	@mkdir -p $(BUILD)/lcm-dump-classes
+	javac -nowarn -d $(BUILD)/lcm-dump-classes -cp /usr/share/java/lcm.jar:$(BUILD)/xbtypes.jar $<
+	jar cf $@ -C $(BUILD)/lcm-dump-classes .
+$(BUILD)/bin/lcm-dump: procs/tools/lcm-dump/lcm-dump.sh $(BUILD)/lcm-dump.jar
+	@mkdir -p $(@D)
+	cp $< $@ && chmod +x $@
+BINS += $(BUILD)/bin/lcm-dump
+
+# Publishes encoded messages from files after checking the C bindings reproduce them.
+$(BUILD)/bin/xb-lcm-send: $(BUILD)/obj/procs/tools/xb-lcm-send.o $(BUILD)/obj/procs/tools/xb_types_table.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $(filter %.o,$^) $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-lcm-send

@@ -1,0 +1,29 @@
+# Helpers for integration tests (sourced). Tests run inside scripts/netns-run.
+set -euo pipefail
+: "${XB_BUILD:?XB_BUILD must point at the build directory}"
+BIN=$XB_BUILD/bin
+TOP=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+WORK=$(mktemp -d)
+PIDS=()
+cleanup() {
+    for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
+    wait 2>/dev/null || true
+    rm -rf "$WORK"
+}
+trap cleanup EXIT
+[ -n "${XB_IN_NETNS:-}" ] || { echo "integration tests must run inside scripts/netns-run" >&2; exit 1; }
+
+# start_logger LOG [lcm-logger options]: records every channel; waits until it listens.
+start_logger() {
+    local log=$1; shift
+    lcm-logger --quiet "$@" "$log" >"$WORK/logger.out" 2>&1 &
+    LOGGER_PID=$!
+    sleep 0.5
+}
+
+# stop_logger: the logger goes last so it writes everything it received.
+stop_logger() {
+    sleep 0.3
+    kill -INT "$LOGGER_PID" 2>/dev/null || true
+    wait "$LOGGER_PID" 2>/dev/null || true
+}

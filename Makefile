@@ -104,9 +104,10 @@ build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)
 
 # ---- tests ----
 export XB_BUILD := $(abspath $(BUILD))
+TEST_FUZZ_TIME ?= 30
 test: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
-	@scripts/run-tests --fuzz-seconds $(or $(TEST_FUZZ_TIME),30) $(UNIT_TESTS) -- $(INTEG_TESTS)
+	@$(MAKE) --no-print-directory build-all $(if $(filter-out 0,$(TEST_FUZZ_TIME)),fuzzers)
+	@scripts/run-tests --fuzz-seconds $(TEST_FUZZ_TIME) $(UNIT_TESTS) -- $(INTEG_TESTS)
 
 unit: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

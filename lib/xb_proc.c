@@ -41,6 +41,7 @@ static int64_t mono_utime(void)
 int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
 {
     memset(p, 0, sizeof *p);
+    p->extra_fd = -1;
     snprintf(p->name, sizeof p->name, "%s", name);
     p->lcm = lcm_create(lcm_url);
     if (!p->lcm) {
@@ -122,6 +123,13 @@ void xb_proc_publish_status(xb_proc_t *p, int64_t now)
     p->last_status_utime = now;
 }
 
+void xb_proc_watch_fd(xb_proc_t *p, int fd, xb_fd_fn fn, void *ctx)
+{
+    p->extra_fd = fd;
+    p->extra_fn = fn;
+    p->extra_ctx = ctx;
+}
+
 static int64_t next_deadline(const xb_proc_t *p, int64_t status_due)
 {
     int64_t d = status_due;
@@ -167,14 +175,21 @@ int xb_proc_run(xb_proc_t *p)
         fd_set fds;
         FD_ZERO(&fds);
         FD_SET(fd, &fds);
+        int maxfd = fd;
+        if (p->extra_fd >= 0) {
+            FD_SET(p->extra_fd, &fds);
+            maxfd = p->extra_fd > fd ? p->extra_fd : fd;
+        }
         struct timeval tv = {(time_t)(wait / 1000000), (suseconds_t)(wait % 1000000)};
-        int rc = select(fd + 1, &fds, NULL, NULL, &tv);
+        int rc = select(maxfd + 1, &fds, NULL, NULL, &tv);
         if (rc < 0 && errno != EINTR) {
             fprintf(stderr, "%s: select: %s\n", p->name, strerror(errno));
             return -1;
         }
         if (rc > 0 && FD_ISSET(fd, &fds))
             handle_lcm(p);
+        if (rc > 0 && p->extra_fd >= 0 && FD_ISSET(p->extra_fd, &fds))
+            p->extra_fn(p->extra_ctx, p->extra_fd);
         now = mono_utime();
         run_due_timers(p, now);
         if (now >= status_due) {

@@ -23,6 +23,8 @@ typedef struct {
     void *ctx;
 } xb_timer_t;
 
+typedef void (*xb_fd_fn)(void *ctx, int fd);
+
 typedef struct {
     char name[64];
     lcm_t *lcm;
@@ -34,6 +36,9 @@ typedef struct {
     int64_t last_status_utime;
     xb_timer_t timers[XB_MAX_TIMERS];
     int num_timers;
+    int extra_fd;         /* one more descriptor to watch (stdin, a serial port), -1 = none */
+    xb_fd_fn extra_fn;
+    void *extra_ctx;
 } xb_proc_t;
 
 /* Per-channel sequence tracking: counts messages missed between seq values. */
@@ -55,6 +60,8 @@ void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...) __attribute__((format
 int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq);
 
 int xb_proc_add_timer(xb_proc_t *p, double period_s, xb_timer_fn fn, void *ctx);
+/* Calls fn when fd is readable (one descriptor besides LCM; -1 removes it). */
+void xb_proc_watch_fd(xb_proc_t *p, int fd, xb_fd_fn fn, void *ctx);
 /* Runs until SIGINT/SIGTERM or xb_proc_stop(); returns 0 on a clean stop. */
 int xb_proc_run(xb_proc_t *p);
 void xb_proc_stop(void);

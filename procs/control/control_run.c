@@ -1,0 +1,76 @@
+#include "control_run.h"
+
+#include <string.h>
+
+void control_run_init(control_run_t *r, const script_t *script)
+{
+    memset(r, 0, sizeof *r);
+    r->script = script;
+    r->stale_s = 0.25;
+    pose_seq_default_limits(&r->limits);
+}
+
+void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime)
+{
+    r->have_robot = true;
+    r->robot = robot;
+    r->robot_utime = utime;
+}
+
+static void start_step(control_run_t *r, int64_t now)
+{
+    r->step_start = now;
+    const script_step_t *st = &r->script->step[r->step];
+    if (st->is_poses)
+        pose_seq_init(&r->seq, &r->limits, st->poses, st->num_poses);
+}
+
+static bool step_over(control_run_t *r, int64_t now)
+{
+    const script_step_t *st = &r->script->step[r->step];
+    bool timed_out = (double)(now - r->step_start) * 1e-6 >= st->seconds;
+    if (st->is_poses && timed_out && !pose_seq_done(&r->seq))
+        r->timeouts++;
+    return timed_out || (st->is_poses && pose_seq_done(&r->seq));
+}
+
+static void pose_command(control_run_t *r, int64_t now, xb_robot_command_t *out)
+{
+    memset(out, 0, sizeof *out);
+    out->level = XB_ROBOT_COMMAND_T_LEVEL_STOP;
+    bool fresh = r->have_robot && (double)(now - r->robot_utime) * 1e-6 <= r->stale_s;
+    if (!fresh)
+        return;
+    double vx, vy, w;
+    /* The pose's own time, not now: settling is measured on what was seen. */
+    if (pose_seq_step(&r->seq, r->robot, r->robot_utime, &vx, &vy, &w) < 0)
+        return;
+    out->level = XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY;
+    out->vx = vx;
+    out->vy = vy;
+    out->omega = w;
+}
+
+bool control_run_tick(control_run_t *r, int64_t now, xb_robot_command_t *out)
+{
+    if (r->step >= r->script->n)
+        return false;
+    if (!r->step_start)
+        start_step(r, now);
+    while (step_over(r, now)) {
+        if (++r->step >= r->script->n)
+            return false;
+        start_step(r, now);
+    }
+    const script_step_t *st = &r->script->step[r->step];
+    if (st->is_poses)
+        pose_command(r, now, out);
+    else
+        *out = st->cmd;
+    return true;
+}
+
+const char *control_run_describe(const control_run_t *r)
+{
+    return r->step < r->script->n ? r->script->step[r->step].text : "done";
+}

@@ -1,0 +1,33 @@
+/* Runs a control script step by step: which command to publish now.
+ * Held commands last their SECONDS; pose steps last until every pose is
+ * reached (from OBJECTS) or SECONDS pass.  Without a fresh pose of the robot
+ * (older than stale_s) a pose step commands a stop, so a dead tracker can
+ * never leave the robot driving.  Pure: times and poses in, commands out. */
+#ifndef CONTROL_RUN_H
+#define CONTROL_RUN_H
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "script.h"
+
+typedef struct {
+    const script_t *script;
+    int step;
+    int64_t step_start;   /* utime, 0 = not started */
+    pose_seq_t seq;
+    pose_seq_limits_t limits;
+    bool have_robot;
+    xb_pose_t robot;
+    int64_t robot_utime;
+    double stale_s;
+    int timeouts;         /* pose steps that ended by timeout */
+} control_run_t;
+
+void control_run_init(control_run_t *r, const script_t *script);
+void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime);
+/* Fills *out (track elements point into the script) for time now; false
+ * when the script has finished. */
+bool control_run_tick(control_run_t *r, int64_t now, xb_robot_command_t *out);
+/* Index of the running step, and a short description of it. */
+const char *control_run_describe(const control_run_t *r);
+#endif

@@ -34,7 +34,7 @@ OPENCV_LIBS = $(shell pkg-config --libs opencv4 2>/dev/null)
 EIGEN_CFLAGS = $(shell pkg-config --cflags eigen3 2>/dev/null)
 
 GEN := $(BUILD)/gen
-INCLUDES := -Ilib -I$(GEN) -I$(GEN)/c -I$(GEN)/cpp
+INCLUDES := -Ilib -Itest -I$(GEN) -I$(GEN)/c -I$(GEN)/cpp
 WARN := -Wall -Wextra -Werror=implicit-function-declaration
 CFLAGS := -std=c11 -O2 -g $(WARN) -D_DEFAULT_SOURCE $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) \
           -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"'

@@ -5,6 +5,7 @@
 
 #include "xb_geom.h"
 #include "xb_kinematics.h"
+#include "xb_check.h"
 
 static uint32_t rng = 7;
 static double urand(double lo, double hi)
@@ -191,9 +192,5 @@ int main(void)
     tcase_add_test(tc, robot_frame_conversion);
     tcase_add_test(tc, angles_and_poses);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return xb_check_run(s);
 }

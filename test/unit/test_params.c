@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "xb_params.h"
+#include "xb_check.h"
 
 #define CFG(name) XB_SOURCE_CONFIG_DIR "/" name
 
@@ -83,9 +84,5 @@ int main(void)
     tcase_add_test(tc, field_presets_load);
     tcase_add_test(tc, errors_name_file_and_setting);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return xb_check_run(s);
 }

@@ -10,6 +10,7 @@
 #include "xb_crc16.h"
 #include "xb_packet.h"
 #include "xb_protocol.h"
+#include "xb_check.h"
 
 #define DOC_PATH XB_SOURCE_CONFIG_DIR "/../docs/protocol.md"
 
@@ -334,9 +335,5 @@ int main(void)
     tcase_add_test(tc, multipart_out_of_order_discarded);
     tcase_add_test(tc, random_round_trip);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return xb_check_run(s);
 }

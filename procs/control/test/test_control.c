@@ -12,6 +12,7 @@
 #include "pose_seq.h"
 #include "script.h"
 #include "teleop.h"
+#include "xb_check.h"
 
 static int parse(const char *line, xb_robot_command_t *c, xb_track_element_t *t, char *err)
 {
@@ -218,9 +219,5 @@ int main(void)
     tcase_add_test(tc, script_errors_name_the_line);
     tcase_add_test(tc, teleop_keys);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return xb_check_run(s);
 }

@@ -18,3 +18,9 @@ $(BUILD)/bin/xb-lcm-send: $(BUILD)/obj/procs/tools/xb-lcm-send.o $(BUILD)/obj/pr
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $(filter %.o,$^) $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-lcm-send
+
+# One status line per second from PROC_STATUS (used by scripts/launch).
+$(BUILD)/bin/xb-monitor: $(BUILD)/obj/procs/tools/xb-monitor.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-monitor

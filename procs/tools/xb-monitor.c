@@ -1,0 +1,130 @@
+/* xb-monitor: one status line per second from PROC_STATUS (and OBJECTS for
+ * the vision-to-tracker latency), for scripts/launch and for anyone watching
+ * a running system:
+ *   12:00:01 up 4/4 sim tracker vision radio | in/s tracker 50 vision 50 | latency 11.8 ms | gaps 0 bad 0
+ * Options: --expect N (processes expected), --lcm-url URL, --once (print a
+ * line after the first second and exit). */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "xb_objects_t.h"
+#include "xb_proc.h"
+#include "xb_proc_status_t.h"
+
+#define MAX_PROCS 32
+
+typedef struct {
+    char name[64];
+    double rate;
+    int64_t gaps, bad, last_utime;
+    char last_error[128];
+} seen_t;
+
+typedef struct {
+    xb_proc_t proc;
+    seen_t seen[MAX_PROCS];
+    int n, expect, once;
+    double latency;
+    int64_t objects_utime;
+} monitor_t;
+
+static seen_t *find(monitor_t *m, const char *name)
+{
+    for (int i = 0; i < m->n; i++)
+        if (!strcmp(m->seen[i].name, name))
+            return &m->seen[i];
+    if (m->n == MAX_PROCS)
+        return NULL;
+    seen_t *s = &m->seen[m->n++];
+    memset(s, 0, sizeof *s);
+    snprintf(s->name, sizeof s->name, "%s", name);
+    return s;
+}
+
+static void on_status(const lcm_recv_buf_t *rb, const char *ch, const xb_proc_status_t *msg, void *user)
+{
+    (void)rb, (void)ch;
+    monitor_t *m = user;
+    if (!strcmp(msg->name, m->proc.name))
+        return;
+    seen_t *s = find(m, msg->name);
+    if (!s)
+        return;
+    s->rate = msg->rate;
+    s->gaps = msg->seq_gaps;
+    s->bad = msg->bad_input;
+    s->last_utime = xb_now_utime();
+    snprintf(s->last_error, sizeof s->last_error, "%s", msg->last_error);
+}
+
+static void on_objects(const lcm_recv_buf_t *rb, const char *ch, const xb_objects_t *msg, void *user)
+{
+    (void)rb, (void)ch;
+    monitor_t *m = user;
+    m->latency = msg->latency;
+    m->objects_utime = xb_now_utime();
+}
+
+static void print_line(void *ctx, int64_t now)
+{
+    monitor_t *m = ctx;
+    char up[512] = "", rates[512] = "";
+    int alive = 0;
+    int64_t gaps = 0, bad = 0;
+    size_t u = 0, r = 0;
+    for (int i = 0; i < m->n; i++) {
+        seen_t *s = &m->seen[i];
+        if (now - s->last_utime > 2500000) /* missed two reports: down */
+            continue;
+        alive++;
+        gaps += s->gaps;
+        bad += s->bad;
+        u += (size_t)snprintf(up + u, u < sizeof up ? sizeof up - u : 0, " %s", s->name);
+        r += (size_t)snprintf(rates + r, r < sizeof rates ? sizeof rates - r : 0, " %s %.0f", s->name, s->rate);
+    }
+    time_t t = (time_t)(now / 1000000);
+    char clock[16];
+    strftime(clock, sizeof clock, "%H:%M:%S", localtime(&t));
+    char lat[32] = "-";
+    if (now - m->objects_utime < 2000000)
+        snprintf(lat, sizeof lat, "%.1f ms", m->latency * 1e3);
+    printf("%s up %d/%d%s | in/s%s | latency %s | gaps %lld bad %lld\n", clock, alive,
+           m->expect ? m->expect : alive, up, rates, lat, (long long)gaps, (long long)bad);
+    fflush(stdout);
+    if (m->once)
+        xb_proc_stop();
+}
+
+int main(int argc, char **argv)
+{
+    static monitor_t m;
+    const char *url = NULL;
+    static const struct option opts[] = {{"expect", required_argument, 0, 'e'}, {"lcm-url", required_argument, 0, 'u'},
+                                         {"once", no_argument, 0, 'o'}, {"help", no_argument, 0, 'h'}, {0}};
+    int o;
+    while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        if (o == 'e')
+            m.expect = atoi(optarg);
+        else if (o == 'u')
+            url = optarg;
+        else if (o == 'o')
+            m.once = 1;
+        else {
+            FILE *f = o == 'h' ? stdout : stderr;
+            fprintf(f, "usage: xb-monitor [--expect N] [--once] [--lcm-url URL]\n"
+                       "One status line per second from PROC_STATUS and OBJECTS.\n");
+            return o == 'h' ? 0 : 2;
+        }
+    }
+    if (xb_proc_init(&m.proc, "xb-monitor", url))
+        return 1;
+    xb_proc_status_t_subscribe(m.proc.lcm, "PROC_STATUS", on_status, &m);
+    xb_objects_t_subscribe(m.proc.lcm, "OBJECTS", on_objects, &m);
+    xb_proc_add_timer(&m.proc, 1.0, print_line, &m);
+    int rc = xb_proc_run(&m.proc);
+    xb_proc_destroy(&m.proc);
+    return rc ? 1 : 0;
+}

@@ -6,7 +6,7 @@
 
 #include "xb_params.h"
 
-static void def(const char *name, double v) { printf("#define XB_ROBOT_%s %.9gf\n", name, v); }
+static void def(const char *name, double v) { printf("#define XB_ROBOT_%s %#.9gf\n", name, v); /* "#": always a point, so "2" becomes "2.00000000f", not the invalid "2f" */ }
 
 int main(int argc, char **argv)
 {

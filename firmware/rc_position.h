@@ -1,0 +1,23 @@
+/* Local position control (§3.5.5): polar controller with a square-root
+ * characteristic.  The distance to the set-point is turned into one speed
+ * v = k sqrt(d) (the braking curve of constant deceleration k^2/2, the
+ * shortest positioning time), pointing at the set-point; the heading error
+ * is handled the same way.  Near zero the root is replaced by its secant so
+ * the gain stays finite.  A set-point velocity (from the path generators) is
+ * fed forward.  Output: body velocity in the robot frame. */
+#ifndef RC_POSITION_H
+#define RC_POSITION_H
+#include "rc_params.h"
+#include "rc_pose.h"
+
+typedef struct {
+    rc_pose_t target;   /* odometry frame */
+    float ff[3];        /* set-point velocity, odometry frame: vx, vy, omega */
+} rc_position_t;
+
+void rc_position_hold(rc_position_t *c, rc_pose_t target);
+/* Body velocity (robot frame vx, vy, omega) that drives pose to the target. */
+void rc_position_step(const rc_position_t *c, const rc_params_t *p, rc_pose_t pose, float body[3]);
+/* The characteristic alone: speed for distance d (>= 0) with gain k. */
+float rc_sqrt_characteristic(float d, float k, float d_lin);
+#endif

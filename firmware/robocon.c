@@ -1,0 +1,270 @@
+#include "robocon.h"
+
+#include <math.h>
+#include <string.h>
+
+/* Wheel speed filter time constant (chosen: 2.5 control cycles). */
+#define RC_SPEED_TAU_S 0.004f
+/* Below this the battery reading is taken as absent (a board without the ADC wired, QEMU). */
+#define RC_BATTERY_MIN_V 5.0f
+
+static float battery(const robocon_t *rc)
+{
+    float v = rc->hal->battery(rc->hal->ctx);
+    return v >= RC_BATTERY_MIN_V ? v : rc->prm.battery_nominal;
+}
+
+/* ---------------- replies ---------------- */
+
+static void send_msg(robocon_t *rc, xb_msg_t *m)
+{
+    xb_packet_t pk[XB_MAX_PARTS];
+    uint8_t frame[XB_FRAME_LEN];
+    m->dst = XB_ADDR_MASTER;
+    m->src = rc->addr;
+    m->want_ack = false;
+    if (xb_encode(m, 0, pk) != 1)
+        return; /* a status value out of its wire range cannot happen: they are clamped */
+    xb_frame_packet(&pk[0], frame);
+    rc->hal->radio_write(rc->hal->ctx, frame, sizeof frame);
+}
+
+static void send_ack(robocon_t *rc, const xb_packet_t *p, bool ok)
+{
+    xb_msg_t m;
+    memset(&m, 0, sizeof m);
+    m.code = XB_CMD_ACK;
+    m.u.ack.cmd = XB_CMD_CODE(p->cmd);
+    m.u.ack.param = p->param;
+    m.u.ack.accepted = ok ? 1u : 0u;
+    send_msg(rc, &m);
+}
+
+static float clamp_range(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+void robocon_get_status(const robocon_t *rc, xb_status_basic_t *out)
+{
+    const rc_hal_t *h = rc->hal;
+    uint8_t f = 0;
+    if (rc->watchdog)
+        f |= XB_STATUS_WATCHDOG;
+    if (h->light_barrier(h->ctx))
+        f |= XB_STATUS_BALL;
+    if (rc->level >= XB_LEVEL_LOCAL_POSITION)
+        f |= XB_STATUS_BUSY;
+    out->level = rc->level;
+    out->flags = f;
+    out->battery = clamp_range(h->battery(h->ctx), 0.0f, 25.5f);
+    out->kicker_voltage = clamp_range(h->kicker_voltage(h->ctx), 0.0f, 255.0f);
+    out->accepted = rc->accepted;
+    out->rejected = (uint8_t)(rc->deframer.rejected + rc->decode_errors + rc->refused);
+}
+
+static void send_status(robocon_t *rc, uint8_t page)
+{
+    xb_msg_t m;
+    memset(&m, 0, sizeof m);
+    m.code = XB_CMD_STATUS;
+    m.u.status.page = page;
+    if (page == XB_STATUS_PAGE_BASIC) {
+        robocon_get_status(rc, &m.u.status.basic);
+    } else {
+        for (int i = 0; i < RC_MOTORS; i++)
+            m.u.status.wheel_speed[i] = clamp_range(rc->wheel[i].speed, -327.0f, 327.0f);
+    }
+    send_msg(rc, &m);
+}
+
+/* ---------------- command execution (§3.5.1) ---------------- */
+
+static void stop_motion(robocon_t *rc)
+{
+    rc->level = XB_LEVEL_STOP;
+    for (int i = 0; i < RC_MOTORS; i++) {
+        rc_pi_reset(&rc->wheel[i].pi);
+        rc->wheel[i].speed_ref = 0.0f;
+    }
+    memset(rc->body_ref, 0, sizeof rc->body_ref);
+}
+
+static bool execute(robocon_t *rc, const xb_msg_t *m)
+{
+    switch (m->code) {
+    case XB_CMD_STOP:
+        stop_motion(rc);
+        return true;
+    case XB_CMD_VOLTAGE:
+    case XB_CMD_WHEEL_SPEED:
+        memcpy(rc->wheel_cmd, m->u.wheels, sizeof rc->wheel_cmd);
+        rc->level = m->code == XB_CMD_VOLTAGE ? XB_LEVEL_VOLTAGE : XB_LEVEL_WHEEL_SPEED;
+        return true;
+    case XB_CMD_WHEEL_POSITION:
+        /* Relative to where each wheel stands now. */
+        for (int i = 0; i < RC_MOTORS; i++)
+            rc->wheel[i].angle_ref = rc->wheel[i].angle + m->u.wheels[i];
+        rc->level = XB_LEVEL_WHEEL_POSITION;
+        return true;
+    case XB_CMD_BODY_VELOCITY:
+        rc->body_ref[0] = m->u.vel.vx;
+        rc->body_ref[1] = m->u.vel.vy;
+        rc->body_ref[2] = m->u.vel.omega;
+        rc->level = XB_LEVEL_BODY_VELOCITY;
+        return true;
+    case XB_CMD_LOCAL_POSITION: {
+        rc_pose_t t = rc_pose_offset(rc->odom.pose, m->u.pos.dx, m->u.pos.dy, m->u.pos.dphi);
+        rc_position_hold(&rc->position, t);
+        rc->level = XB_LEVEL_LOCAL_POSITION;
+        return true;
+    }
+    case XB_CMD_PARAM:
+        return rc_params_set(&rc->prm, m->u.param.id, m->u.param.value);
+    default:
+        return false;
+    }
+}
+
+static void on_packet(robocon_t *rc, const xb_packet_t *p)
+{
+    if (p->dst != rc->addr && p->dst != XB_ADDR_BROADCAST)
+        return; /* another robot's packet */
+    bool answer = p->dst == rc->addr;
+    rc->last_rx_ms = rc->now_ms;
+    xb_msg_t m;
+    int rc_dec = xb_decode(&rc->assembler, p, &m);
+    if (rc_dec < 0) {
+        rc->decode_errors++;
+        return;
+    }
+    if (rc_dec == 0)
+        return; /* part of a multi-part command stored */
+    if (m.code == XB_CMD_STATUS_REQUEST) {
+        if (answer)
+            send_status(rc, m.u.status_page);
+        return;
+    }
+    bool ok = execute(rc, &m);
+    if (ok) {
+        rc->accepted++;
+        rc->watchdog = false; /* reported until the master commands again */
+    }
+    else
+        rc->refused++;
+    if (m.want_ack && answer)
+        send_ack(rc, p, ok);
+}
+
+static void radio_poll(robocon_t *rc)
+{
+    uint8_t byte;
+    xb_packet_t p;
+    /* Bounded: at 1.6 ms even 115200 Bd delivers < 20 bytes per cycle. */
+    for (int n = 0; n < 256 && rc->hal->radio_read(rc->hal->ctx, &byte) == 1; n++)
+        if (xb_deframer_push(&rc->deframer, byte, &p) == 1)
+            on_packet(rc, &p);
+}
+
+/* ---------------- control levels (Abb. 3.23) ---------------- */
+
+static void measure(robocon_t *rc)
+{
+    float dangle[3], speed[3];
+    for (int i = 0; i < RC_MOTORS; i++) {
+        rc_wheel_t *w = &rc->wheel[i];
+        float before = w->angle;
+        rc_wheel_measure(w, rc->hal->encoder(rc->hal->ctx, i), rc->prm.rad_per_count, rc->prm.dt, RC_SPEED_TAU_S);
+        dangle[i] = w->angle - before;
+        speed[i] = w->speed;
+    }
+    rc_odom_update(&rc->odom, &rc->prm, dangle, speed);
+}
+
+static void wheel_speed_loop(robocon_t *rc, float u_bat, float volts[3])
+{
+    for (int i = 0; i < RC_MOTORS; i++)
+        volts[i] = rc_wheel_speed_step(&rc->wheel[i], rc->prm.wheel_kp, rc->prm.wheel_ki, u_bat, rc->prm.dt);
+}
+
+static void body_velocity_loop(robocon_t *rc, const float body[3], float u_bat, float volts[3])
+{
+    float w[3];
+    rc_body_to_wheels(&rc->prm, body, w);
+    for (int i = 0; i < RC_MOTORS; i++)
+        rc->wheel[i].speed_ref = w[i];
+    wheel_speed_loop(rc, u_bat, volts);
+}
+
+static void control(robocon_t *rc)
+{
+    float u_bat = battery(rc), volts[3] = {0.0f, 0.0f, 0.0f};
+    switch (rc->level) {
+    case XB_LEVEL_VOLTAGE:
+        memcpy(volts, rc->wheel_cmd, sizeof volts);
+        break;
+    case XB_LEVEL_WHEEL_SPEED:
+        for (int i = 0; i < RC_MOTORS; i++)
+            rc->wheel[i].speed_ref = rc->wheel_cmd[i];
+        wheel_speed_loop(rc, u_bat, volts);
+        break;
+    case XB_LEVEL_WHEEL_POSITION:
+        for (int i = 0; i < RC_MOTORS; i++)
+            rc_wheel_position_step(&rc->wheel[i], rc->prm.position_kp, rc->prm.max_speed / rc->prm.wheel_r);
+        wheel_speed_loop(rc, u_bat, volts);
+        break;
+    case XB_LEVEL_BODY_VELOCITY:
+        body_velocity_loop(rc, rc->body_ref, u_bat, volts);
+        break;
+    case XB_LEVEL_LOCAL_POSITION: {
+        float body[3];
+        rc_position_step(&rc->position, &rc->prm, rc->odom.pose, body);
+        body_velocity_loop(rc, body, u_bat, volts);
+        break;
+    }
+    default:
+        break;
+    }
+    for (int i = 0; i < RC_MOTORS; i++) {
+        rc->pwm[i] = clamp_range(volts[i] / u_bat, -1.0f, 1.0f);
+        rc->hal->set_pwm(rc->hal->ctx, i, rc->pwm[i]);
+    }
+}
+
+static void watchdog_check(robocon_t *rc)
+{
+    if (rc->prm.watchdog_ms == 0 || rc->level == XB_LEVEL_STOP)
+        return;
+    if ((uint32_t)(rc->now_ms - rc->last_rx_ms) >= rc->prm.watchdog_ms) {
+        rc->watchdog = true;
+        stop_motion(rc);
+    }
+}
+
+/* ---------------- API ---------------- */
+
+void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr)
+{
+    memset(rc, 0, sizeof *rc);
+    rc->hal = hal;
+    rc->addr = addr;
+    rc_params_default(&rc->prm);
+    xb_deframer_init(&rc->deframer);
+    xb_assembler_init(&rc->assembler);
+    for (int i = 0; i < RC_MOTORS; i++) {
+        rc_wheel_init(&rc->wheel[i], hal->encoder(hal->ctx, i));
+        hal->set_pwm(hal->ctx, i, 0.0f);
+    }
+    rc->now_ms = rc->last_rx_ms = hal->millis(hal->ctx);
+    stop_motion(rc);
+}
+
+void robocon_step(robocon_t *rc)
+{
+    rc->now_ms = rc->hal->millis(rc->hal->ctx);
+    rc->cycles++;
+    measure(rc);
+    radio_poll(rc);
+    watchdog_check(rc);
+    rc->gen_accum_us += rc->prm.cycle_us;
+    if (rc->gen_accum_us >= rc->prm.generator_us)
+        rc->gen_accum_us -= rc->prm.generator_us;
+    control(rc);
+}

@@ -1,5 +1,7 @@
 #include "rc_wheel.h"
 
+#include <stdbool.h>
+
 static float clampf(float v, float lim) { return v > lim ? lim : (v < -lim ? -lim : v); }
 
 float rc_pi_step(rc_pi_t *pi, float err, float ff, float dt)
@@ -8,7 +10,8 @@ float rc_pi_step(rc_pi_t *pi, float err, float ff, float dt)
     float trial = pi->integ + pi->ki * err * dt;
     float u = p + trial;
     /* Integrate only if unsaturated, or if the step leads out of saturation. */
-    if ((u <= pi->limit && u >= -pi->limit) || (u > pi->limit && err < 0.0f) || (u < -pi->limit && err > 0.0f))
+    bool near = pi->sep <= 0.0f || (err < pi->sep && err > -pi->sep);
+    if (near && ((u <= pi->limit && u >= -pi->limit) || (u > pi->limit && err < 0.0f) || (u < -pi->limit && err > 0.0f)))
         pi->integ = clampf(trial, pi->limit);
     return clampf(p + pi->integ, pi->limit);
 }
@@ -30,12 +33,14 @@ void rc_wheel_measure(rc_wheel_t *w, int32_t count, float rad_per_count, float d
     w->speed += (da / dt - w->speed) * (dt / (dt + tau));
 }
 
-float rc_wheel_speed_step(rc_wheel_t *w, float kp, float ki, float u_max, float dt)
+float rc_wheel_speed_step(rc_wheel_t *w, float kp, float ki, float ff, float u_max, float dt)
 {
     w->pi.kp = kp;
     w->pi.ki = ki;
     w->pi.limit = u_max;
-    w->volts = rc_pi_step(&w->pi, w->speed_ref - w->speed, 0.0f, dt);
+    /* Separation band: where the P term alone asks for a tenth of the battery. */
+    w->pi.sep = kp > 0.0f ? 0.1f * u_max / kp : 0.0f;
+    w->volts = rc_pi_step(&w->pi, w->speed_ref - w->speed, ff, dt);
     return w->volts;
 }
 

@@ -87,6 +87,19 @@ static void stop_motion(robocon_t *rc)
     memset(rc->body_ref, 0, sizeof rc->body_ref);
 }
 
+/* Levels from BODY_VELOCITY up run on the dynamics controller; entering
+ * it from below starts its estimator at the measured wheel speeds. */
+static void enter_level(robocon_t *rc, uint8_t level)
+{
+    if (level >= XB_LEVEL_BODY_VELOCITY && rc->level < XB_LEVEL_BODY_VELOCITY) {
+        float w[3];
+        for (int i = 0; i < RC_MOTORS; i++)
+            w[i] = rc->wheel[i].speed;
+        rc_dyn_reset(&rc->dyn, w, &rc->prm);
+    }
+    rc->level = level;
+}
+
 static bool execute(robocon_t *rc, const xb_msg_t *m)
 {
     switch (m->code) {
@@ -96,24 +109,24 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
     case XB_CMD_VOLTAGE:
     case XB_CMD_WHEEL_SPEED:
         memcpy(rc->wheel_cmd, m->u.wheels, sizeof rc->wheel_cmd);
-        rc->level = m->code == XB_CMD_VOLTAGE ? XB_LEVEL_VOLTAGE : XB_LEVEL_WHEEL_SPEED;
+        enter_level(rc, m->code == XB_CMD_VOLTAGE ? XB_LEVEL_VOLTAGE : XB_LEVEL_WHEEL_SPEED);
         return true;
     case XB_CMD_WHEEL_POSITION:
         /* Relative to where each wheel stands now. */
         for (int i = 0; i < RC_MOTORS; i++)
             rc->wheel[i].angle_ref = rc->wheel[i].angle + m->u.wheels[i];
-        rc->level = XB_LEVEL_WHEEL_POSITION;
+        enter_level(rc, XB_LEVEL_WHEEL_POSITION);
         return true;
     case XB_CMD_BODY_VELOCITY:
         rc->body_ref[0] = m->u.vel.vx;
         rc->body_ref[1] = m->u.vel.vy;
         rc->body_ref[2] = m->u.vel.omega;
-        rc->level = XB_LEVEL_BODY_VELOCITY;
+        enter_level(rc, XB_LEVEL_BODY_VELOCITY);
         return true;
     case XB_CMD_LOCAL_POSITION: {
         rc_pose_t t = rc_pose_offset(rc->odom.pose, m->u.pos.dx, m->u.pos.dy, m->u.pos.dphi);
         rc_position_hold(&rc->position, t);
-        rc->level = XB_LEVEL_LOCAL_POSITION;
+        enter_level(rc, XB_LEVEL_LOCAL_POSITION);
         return true;
     }
     case XB_CMD_PARAM:
@@ -180,17 +193,19 @@ static void measure(robocon_t *rc)
 
 static void wheel_speed_loop(robocon_t *rc, float u_bat, float volts[3])
 {
-    for (int i = 0; i < RC_MOTORS; i++)
-        volts[i] = rc_wheel_speed_step(&rc->wheel[i], rc->prm.wheel_kp, rc->prm.wheel_ki, u_bat, rc->prm.dt);
+    for (int i = 0; i < RC_MOTORS; i++) {
+        rc_wheel_t *w = &rc->wheel[i];
+        float ff = rc_dyn_hold_voltage(&rc->prm, w->speed_ref);
+        volts[i] = rc_wheel_speed_step(w, rc->prm.wheel_kp, rc->prm.wheel_ki, ff, u_bat, rc->prm.dt);
+    }
 }
 
 static void body_velocity_loop(robocon_t *rc, const float body[3], float u_bat, float volts[3])
 {
     float w[3];
-    rc_body_to_wheels(&rc->prm, body, w);
     for (int i = 0; i < RC_MOTORS; i++)
-        rc->wheel[i].speed_ref = w[i];
-    wheel_speed_loop(rc, u_bat, volts);
+        w[i] = rc->wheel[i].speed;
+    rc_dyn_step(&rc->dyn, &rc->prm, body, w, u_bat, volts);
 }
 
 static void control(robocon_t *rc)

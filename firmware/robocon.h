@@ -19,6 +19,7 @@
 #include <stdint.h>
 
 #include "hal/hal.h"
+#include "rc_dynamics.h"
 #include "rc_params.h"
 #include "rc_odometry.h"
 #include "rc_position.h"
@@ -38,6 +39,7 @@ typedef struct {
     float body_ref[3];        /* body velocity set-point: vx, vy (m/s, robot frame), omega */
     rc_wheel_t wheel[3];
     rc_odom_t odom;
+    rc_dyn_t dyn;
     rc_position_t position;
     float pwm[3];             /* last duty written */
 

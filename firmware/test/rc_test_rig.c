@@ -3,9 +3,12 @@
 #include <math.h>
 #include <string.h>
 
-void rig_init(rc_rig_t *r, uint8_t addr)
+#include "xb_kinematics.h"
+
+void rig_init(rc_rig_t *r, uint8_t addr, int plant)
 {
     memset(r, 0, sizeof *r);
+    r->plant = plant;
     rc_host_init(&r->host, &r->hal);
     robocon_init(&r->rc, &r->hal, addr);
     /* Drive of one wheel carrying a third of the robot: tau = m_eff / K_Omega,
@@ -18,17 +21,56 @@ void rig_init(rc_rig_t *r, uint8_t addr)
     xb_assembler_init(&r->master_asm);
 }
 
+static void wheels_step(rc_rig_t *r, float dt)
+{
+    for (int i = 0; i < 3; i++) {
+        float u = r->host.pwm[i] * r->host.battery;
+        /* Exact discretisation of the first-order lag over one step. */
+        float a = expf(-dt / r->tau);
+        r->w[i] = r->gain * u + (r->w[i] - r->gain * u) * a;
+    }
+}
+
+/* Rolling body, semi-implicit in the motor damping (stiff against dt). */
+static void body_step(rc_rig_t *r, float dt)
+{
+    const rc_params_t *p = &r->rc.prm;
+    xb_wheel_geom_t g = {p->a, p->b, p->wheel_r};
+    xb_mat3 ci;
+    xb_kin_C_inv(&g, ci);
+    float *v = r->body_v, v_r[3], f[3], acc[3];
+    xb_mat3_apply(ci, v, v_r);
+    for (int i = 0; i < 3; i++) {
+        float fc = p->f_coulomb * fmaxf(-1.0f, fminf(1.0f, v_r[i] / 0.01f));
+        f[i] = p->k_u * r->host.pwm[i] * r->host.battery - p->k_omega * v_r[i] - fc;
+    }
+    rc_dyn_forward(p, f, acc);
+    /* Rotor inertia and damping enlarge the effective mass: divide by
+     * (1 + k_j/m_eff) and add the implicit damping factor per axis. */
+    float mx = p->mass, my = p->mass, jz = p->inertia;
+    float kx = p->k_omega, ky = 2.0f * p->k_omega, kz = 2.0f * p->k_omega * p->a * p->a;
+    float den[3] = {1.0f + (p->k_j + kx * dt) / mx, 1.0f + (2.0f * p->k_j + ky * dt) / my,
+                    1.0f + (2.0f * p->k_j * p->a * p->a + kz * dt) / jz};
+    float w = v[2];
+    float dv[3] = {acc[0] + w * v[1], acc[1] - w * v[0], acc[2]};
+    for (int i = 0; i < 3; i++)
+        v[i] += dv[i] * dt / den[i];
+    float wheels[3];
+    xb_kin_local_to_wheels(&g, v, wheels);
+    memcpy(r->w, wheels, sizeof wheels);
+}
+
 void rig_cycle(rc_rig_t *r)
 {
     const rc_params_t *p = &r->rc.prm;
     float dt = p->dt;
+    float w0[3] = {r->w[0], r->w[1], r->w[2]};
+    if (r->plant == RIG_BODY)
+        body_step(r, dt);
+    else
+        wheels_step(r, dt);
     for (int i = 0; i < 3; i++) {
-        float u = r->host.pwm[i] * r->host.battery;
-        /* Exact discretisation of the first-order lag over one cycle. */
-        float a = expf(-dt / r->tau);
-        float w0 = r->w[i];
-        r->w[i] = r->gain * u + (w0 - r->gain * u) * a;
-        r->angle[i] += (double)(0.5f * (w0 + r->w[i]) * dt);
+        r->angle[i] += (double)(0.5f * (w0[i] + r->w[i]) * dt);
         r->host.encoder[i] = (int32_t)floor(r->angle[i] / (double)p->rad_per_count);
     }
     r->time_us += p->cycle_us;
@@ -64,4 +106,13 @@ int rig_reply(rc_rig_t *r, xb_msg_t *out)
         if (xb_deframer_push(&r->master_rx, b, &p) == 1 && xb_decode(&r->master_asm, &p, out) == 1)
             return 1;
     return 0;
+}
+
+void rig_drive(rc_rig_t *r, xb_msg_t *m, uint8_t dst, float seconds)
+{
+    for (float t = 0.0f; t < seconds - 1e-4f; t += 0.02f) {
+        xb_msg_t copy = *m;
+        rig_send(r, &copy, dst);
+        rig_run(r, 0.02f);
+    }
 }

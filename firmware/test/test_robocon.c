@@ -40,7 +40,7 @@ static xb_status_basic_t poll(rc_rig_t *r)
 START_TEST(status_and_ack)
 {
     static rc_rig_t r;
-    rig_init(&r, ADDR);
+    rig_init(&r, ADDR, RIG_BODY);
     rig_cycle(&r);
     xb_status_basic_t s = poll(&r);
     ck_assert_int_eq(s.level, XB_LEVEL_STOP);
@@ -74,7 +74,7 @@ END_TEST
 START_TEST(corrupted_and_foreign_packets)
 {
     static rc_rig_t r;
-    rig_init(&r, ADDR);
+    rig_init(&r, ADDR, RIG_BODY);
     xb_msg_t v = velocity(0.3f, 0.0f, 0.0f, true), a;
     xb_packet_t pk[XB_MAX_PARTS];
     v.dst = ADDR;
@@ -106,12 +106,9 @@ END_TEST
 START_TEST(stop_preempts_motion)
 {
     static rc_rig_t r;
-    rig_init(&r, ADDR);
+    rig_init(&r, ADDR, RIG_BODY);
     xb_msg_t v = velocity(1.0f, 0.0f, 0.0f, false);
-    for (int k = 0; k < 15; k++) {
-        rig_send(&r, &v, ADDR);
-        rig_run(&r, 0.02f);
-    }
+    rig_drive(&r, &v, ADDR, 0.3f);
     ck_assert_float_gt(r.host.pwm[0], 0.05f);
     /* Velocity then stop in the same cycle: stop wins. */
     xb_msg_t v2 = velocity(-1.0f, 0.0f, 0.0f, false), st = cmd(XB_CMD_STOP);
@@ -127,13 +124,9 @@ END_TEST
 START_TEST(watchdog_stops_motors)
 {
     static rc_rig_t r;
-    rig_init(&r, ADDR);
+    rig_init(&r, ADDR, RIG_BODY);
     xb_msg_t v = velocity(1.0f, 0.0f, 0.0f, false);
-    /* Keep the link alive for a second: no trip. */
-    for (int k = 0; k < 50; k++) {
-        rig_send(&r, &v, ADDR);
-        rig_run(&r, 0.02f);
-    }
+    rig_drive(&r, &v, ADDR, 1.0f); /* link alive for a second: no trip */
     ck_assert(!r.rc.watchdog);
     ck_assert_float_gt(fabsf(r.host.pwm[0]), 0.05f);
     uint32_t last = r.rc.last_rx_ms, timeout = r.rc.prm.watchdog_ms;
@@ -170,15 +163,12 @@ END_TEST
 START_TEST(body_velocity_reaches_setpoint)
 {
     static rc_rig_t r;
-    rig_init(&r, ADDR);
-    for (int k = 0; k < 40; k++) {
-        xb_msg_t v = velocity(0.8f, 0.2f, 1.0f, false);
-        rig_send(&r, &v, ADDR);
-        rig_run(&r, 0.02f);
-    }
+    rig_init(&r, ADDR, RIG_BODY);
+    xb_msg_t v = velocity(0.8f, 0.1f, 0.3f, false);
+    rig_drive(&r, &v, ADDR, 0.8f);
     ck_assert_float_eq_tol(r.rc.odom.vel[0], 0.8f, 0.02f);
-    ck_assert_float_eq_tol(r.rc.odom.vel[1], 0.2f, 0.02f);
-    ck_assert_float_eq_tol(r.rc.odom.vel[2], 1.0f, 0.03f);
+    ck_assert_float_eq_tol(r.rc.odom.vel[1], 0.1f, 0.02f);
+    ck_assert_float_eq_tol(r.rc.odom.vel[2], 0.3f, 0.03f);
 }
 END_TEST
 

@@ -1,0 +1,175 @@
+#include "rc_dynamics.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "xb_kinematics.h"
+
+#define RC_G 9.81f
+/* Rim speed below which the Coulomb term fades linearly to zero (chosen). */
+#define RC_COULOMB_FADE 0.02f
+/* Estimator weights of the odometry per cycle, rolling and slipping (chosen). */
+#define RC_EST_W_ROLL 0.3f
+#define RC_EST_W_SLIP 0.02f
+
+static float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
+static xb_wheel_geom_t geom(const rc_params_t *p) { return (xb_wheel_geom_t){p->a, p->b, p->wheel_r}; }
+
+void rc_dyn_inverse(const rc_params_t *p, const float acc[3], const float v[3], float f[3])
+{
+    /* Acceleration of the centre of gravity in the inertial frame, expressed
+     * locally: the local velocity derivative plus the rotating-frame term. */
+    float ax = acc[0] - v[2] * v[1], ay = acc[1] + v[2] * v[0];
+    float a = p->a, sx = p->cog_x, sy = p->cog_y;
+    float f3 = p->mass * ax, s = p->mass * ay;               /* f3 and f1 + f2 */
+    float m = p->inertia * acc[2] - (p->b + sy) * f3;        /* (a-sx) f1 - (a+sx) f2, eq. 3.33 */
+    f[0] = (m + (a + sx) * s) / (2.0f * a);
+    f[1] = s - f[0];
+    f[2] = f3;
+}
+
+void rc_dyn_forward(const rc_params_t *p, const float f[3], float acc[3])
+{
+    float a = p->a, sx = p->cog_x, sy = p->cog_y;
+    acc[0] = f[2] / p->mass;
+    acc[1] = (f[0] + f[1]) / p->mass;
+    acc[2] = ((a - sx) * f[0] - (a + sx) * f[1] + (p->b + sy) * f[2]) / p->inertia;
+}
+
+void rc_dyn_normal(const rc_params_t *p, const float f[3], float fz[3])
+{
+    float a = p->a, b = p->b, k = p->cog_z / (2.0f * a * b), g = p->mass * RC_G / (2.0f * a * b);
+    fz[0] = k * (-a * f[0] - a * f[1] - b * f[2]) + g * (a * b + b * p->cog_x + a * p->cog_y);
+    fz[1] = k * (-a * f[0] - a * f[1] + b * f[2]) + g * (a * b - b * p->cog_x + a * p->cog_y);
+    fz[2] = k * (2.0f * a * f[0] + 2.0f * a * f[1]) + g * (-2.0f * a * p->cog_y);
+}
+
+static float coulomb(const rc_params_t *p, float v_r)
+{
+    return p->f_coulomb * clampf(v_r / RC_COULOMB_FADE, -1.0f, 1.0f);
+}
+
+/* Tighten lambda so that lo <= lambda*x + c <= hi (lambda >= 0). */
+static float bound(float lambda, float x, float c, float lo, float hi)
+{
+    if (c > hi) /* over speed already: only braking forces are allowed */
+        return x < 0.0f ? lambda : 0.0f;
+    if (c < lo)
+        return x > 0.0f ? lambda : 0.0f;
+    if (x > 0.0f)
+        return fminf(lambda, (hi - c) / x);
+    if (x < 0.0f)
+        return fminf(lambda, (lo - c) / x);
+    return lambda;
+}
+
+float rc_dyn_limit(const rc_params_t *p, const float f[3], const float v_r[3], float u_bat)
+{
+    float lambda = 1.0f, fz0[3], zero[3] = {0.0f, 0.0f, 0.0f}, ffz[3];
+    rc_dyn_normal(p, zero, fz0); /* G */
+    rc_dyn_normal(p, f, ffz);
+    for (int i = 0; i < 3; i++) {
+        /* Adhesion: |l f_i| <= mu (l (F f)_i + G_i), linear in l. */
+        float ff = ffz[i] - fz0[i];
+        float den = fabsf(f[i]) - p->mu * ff;
+        if (den > 0.0f)
+            lambda = fminf(lambda, fmaxf(0.0f, p->mu * fz0[i] / den));
+        /* Motor: the voltage of eq. 3.29 stays within the battery. */
+        float c = p->k_omega * v_r[i] + coulomb(p, v_r[i]);
+        float lim = p->k_u * u_bat;
+        lambda = bound(lambda, f[i], c, -lim, lim);
+    }
+    return fmaxf(0.0f, lambda);
+}
+
+void rc_dyn_voltages(const rc_params_t *p, const float f[3], const float v_r[3], const float dv_r[3], float u[3])
+{
+    for (int i = 0; i < 3; i++)
+        u[i] = (f[i] + p->k_omega * v_r[i] + p->k_j * dv_r[i] + coulomb(p, v_r[i])) / p->k_u;
+}
+
+float rc_dyn_hold_voltage(const rc_params_t *p, float wheel_speed)
+{
+    float v_r = p->wheel_r * wheel_speed;
+    return (p->k_omega * v_r + coulomb(p, v_r)) / p->k_u;
+}
+
+float rc_slip(float v_r, float v_b)
+{
+    float n = fmaxf(fabsf(v_r), fabsf(v_b));
+    return n > 1e-3f ? (v_r - v_b) / n : 0.0f;
+}
+
+void rc_dyn_reset(rc_dyn_t *d, const float wheel_speed[3], const rc_params_t *p)
+{
+    memset(d, 0, sizeof *d);
+    xb_wheel_geom_t g = geom(p);
+    xb_kin_wheels_to_local(&g, wheel_speed, d->v_est);
+    d->lambda = 1.0f;
+}
+
+/* Propagate the ground velocity with the model, pull it toward odometry. */
+static void estimate(rc_dyn_t *d, const rc_params_t *p, const float v_r[3], const float v_odo[3])
+{
+    float acc[3], v_b[3];
+    rc_dyn_forward(p, d->force, acc);
+    float *v = d->v_est;
+    float dvx = acc[0] + v[2] * v[1], dvy = acc[1] - v[2] * v[0];
+    v[0] += dvx * p->dt;
+    v[1] += dvy * p->dt;
+    v[2] += acc[2] * p->dt;
+    xb_mat3 ci;
+    xb_wheel_geom_t g = geom(p);
+    xb_kin_C_inv(&g, ci);
+    xb_mat3_apply(ci, v, v_b); /* ground speed along each wheel's drive direction */
+    float worst = 0.0f;
+    for (int i = 0; i < 3; i++) {
+        d->slip[i] = rc_slip(v_r[i], v_b[i]);
+        worst = fmaxf(worst, fabsf(d->slip[i]));
+    }
+    float w = worst < p->slip_peak ? RC_EST_W_ROLL : RC_EST_W_SLIP;
+    for (int i = 0; i < 3; i++)
+        v[i] += w * (v_odo[i] - v[i]);
+}
+
+void rc_dyn_step(rc_dyn_t *d, const rc_params_t *p, const float ref_body[3], const float wheel_speed[3], float u_bat,
+                 float volts[3])
+{
+    xb_wheel_geom_t g = geom(p);
+    float v_r[3], v_odo[3], ref[3];
+    for (int i = 0; i < 3; i++)
+        v_r[i] = p->wheel_r * wheel_speed[i];
+    xb_kin_wheels_to_local(&g, wheel_speed, v_odo);
+    estimate(d, p, v_r, v_odo);
+    xb_kin_from_robot(ref_body, ref);
+
+    /* PI on each local axis with anti-windup; the integrators also hold
+     * while the force limit scaled the last output down. */
+    float acc[3];
+    for (int i = 0; i < 3; i++) {
+        d->pi[i].kp = p->body_kp;
+        d->pi[i].ki = d->lambda >= 0.999f ? p->body_ki : 0.0f;
+        d->pi[i].limit = i < 2 ? p->max_accel : p->max_alpha;
+        acc[i] = rc_pi_step(&d->pi[i], ref[i] - d->v_est[i], 0.0f, p->dt);
+    }
+    float n = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
+    if (n > p->max_accel) {
+        acc[0] *= p->max_accel / n;
+        acc[1] *= p->max_accel / n;
+    }
+
+    float f[3], dv_r[3];
+    rc_dyn_inverse(p, acc, d->v_est, f);
+    d->lambda = rc_dyn_limit(p, f, v_r, u_bat);
+    for (int i = 0; i < 3; i++) {
+        f[i] *= d->lambda;
+        acc[i] *= d->lambda;
+    }
+    xb_mat3 ci;
+    xb_kin_C_inv(&g, ci);
+    xb_mat3_apply(ci, acc, dv_r);
+    rc_dyn_voltages(p, f, v_r, dv_r, volts);
+    for (int i = 0; i < 3; i++)
+        volts[i] = clampf(volts[i], -u_bat, u_bat);
+    memcpy(d->force, f, sizeof f);
+}

@@ -116,3 +116,12 @@ void rig_drive(rc_rig_t *r, xb_msg_t *m, uint8_t dst, float seconds)
         rig_run(r, 0.02f);
     }
 }
+
+int rig_run_suite(Suite *s)
+{
+    SRunner *sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? 1 : 0;
+}

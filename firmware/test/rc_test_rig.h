@@ -39,4 +39,7 @@ void rig_send(rc_rig_t *r, xb_msg_t *m, uint8_t dst);
 void rig_drive(rc_rig_t *r, xb_msg_t *m, uint8_t dst, float seconds);
 /* Next reply from the robot; 1 if one was decoded into *out. */
 int rig_reply(rc_rig_t *r, xb_msg_t *out);
+/* Runs a Check suite (forking) and returns the exit status for main. */
+#include <check.h>
+int rig_run_suite(Suite *s);
 #endif

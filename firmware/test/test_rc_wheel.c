@@ -130,9 +130,5 @@ int main(void)
     tcase_add_test(tc, position_cascade_reaches_angle);
     tcase_add_test(tc, pi_clamps_and_recovers);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
+    return rig_run_suite(s);
 }

@@ -182,9 +182,5 @@ int main(void)
     tcase_add_test(tc, watchdog_stops_motors);
     tcase_add_test(tc, body_velocity_reaches_setpoint);
     suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
+    return rig_run_suite(s);
 }

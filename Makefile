@@ -11,6 +11,9 @@
 #   make spy        lcm-spy with our types decoded
 
 BUILD ?= build
+# V=1 shows every compiler command.
+V ?= 0
+Q := $(if $(filter 1,$(V)),,@)
 SAN ?=
 CC := gcc
 CXX := g++
@@ -31,7 +34,7 @@ OPENCV_LIBS = $(shell pkg-config --libs opencv4 2>/dev/null)
 EIGEN_CFLAGS = $(shell pkg-config --cflags eigen3 2>/dev/null)
 
 GEN := $(BUILD)/gen
-INCLUDES := -Ilib -I$(GEN) -I$(GEN)/c -I$(GEN)/cpp
+INCLUDES := -Ilib -Itest -I$(GEN) -I$(GEN)/c -I$(GEN)/cpp
 WARN := -Wall -Wextra -Werror=implicit-function-declaration
 CFLAGS := -std=c11 -O2 -g $(WARN) -D_DEFAULT_SOURCE $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) \
           -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"'
@@ -78,15 +81,17 @@ GEN_C_OBJS = $(patsubst $(GEN)/c/%.c,$(BUILD)/obj/gen/%.o,$(GEN_C_SRCS))
 $(GEN)/c/%.c: $(GEN_STAMP) ;
 $(BUILD)/obj/gen/%.o: $(GEN)/c/%.c $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -w -c $< -o $@
+	$(Q)$(CC) $(CFLAGS) -w -c $< -o $@
 
 # ---- generic compile rules ----
 $(BUILD)/obj/%.o: %.c | $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
+	@echo "  CC   $<"
+	$(Q)$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/obj/%.o: %.cpp | $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
+	@echo "  CXX  $<"
+	$(Q)$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 # objs(dir): objects of every .c/.cpp directly in dir
 objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard $(1)/*.c)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard $(1)/*.cpp))
@@ -99,9 +104,10 @@ build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)
 
 # ---- tests ----
 export XB_BUILD := $(abspath $(BUILD))
+TEST_FUZZ_TIME ?= 30
 test: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
-	@scripts/run-tests --fuzz-seconds $(or $(TEST_FUZZ_TIME),30) $(UNIT_TESTS) -- $(INTEG_TESTS)
+	@$(MAKE) --no-print-directory build-all $(if $(filter-out 0,$(TEST_FUZZ_TIME)),fuzzers)
+	@scripts/run-tests --fuzz-seconds $(TEST_FUZZ_TIME) $(UNIT_TESTS) -- $(INTEG_TESTS)
 
 unit: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

@@ -34,3 +34,22 @@ $(BUILD)/bench/bench_vision: $(BUILD)/obj/procs/vision/bench/bench_vision.o $(BU
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BENCHES += $(BUILD)/bench/bench_vision
+
+$(BUILD)/bin/vision: $(BUILD)/obj/procs/vision/vision_main.o $(XBV_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/bin/vision
+
+$(BUILD)/bin/vision-capture: $(BUILD)/obj/procs/vision/vision_capture_main.o $(BUILD)/obj/procs/vision/capture_source.o \
+                             $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS) -pthread
+BINS += $(BUILD)/bin/vision-capture
+
+# Integration test data: rendered frames, truth, labels, a bad FRAME.
+$(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_main.o \
+                                 $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/test/xbv-render-frames
+INTEG_TESTS += procs/vision/test/integ_vision.sh

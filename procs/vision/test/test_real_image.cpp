@@ -143,4 +143,4 @@ START_TEST(ball_not_the_object_outside)
 }
 END_TEST
 
-int main(void) { return xb_check_run("real_image", {markers_and_ball_at_reference_points, ball_not_the_object_outside}); }
+int main(void) { return xb_check_main("real_image", {markers_and_ball_at_reference_points, ball_not_the_object_outside}); }

@@ -162,4 +162,4 @@ START_TEST(capacity_and_bad_arguments)
 }
 END_TEST
 
-int main(void) { return xb_check_run("segment", {same_as_opencv, class_mask_and_min_area, rgb_path_matches_lookup, capacity_and_bad_arguments}); }
+int main(void) { return xb_check_main("segment", {same_as_opencv, class_mask_and_min_area, rgb_path_matches_lookup, capacity_and_bad_arguments}); }

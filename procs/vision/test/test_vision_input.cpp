@@ -259,4 +259,4 @@ START_TEST(pixel_formats)
 }
 END_TEST
 
-int main(void) { return xb_check_run("vision_input", {lut_files, bad_frames, pixel_formats}); }
+int main(void) { return xb_check_main("vision_input", {lut_files, bad_frames, pixel_formats}); }

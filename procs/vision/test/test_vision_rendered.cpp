@@ -156,5 +156,5 @@ int main(void)
     o.nofork = true;
     o.setup = setup;
     o.teardown = teardown;
-    return xb_check_run("vision_rendered", {up_to_2_mps, from_2_to_4_mps, empty_field_has_no_robots}, o);
+    return xb_check_main("vision_rendered", {up_to_2_mps, from_2_to_4_mps, empty_field_has_no_robots}, o);
 }

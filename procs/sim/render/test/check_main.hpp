@@ -13,7 +13,7 @@ struct XbCheckOptions {
     void (*setup)() = nullptr, (*teardown)() = nullptr;
 };
 
-static inline int xb_check_run(const char *name, std::initializer_list<const TTest *> tests, XbCheckOptions o = {})
+static inline int xb_check_main(const char *name, std::initializer_list<const TTest *> tests, XbCheckOptions o = {})
 {
     setvbuf(stdout, NULL, _IONBF, 0);
     Suite *s = suite_create(name);

@@ -216,4 +216,4 @@ START_TEST(deterministic)
 }
 END_TEST
 
-int main(void) { return xb_check_run("render", {yaml_round_trip, markers_static, markers_blurred, deterministic}); }
+int main(void) { return xb_check_main("render", {yaml_round_trip, markers_static, markers_blurred, deterministic}); }

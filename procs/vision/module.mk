@@ -3,7 +3,8 @@
 #   libxbvisionpp.a C++ around it: teaching, pixel->field, frame pipeline (OpenCV)
 XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o $(BUILD)/obj/procs/vision/xbv_classify.o \
               $(BUILD)/obj/procs/vision/xbv_jersey.o
-XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/pixel_to_field.o \
+XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/teach_load.o \
+               $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
 $(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
 $(BUILD)/obj/procs/vision/%.o: CXXFLAGS += -O3

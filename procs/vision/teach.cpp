@@ -73,7 +73,21 @@ bool parse_labels(const std::string &path, std::vector<LabelledImage> &out, std:
                 err = where + "image needs a path";
                 return false;
             }
-            out.push_back({p[0] == '/' ? p : dir + "/" + p, {}});
+            LabelledImage li;
+            li.image_path = p[0] == '/' ? p : dir + "/" + p;
+            out.push_back(li);
+            continue;
+        }
+        if (word == "frame") {
+            LabelledImage li;
+            std::string log;
+            if (!(ls >> log >> li.frame_index) || li.frame_index < 0) {
+                err = where + "expected 'frame LOG N [CHANNEL]'";
+                return false;
+            }
+            ls >> li.channel;
+            li.log_path = log[0] == '/' ? log : dir + "/" + log;
+            out.push_back(li);
             continue;
         }
         int cls = class_from_name(word);
@@ -82,7 +96,7 @@ bool parse_labels(const std::string &path, std::vector<LabelledImage> &out, std:
             return false;
         }
         if (out.empty()) {
-            err = where + "region before any 'image' line";
+            err = where + "region before any 'image' or 'frame' line";
             return false;
         }
         Region r;

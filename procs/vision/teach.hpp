@@ -4,6 +4,7 @@
  *
  * Label file (one region per line, '#' comments):
  *   image PATH                     following regions are in this image (relative to the label file)
+ *   frame LOG N [CHANNEL]          ... in the N-th (0-based) frame on CHANNEL (default FRAME) of an LCM log
  *   CLASS rect X0 Y0 X1 Y1         pixel rectangle, inclusive
  *   CLASS circle CX CY R           disc
  *   CLASS poly X1 Y1 X2 Y2 ...     polygon (>= 3 corners)
@@ -29,12 +30,19 @@ struct Region {
 };
 
 struct LabelledImage {
-    std::string image_path;
+    std::string image_path;      /* an image file, or */
+    std::string log_path;        /* an LCM log with ... */
+    std::string channel = "FRAME";
+    long frame_index = -1;       /* ... this frame on channel */
     std::vector<Region> regions;
 };
 
 /* false with a reason naming the file and line. */
 bool parse_labels(const std::string &path, std::vector<LabelledImage> &out, std::string &err);
+
+/* The labelled image as RGB8: the file (its name looked up in image_dir if
+ * that is given), or the frame decoded from the log (any pixel format). */
+bool load_labelled_image(const LabelledImage &li, const std::string &image_dir, cv::Mat &rgb, std::string &err);
 
 struct ClassStats {
     long count = 0;

@@ -2,6 +2,7 @@
  * images and writes the class statistics and the look-up table.
  *   teach-colors --labels FILE [--labels FILE ...] --lut OUT.lut [--stats OUT.yaml]
  *                [--bits 5] [--threshold 6] [--image-dir DIR] [--classified OUT.png]
+ * Images are files or frames of an LCM log (label format in teach.hpp).
  * Prints per-class sample counts and the confusion on the training pixels. */
 #include <getopt.h>
 #include <opencv2/imgcodecs.hpp>
@@ -65,14 +66,6 @@ int parse(int argc, char **argv, Options &o)
     return 0;
 }
 
-std::string resolve(const Options &o, const std::string &path)
-{
-    if (o.image_dir.empty() || path.empty())
-        return path;
-    std::string base = path.substr(path.rfind('/') + 1);
-    return o.image_dir + "/" + base;
-}
-
 void write_classified(const std::string &path, const cv::Mat &rgb, const xbv_lut_t &lut)
 {
     static const uint8_t pal[8][3] = {{0, 90, 0},     {255, 255, 255}, {0, 255, 0},  {255, 128, 0},
@@ -104,13 +97,11 @@ int main(int argc, char **argv)
             return 1;
         }
         for (const xbv::LabelledImage &li : imgs) {
-            std::string path = resolve(o, li.image_path);
-            cv::Mat bgr = cv::imread(path), rgb;
-            if (bgr.empty()) {
-                fprintf(stderr, "teach-colors: cannot read image '%s' (from %s)\n", path.c_str(), lf.c_str());
+            cv::Mat rgb;
+            if (!xbv::load_labelled_image(li, o.image_dir, rgb, err)) {
+                fprintf(stderr, "teach-colors: %s (from %s)\n", err.c_str(), lf.c_str());
                 return 1;
             }
-            cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
             teacher.add(rgb, li.regions);
             if (first.empty())
                 first = rgb;

@@ -7,6 +7,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cstdio>
+#include <filesystem>
+#include <lcm/eventlog.h>
+#include <sys/stat.h>
 #include <cstring>
 #include <string>
 #include <unistd.h>
@@ -259,4 +262,63 @@ START_TEST(pixel_formats)
 }
 END_TEST
 
-int main(void) { return xb_check_main("vision_input", {lut_files, bad_frames, pixel_formats}); }
+/* teach-colors input from an LCM log: the N-th FRAME of a channel, any pixel format. */
+START_TEST(label_frames_from_log)
+{
+    World w;
+    int W = w.cam.width, H = w.cam.height;
+    std::mt19937 rng(2);
+    std::vector<uint8_t> a = w.render(random_scene(rng, 2, 0, 0, false)), b = w.render(random_scene(rng, 2, 0, 0, false));
+    std::string dir = tmpfile_path("logdir");
+    mkdir(dir.c_str(), 0700);
+    lcm_eventlog_t *log = lcm_eventlog_create((dir + "/run.lcm").c_str(), "w");
+    ck_assert(log);
+    std::vector<uint8_t> buf;
+    const struct {
+        const char *channel;
+        std::vector<uint8_t> *img;
+        int fmt;
+    } events[] = {{"FRAME", &a, XB_FRAME_T_PIXEL_RGB8}, {"OTHER", &a, XB_FRAME_T_PIXEL_RGB8},
+                  {"FRAME", &b, XB_FRAME_T_PIXEL_YUYV}};
+    for (const auto &e : events) {
+        xb_frame_t f = encode(*e.img, W, H, e.fmt, buf);
+        std::vector<uint8_t> enc(xb_frame_t_encoded_size(&f));
+        xb_frame_t_encode(enc.data(), 0, (int)enc.size(), &f);
+        lcm_eventlog_event_t ev{};
+        ev.channel = (char *)e.channel;
+        ev.channellen = (int32_t)strlen(e.channel);
+        ev.data = enc.data();
+        ev.datalen = (int32_t)enc.size();
+        ck_assert_int_eq(lcm_eventlog_write_event(log, &ev), 0);
+    }
+    lcm_eventlog_destroy(log);
+    FILE *lf = fopen((dir + "/l.labels").c_str(), "w");
+    fputs("frame run.lcm 1\ncarpet rect 10 10 20 20\nframe run.lcm 0 OTHER\nframe run.lcm 7\n", lf);
+    fclose(lf);
+    std::vector<xbv::LabelledImage> li;
+    std::string err;
+    ck_assert_msg(xbv::parse_labels(dir + "/l.labels", li, err), "%s", err.c_str());
+    ck_assert_int_eq(li.size(), 3);
+    ck_assert_int_eq(li[0].regions.size(), 1);
+    cv::Mat rgb;
+    ck_assert_msg(xbv::load_labelled_image(li[0], "", rgb, err), "%s", err.c_str());
+    cv::Mat diff;
+    cv::absdiff(rgb, cv::Mat(H, W, CV_8UC3, b.data()), diff); /* second FRAME: b, through YUYV */
+    ck_assert(cv::mean(diff)[1] < 4.0);
+    ck_assert(xbv::load_labelled_image(li[1], "", rgb, err));
+    ck_assert(cv::norm(rgb, cv::Mat(H, W, CV_8UC3, a.data()), cv::NORM_INF) == 0);
+    ck_assert(!xbv::load_labelled_image(li[2], "", rgb, err));
+    ck_assert_msg(err.find("no frame 7 on FRAME") != std::string::npos, "%s", err.c_str());
+    li[0].log_path = dir + "/l.labels"; /* not a log */
+    ck_assert(!xbv::load_labelled_image(li[0], "", rgb, err));
+    /* label syntax errors name the file and line */
+    lf = fopen((dir + "/bad.labels").c_str(), "w");
+    fputs("image x.png\nred rect 1 2 3 4\n", lf);
+    fclose(lf);
+    ck_assert(!xbv::parse_labels(dir + "/bad.labels", li, err));
+    ck_assert_msg(err.find("bad.labels:2: unknown class 'red'") != std::string::npos, "%s", err.c_str());
+    std::filesystem::remove_all(dir);
+}
+END_TEST
+
+int main(void) { return xb_check_main("vision_input", {lut_files, bad_frames, pixel_formats, label_frames_from_log}); }

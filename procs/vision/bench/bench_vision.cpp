@@ -132,8 +132,25 @@ void bench_size(int w, int h)
 }
 } // namespace
 
+/* The renderer the simulator publishes FRAME with: 12 robots and a ball, default blur. */
+void bench_render()
+{
+    World world;
+    std::mt19937 rng(77);
+    xb_render_scene_t s = random_scene(rng, 6, 0.0, 3.0, true);
+    std::vector<uint8_t> img((size_t)world.cam.width * world.cam.height * 3);
+    std::vector<double> ms = time_each(0, 100, 100, [&](size_t) {
+        advance(s, 0.02, world.field);
+        xb_renderer_render(world.renderer, &s, img.data(), (size_t)world.cam.width * 3);
+    });
+    Stats r = stats(ms);
+    printf("renderer %dx%d, 12 robots + ball, 8 sub-frames: median %.3f ms  p95 %.3f ms (50 fps needs < 20 ms)\n",
+           world.cam.width, world.cam.height, r.median, r.p95);
+}
+
 int main()
 {
+    bench_render();
     bench_size(768, 576);
     bench_size(1920, 1200);
     return 0;

@@ -119,7 +119,7 @@ START_TEST(bad_frames)
 {
     std::vector<uint8_t> d(100 * 50 * 3);
     xb_frame_t f = frame_of(d, 100, 50, 300, XB_FRAME_T_PIXEL_RGB8);
-    ck_assert_str_eq(xbv::check_frame(f, 100, 50).c_str(), "");
+    ck_assert(xbv::check_frame(f, 100, 50).empty());
     ck_assert(xbv::check_frame(f, 768, 576).find("size 100x50, calibration is 768x576") != std::string::npos);
     f.size -= 1;
     ck_assert(xbv::check_frame(f, 100, 50).find("truncated, 14999 bytes of 15000") != std::string::npos);

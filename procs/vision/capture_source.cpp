@@ -43,6 +43,10 @@ bool CaptureSource::open(Kind kind, const std::string &what, std::string &err)
         long idx = std::strtol(what.c_str(), &end, 10);
         ok = *end == '\0' ? cap_.open((int)idx, cv::CAP_V4L2) : cap_.open(what, cv::CAP_V4L2);
     } else {
+        if (!std::filesystem::is_regular_file(what)) {
+            err = "no video file '" + what + "'";
+            return false;
+        }
         ok = cap_.open(what);
     }
     if (!ok || !cap_.isOpened()) {

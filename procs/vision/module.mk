@@ -53,4 +53,4 @@ $(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_ma
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BINS += $(BUILD)/test/xbv-render-frames
-INTEG_TESTS += procs/vision/test/integ_vision.sh
+INTEG_TESTS += procs/vision/test/integ_vision.sh procs/vision/test/integ_capture.sh

@@ -4,10 +4,12 @@
  * (a 50 fps sequence of 8+8 robots and a ball), DIR/truth.csv (frame, team,
  * id, x, y, phi), DIR/teach/NNNN.png with DIR/teach.labels (truth regions in
  * the teach-colors format), and DIR/bad-frame.lcm (one encoded FRAME that is
- * truncated, for xb-lcm-send). */
+ * truncated, for xb-lcm-send); with --video FILE also the sequence as an
+ * MJPG video. */
 #include <getopt.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -38,7 +40,7 @@ static std::string numbered(const std::string &dir, int i)
 
 int main(int argc, char **argv)
 {
-    std::string out;
+    std::string out, video;
     int frames = 20, teach = 3;
     unsigned seed = 1;
     double vmax = 2.0;
@@ -47,6 +49,7 @@ int main(int argc, char **argv)
                                              {"teach-frames", required_argument, 0, 't'},
                                              {"seed", required_argument, 0, 's'},
                                              {"max-speed", required_argument, 0, 'v'},
+                                             {"video", required_argument, 0, 'V'},
                                              {0, 0, 0, 0}};
     for (int c; (c = getopt_long(argc, argv, "", longopts, nullptr)) != -1;) {
         switch (c) {
@@ -55,6 +58,7 @@ int main(int argc, char **argv)
         case 't': teach = atoi(optarg); break;
         case 's': seed = (unsigned)atoi(optarg); break;
         case 'v': vmax = atof(optarg); break;
+        case 'V': video = optarg; break;
         default: fprintf(stderr, "usage: xbv-render-frames --out DIR [--frames N] [--teach-frames N]\n"); return 2;
         }
     }
@@ -88,9 +92,17 @@ int main(int argc, char **argv)
     std::ofstream truth(out + "/truth.csv");
     truth << "frame,team,id,x,y,phi\n";
     xb_render_scene_t s = random_scene(rng, 8, 0.0, vmax, true);
+    cv::VideoWriter vw;
+    if (!video.empty() &&
+        !vw.open(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 50.0, cv::Size(w.cam.width, w.cam.height))) {
+        fprintf(stderr, "xbv-render-frames: cannot write video %s\n", video.c_str());
+        return 1;
+    }
     for (int i = 0; i < frames; i++, advance(s, 0.02, w.field)) {
         std::vector<uint8_t> img = w.render(s);
         write_png(w, img, numbered(out + "/seq", i));
+        if (vw.isOpened())
+            vw.write(cv::imread(numbered(out + "/seq", i)));
         for (int k = 0; k < s.num_robots; k++)
             truth << i << "," << s.robots[k].team << "," << s.robots[k].id << "," << s.robots[k].x << ","
                   << s.robots[k].y << "," << s.robots[k].phi << "\n";

@@ -26,6 +26,7 @@ void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ba
     p->ball_area_nominal = ball;
     p->marker_dist_min = 0.035;
     p->marker_dist_max = 0.090;
+    p->search_radius_px = 1.6 * p->marker_dist_max * s_top; /* generous: perspective and distortion */
     p->max_rms_residual = 0.012;
     p->reconstruct_dist = 0.15;
     /* A ball touching a robot has its centre 0.11 m from the robot's; bit markers are within 0.09 m. */
@@ -167,30 +168,50 @@ static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, c
     return 0;
 }
 
+typedef struct {
+    double x, y;  /* field, robot-top plane */
+    double px, py;
+} centre_t;
+
 int xbv_find_robots(const xbv_jersey_params_t *p, xbv_jersey_state_t *st, const xbv_region_t *reg, size_t n,
                     xbv_to_field_fn to_field, void *ctx, xbv_robot_t *out, int max_out)
 {
-    enum { MAX_BITS = 256 };
+    /* Team markers first; then only bit-marker regions near one of them are
+     * kept, so line fragments elsewhere in the image cost one distance test. */
+    enum { MAX_TEAM = XBV_MAX_ROBOTS, MAX_BITS = 8 * XBV_MAX_ROBOTS };
+    centre_t team[MAX_TEAM];
+    size_t team_reg[MAX_TEAM];
+    int nt = 0;
+    for (size_t i = 0; i < n && nt < MAX_TEAM; i++) {
+        const xbv_region_t *g = &reg[i];
+        if ((g->cls == XB_CLASS_YELLOW || g->cls == XB_CLASS_BLUE) &&
+            in_range(g->area, p->team_area_min, p->team_area_max) &&
+            to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &team[nt].x, &team[nt].y) == 0) {
+            team[nt].px = g->cx;
+            team[nt].py = g->cy;
+            team_reg[nt++] = i;
+        }
+    }
     double bx[MAX_BITS], by[MAX_BITS];
     int bgreen[MAX_BITS], nb = 0;
-    for (size_t i = 0; i < n && nb < MAX_BITS; i++) {
+    for (size_t i = 0; i < n && nb < MAX_BITS && nt > 0; i++) {
         const xbv_region_t *g = &reg[i];
-        if ((g->cls == XB_CLASS_WHITE || g->cls == XB_CLASS_GREEN) &&
-            in_range(g->area, p->bit_area_min, p->bit_area_max) &&
-            to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &bx[nb], &by[nb]) == 0) {
+        if ((g->cls != XB_CLASS_WHITE && g->cls != XB_CLASS_GREEN) ||
+            !in_range(g->area, p->bit_area_min, p->bit_area_max))
+            continue;
+        int near = 0;
+        for (int k = 0; k < nt && !near; k++)
+            near = hypot(g->cx - team[k].px, g->cy - team[k].py) <= p->search_radius_px;
+        if (near && to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &bx[nb], &by[nb]) == 0) {
             bgreen[nb] = g->cls == XB_CLASS_GREEN;
             nb++;
         }
     }
     int nout = 0;
-    for (size_t i = 0; i < n && nout < max_out; i++) {
-        const xbv_region_t *g = &reg[i];
-        if ((g->cls != XB_CLASS_YELLOW && g->cls != XB_CLASS_BLUE) ||
-            !in_range(g->area, p->team_area_min, p->team_area_max))
-            continue;
-        xbv_robot_t r = {.team = g->cls == XB_CLASS_BLUE, .markers_seen = 1 << 4, .px = g->cx, .py = g->cy};
-        if (to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &r.x, &r.y))
-            continue;
+    for (int t = 0; t < nt && nout < max_out; t++) {
+        const xbv_region_t *g = &reg[team_reg[t]];
+        xbv_robot_t r = {.team = g->cls == XB_CLASS_BLUE, .markers_seen = 1 << 4, .px = g->cx, .py = g->cy,
+                         .x = team[t].x, .y = team[t].y};
         cand_t c[MAX_CAND];
         int nc = 0;
         for (int k = 0; k < nb && nc < MAX_CAND; k++) {

@@ -29,6 +29,7 @@ typedef struct {
     double ball_area_min, ball_area_max; /* pixels */
     double ball_area_nominal;            /* pixels, for the confidence */
     double marker_dist_min, marker_dist_max; /* m, bit marker centre from the team marker */
+    double search_radius_px;             /* pixels: bit regions farther from every team marker are not looked at */
     double max_rms_residual;             /* m, jersey fit */
     double reconstruct_dist;             /* m, previous-frame robot to take ID/angle from */
     double ball_robot_exclusion;         /* pixels: no ball this close to a team marker (jersey colours) */

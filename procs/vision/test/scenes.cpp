@@ -10,13 +10,15 @@
 
 namespace xbv_test {
 
-World::World(int width, int height)
+World::World(int width, int height, double k1, double tilt)
 {
     char err[256];
     std::string path = std::string(xb_config_dir()) + "/field-ssl2008.cfg";
     if (xb_load_field_params(path.c_str(), &field, &cp, err, sizeof err))
         throw std::runtime_error(err);
     xb_camera_overhead(&cam, width ? width : cp.width, height ? height : cp.height, cp.height_above_field, &field);
+    cam.dist[0] = k1;
+    cam.rvec[1] = tilt; /* a small extra rotation of the overhead camera */
     xb_render_options_t opt;
     xb_render_options_default(&opt);
     opt.shutter = cp.shutter;

@@ -20,7 +20,8 @@ struct World {
     xb_camera_params_t cp;
     xb_camera_model_t cam;
     xb_renderer_t *renderer = nullptr;
-    World(int width = 0, int height = 0); /* 0 = the config's size */
+    /* 0 = the config's size; k1 radial distortion, tilt about the field y axis (rad) */
+    World(int width = 0, int height = 0, double k1 = 0, double tilt = 0);
     ~World();
     World(const World &) = delete;
     World &operator=(const World &) = delete;

@@ -162,6 +162,12 @@ START_TEST(no_robot_without_jersey)
     xbv_jersey_state_t st{};
     std::vector<xbv_robot_t> r;
     ck_assert_int_eq(find(st, reg, r), 0);
+    /* a robot after a thousand line fragments in scan order is still found */
+    for (int i = 0; i < 700; i++)
+        reg.push_back(region(XB_CLASS_WHITE, ux(rng), 1.5 + 0.001 * i, 6));
+    add_robot(reg, 1, 11, 0.5, -1.5, 1.0);
+    ck_assert_int_eq(find(st, reg, r), 1);
+    ck_assert_int_eq(r[0].id, 11);
     /* team-marker regions of the wrong size are no robots either */
     std::vector<xbv_region_t> big;
     add_robot(big, 0, 5, 0, 0, 0);

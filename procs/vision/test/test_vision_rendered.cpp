@@ -134,6 +134,19 @@ START_TEST(from_2_to_4_mps)
 }
 END_TEST
 
+/* A camera with barrel distortion and a 2 degree tilt: the calibration path
+ * (undistortion grid, rotated rays) keeps the same accuracy. */
+START_TEST(distorted_tilted_camera)
+{
+    World w(0, 0, -0.12, 0.035);
+    xbv_lut_t lut = teach_rendered(w, 3, 9);
+    Figures f = run_band(w, lut, 0.0, 2.0, 6, 15, 23);
+    report("0-2 m/s, k1 -0.12, tilt 2 deg", f);
+    assert_accuracy(f, 0.999);
+    xbv_lut_free(&lut);
+}
+END_TEST
+
 START_TEST(empty_field_has_no_robots)
 {
     xb_render_scene_t s{};
@@ -156,5 +169,5 @@ int main(void)
     o.nofork = true;
     o.setup = setup;
     o.teardown = teardown;
-    return xb_check_main("vision_rendered", {up_to_2_mps, from_2_to_4_mps, empty_field_has_no_robots}, o);
+    return xb_check_main("vision_rendered", {up_to_2_mps, from_2_to_4_mps, distorted_tilted_camera, empty_field_has_no_robots}, o);
 }

@@ -74,9 +74,10 @@ bool colour_centroid(const std::vector<uint8_t> &img, int w, int h, double u, do
     return true;
 }
 
-void check_markers(double speed, double *worst)
+void check_markers(double speed, double *worst, double k1 = 0.0)
 {
     Fixture f = load();
+    f.cam.dist[0] = k1;
     char err[256];
     xb_render_options_t opt;
     xb_render_options_default(&opt);
@@ -180,6 +181,14 @@ START_TEST(markers_blurred)
 }
 END_TEST
 
+START_TEST(markers_distorted)
+{
+    double worst = 0;
+    check_markers(1.0, &worst, -0.12);
+    printf("k1 -0.12, 1 m/s: worst marker centroid error %.3f px\n", worst);
+}
+END_TEST
+
 START_TEST(deterministic)
 {
     Fixture f = load();
@@ -216,4 +225,4 @@ START_TEST(deterministic)
 }
 END_TEST
 
-int main(void) { return xb_check_main("render", {yaml_round_trip, markers_static, markers_blurred, deterministic}); }
+int main(void) { return xb_check_main("render", {yaml_round_trip, markers_static, markers_blurred, markers_distorted, deterministic}); }

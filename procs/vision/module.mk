@@ -54,3 +54,10 @@ $(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_ma
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BINS += $(BUILD)/test/xbv-render-frames
 INTEG_TESTS += procs/vision/test/integ_vision.sh procs/vision/test/integ_capture.sh
+
+$(BUILD)/fuzz/fuzz_segment: procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c procs/vision/xbv_classify.c \
+                            procs/vision/xbv_lut.c procs/vision/*.h
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c \
+	    procs/vision/xbv_classify.c procs/vision/xbv_lut.c
+FUZZERS += $(BUILD)/fuzz/fuzz_segment

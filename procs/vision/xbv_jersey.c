@@ -29,6 +29,7 @@ void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ba
     p->search_radius_px = 1.6 * p->marker_dist_max * s_top; /* generous: perspective and distortion */
     p->max_rms_residual = 0.012;
     p->reconstruct_dist = 0.15;
+    p->max_reconstructed = 10; /* 0.2 s at 50 Hz: then the tracker predicts, the vision does not invent */
     /* A ball touching a robot has its centre 0.11 m from the robot's; bit markers are within 0.09 m. */
     p->ball_robot_exclusion = 0.08 * s_top;
 }
@@ -136,6 +137,8 @@ static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, c
         search(c, nc, 3, &best);
     }
     const xbv_robot_t *prev = previous(st, r->team, r->x, r->y, p->reconstruct_dist);
+    if (prev && prev->streak >= p->max_reconstructed)
+        prev = NULL;
     if (best.rms <= p->max_rms_residual) {
         int id = 0, seen = 0;
         for (int i = 0; i < best.n; i++) {
@@ -156,6 +159,7 @@ static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, c
         r->id = id | (prev->id & missing);
         r->phi = best.phi;
         r->reconstructed = 1;
+        r->streak = prev->streak + 1;
         r->confidence = 0.7;
         return 0;
     }
@@ -164,6 +168,7 @@ static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, c
     r->id = prev->id;
     r->phi = prev->phi;
     r->reconstructed = 1;
+    r->streak = prev->streak + 1;
     r->confidence = 0.4;
     return 0;
 }

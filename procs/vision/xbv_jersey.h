@@ -7,8 +7,8 @@
  * sum of the two diagonals back-left->front-right + back-right->front-left.
  * With a marker missing, the missing bit, or with two or more missing the ID
  * and angle, come from the previous frame's robot of that team nearest to
- * the centre (reconstruction); otherwise the robot is dropped, never
- * guessed.  Pixel -> field goes through a callback (ray meets the plane at
+ * the centre (reconstruction), for at most max_reconstructed frames in a
+ * row; otherwise the robot is dropped, never guessed.  Pixel -> field goes through a callback (ray meets the plane at
  * height z).  Plain C11. */
 #ifndef XBV_JERSEY_H
 #define XBV_JERSEY_H
@@ -32,6 +32,7 @@ typedef struct {
     double search_radius_px;             /* pixels: bit regions farther from every team marker are not looked at */
     double max_rms_residual;             /* m, jersey fit */
     double reconstruct_dist;             /* m, previous-frame robot to take ID/angle from */
+    int max_reconstructed;               /* frames in a row a robot may live on reconstruction alone */
     double ball_robot_exclusion;         /* pixels: no ball this close to a team marker (jersey colours) */
 } xbv_jersey_params_t;
 
@@ -45,6 +46,7 @@ typedef struct {
     int reconstructed;
     double px, py;        /* image position of the team marker */
     double rms;           /* jersey fit residual, m */
+    int streak;           /* frames in a row reconstructed (0 = this frame's jersey was complete) */
 } xbv_robot_t;
 
 typedef struct {

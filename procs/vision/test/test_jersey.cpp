@@ -135,6 +135,17 @@ START_TEST(reconstruction_from_previous_frame)
     ck_assert_double_eq_tol(r[0].phi, 0.75, 1e-6);
     ck_assert_double_eq_tol(r[0].x, 0.54, 1e-9);
     ck_assert_int_eq(r[0].markers_seen, 0x10);
+    /* ten frames in a row on the team marker alone, then it is dropped */
+    {
+        xbv_jersey_state_t run = st;
+        int alive = 0;
+        for (int k = 0; k < 15; k++) {
+            reg.clear();
+            add_robot(reg, 1, 13, 0.54, 0.5, 0.8, 0xf);
+            alive += find(run, reg, r);
+        }
+        ck_assert_int_eq(alive, 8); /* two reconstructed frames came before: streaks 3..10 */
+    }
     /* the other team's robot at that place is not reconstructed from it */
     xbv_jersey_state_t st2 = st;
     reg.clear();

@@ -20,6 +20,7 @@ struct Options {
     std::string url, lut, calibration, config, frame_ch = "FRAME", seg_ch = "SEGMENTS", det_ch = "DETECTIONS";
     std::string classes;
     bool segments = true;
+    int camera_id = -1; /* -1 = every camera */
 };
 
 void usage(FILE *f)
@@ -35,18 +36,20 @@ void usage(FILE *f)
                "  --frame-channel CH    input (default FRAME)\n"
                "  --segments-channel CH / --detections-channel CH   outputs (default SEGMENTS / DETECTIONS)\n"
                "  --no-segments         do not publish SEGMENTS\n"
+               "  --camera-id N         only frames of this camera (one vision per calibrated camera; default all)\n"
                "  --lcm-url URL         LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
                "  --help\n");
 }
 
 int parse(int argc, char **argv, Options &o)
 {
-    enum { FRAME_CH = 256, SEG_CH, DET_CH, NO_SEG };
+    enum { FRAME_CH = 256, SEG_CH, DET_CH, NO_SEG, CAMERA };
     static const struct option longopts[] = {
         {"lut", required_argument, 0, 'l'},         {"calibration", required_argument, 0, 'c'},
         {"config", required_argument, 0, 'f'},      {"classes", required_argument, 0, 'k'},
         {"frame-channel", required_argument, 0, FRAME_CH}, {"segments-channel", required_argument, 0, SEG_CH},
         {"detections-channel", required_argument, 0, DET_CH}, {"no-segments", no_argument, 0, NO_SEG},
+        {"camera-id", required_argument, 0, CAMERA},
         {"lcm-url", required_argument, 0, 'u'},     {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     for (int c; (c = getopt_long(argc, argv, "", longopts, nullptr)) != -1;) {
@@ -59,6 +62,7 @@ int parse(int argc, char **argv, Options &o)
         case SEG_CH: o.seg_ch = optarg; break;
         case DET_CH: o.det_ch = optarg; break;
         case NO_SEG: o.segments = false; break;
+        case CAMERA: o.camera_id = atoi(optarg); break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
         default: usage(stderr); return -1;
@@ -114,6 +118,8 @@ struct Vision {
 void on_frame(const lcm_recv_buf_t *, const char *, const xb_frame_t *msg, void *user)
 {
     Vision *v = static_cast<Vision *>(user);
+    if (v->opt.camera_id >= 0 && msg->camera_id != v->opt.camera_id)
+        return; /* another camera's frame: its own vision process handles it */
     xb_proc_seq(&v->proc, &v->frame_seq, msg->seq);
     std::string err;
     if (!v->pipe->process_frame(*msg, err)) {

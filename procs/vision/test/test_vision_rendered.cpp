@@ -147,6 +147,18 @@ START_TEST(distorted_tilted_camera)
 }
 END_TEST
 
+/* The 1920x1200 camera option, all speeds up to 4 m/s. */
+START_TEST(camera_1920x1200)
+{
+    World w(1920, 1200);
+    xbv_lut_t lut = teach_rendered(w, 2, 10);
+    Figures f = run_band(w, lut, 0.0, 4.0, 4, 10, 24);
+    report("1920x1200, 0-4 m/s", f);
+    assert_accuracy(f, 0.99);
+    xbv_lut_free(&lut);
+}
+END_TEST
+
 START_TEST(empty_field_has_no_robots)
 {
     xb_render_scene_t s{};
@@ -169,5 +181,5 @@ int main(void)
     o.nofork = true;
     o.setup = setup;
     o.teardown = teardown;
-    return xb_check_main("vision_rendered", {up_to_2_mps, from_2_to_4_mps, distorted_tilted_camera, empty_field_has_no_robots}, o);
+    return xb_check_main("vision_rendered", {up_to_2_mps, from_2_to_4_mps, distorted_tilted_camera, camera_1920x1200, empty_field_has_no_robots}, o);
 }

@@ -119,6 +119,8 @@ void capture_loop(Capture *c)
         } else {
             f.mono_us = mono_us();
             f.index = index++;
+            if (f.index == 0)
+                next = f.mono_us; /* the schedule starts at the first frame, not at a slow open */
             c->ring.commit();
         }
         uint64_t one = 1;

@@ -178,6 +178,7 @@ int main(int argc, char **argv)
     /* The newest frame wins: a slow moment drops old frames instead of queueing them. */
     xb_frame_t_subscription_set_queue_capacity(sub, 2);
     int rc = xb_proc_run(&v.proc);
+    xb_frame_t_unsubscribe(v.proc.lcm, sub); /* outside any handler, as LCM 1.3.1 needs */
     xb_proc_destroy(&v.proc);
     return rc ? 1 : 0;
 }

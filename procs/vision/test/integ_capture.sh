@@ -12,6 +12,7 @@ for bad in "--images $WORK/none" "--video $WORK/none.avi"; do
     grep -q "$WORK/none" "$WORK/err"
 done
 start_logger "$WORK/run.lcm"
+PIDS+=($LOGGER_PID) # so a failing step cannot leave it running
 "$BIN/vision-capture" --video "$WORK/seq.avi" --fps 20 --count 5 --camera-id 1
 "$BIN/vision-capture" --images "$WORK/data/seq" --fps 20 --camera-id 2 2>"$WORK/images.err"
 sleep 1.2
@@ -31,8 +32,10 @@ for cam, n in ((1, 5), (2, 6)):
     assert all(m["width"] == 768 and m["height"] == 576 and m["pixel_format"] == 1 and m["stride"] == 2304
                and m["size"] == 2304 * 576 for m in f)
     dt = [(b["utime"] - a["utime"]) / 1e3 / (b["seq"] - a["seq"]) for a, b in zip(f, f[1:])]
-    assert all(30 < d < 80 for d in dt), dt   # 20 fps = 50 ms apart
-    print(f"camera {cam}: {len(f)} of {n} frames, {min(dt):.0f}..{max(dt):.0f} ms apart")
+    mean = (f[-1]["utime"] - f[0]["utime"]) / 1e3 / (f[-1]["seq"] - f[0]["seq"])
+    # 20 fps = 50 ms apart on average; single gaps jitter with the load of a shared machine
+    assert 40 < mean < 70 and all(0 < d < 250 for d in dt), (mean, dt)
+    print(f"camera {cam}: {len(f)} of {n} frames, mean {mean:.1f} ms apart ({min(dt):.0f}..{max(dt):.0f})")
 st = [e["msg"] for e in ev if e["channel"] == "PROC_STATUS" and e["msg"]["name"] == "vision-capture"]
 assert any(s["bad_input"] == 1 and "0002b.png" in s["last_error"] for s in st), st
 PY

@@ -12,6 +12,7 @@ N=20
     >"$WORK/teach.out"
 cat "$WORK/teach.out"
 start_logger "$WORK/run.lcm"
+PIDS+=($LOGGER_PID) # so a failing step cannot leave it running
 "$BIN/vision" --lut "$WORK/colors.lut" --calibration "$WORK/data/camera.yaml" 2>"$WORK/vision.err" &
 VISION=$!
 PIDS+=($VISION)

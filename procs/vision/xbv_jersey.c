@@ -36,23 +36,23 @@ void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ba
 
 static int in_range(double a, double lo, double hi) { return a >= lo && a <= hi; }
 
-/* Best rotation of the model markers roles[] onto cands[] (Procrustes), and the residual. */
-static double fit(const cand_t *c, const int *roles, int n, double *phi)
+/* Residual of the best rotation of the model markers roles[] onto cands[]
+ * (2-D Procrustes): with S = sum of dot and C = sum of cross products the
+ * best angle is atan2(C, S) and the squared residual sum |p|^2 + |m|^2 - 2|(S, C)|,
+ * so no trigonometry is needed to compare assignments. */
+static double fit(const cand_t *c, const int *roles, int n, double *sd_out, double *sc_out)
 {
-    double sc = 0, sd = 0;
+    double sc = 0, sd = 0, norms = 0;
     for (int i = 0; i < n; i++) {
         const double *m = XB_BIT_MARKER_POS[roles[i]];
         sd += m[0] * c[i].x + m[1] * c[i].y;
         sc += m[0] * c[i].y - m[1] * c[i].x;
+        norms += m[0] * m[0] + m[1] * m[1] + c[i].x * c[i].x + c[i].y * c[i].y;
     }
-    *phi = atan2(sc, sd);
-    double cs = cos(*phi), sn = sin(*phi), e = 0;
-    for (int i = 0; i < n; i++) {
-        const double *m = XB_BIT_MARKER_POS[roles[i]];
-        double ex = c[i].x - (cs * m[0] - sn * m[1]), ey = c[i].y - (sn * m[0] + cs * m[1]);
-        e += ex * ex + ey * ey;
-    }
-    return sqrt(e / n);
+    *sd_out = sd;
+    *sc_out = sc;
+    double e = norms - 2 * sqrt(sd * sd + sc * sc);
+    return sqrt((e > 0 ? e : 0) / n);
 }
 
 typedef struct {
@@ -88,10 +88,10 @@ static void search(const cand_t *c, int nc, int k, match_t *best)
             }
             if (!ok || (k < 4 && (code >> (2 * k)) != 0))
                 continue;
-            double phi, rms = fit(sel, roles, k, &phi);
+            double sd, sc, rms = fit(sel, roles, k, &sd, &sc);
             if (rms < best->rms) {
                 best->rms = rms;
-                best->phi = phi;
+                best->phi = atan2(sc, sd);
                 best->n = k;
                 memcpy(best->idx, idx, sizeof idx);
                 memcpy(best->roles, roles, sizeof roles);

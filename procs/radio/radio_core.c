@@ -1,0 +1,187 @@
+#include "radio_core.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+void radio_core_init(radio_core_t *c, const radio_config_t *cfg, radio_report_fn report, void *ctx)
+{
+    memset(c, 0, sizeof *c);
+    c->cfg = cfg;
+    c->report = report;
+    c->report_ctx = ctx;
+    for (int i = 0; i < RADIO_ROBOTS; i++)
+        radio_robot_init(&c->robot[i], xb_robot_addr(i / 16, i % 16));
+    xb_deframer_init(&c->rx);
+    xb_assembler_init(&c->rx_asm);
+}
+
+void radio_core_report(radio_core_t *c, int count, const char *fmt, ...)
+{
+    char msg[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (c->report)
+        c->report(c->report_ctx, count, msg);
+}
+
+static int refuse_all(radio_core_t *c, const char *channel, const xb_robot_cmd_t *m, const char *why)
+{
+    c->st.refused += m->num_commands;
+    radio_core_report(c, m->num_commands, "%s (agent '%s'): %s: %d commands refused", channel, m->source, why,
+           m->num_commands);
+    return m->num_commands;
+}
+
+int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd_t *m, int64_t now)
+{
+    const radio_owner_t *o = radio_owner_find(c->cfg, channel);
+    if (!o)
+        return refuse_all(c, channel, m, "channel not in the ownership table");
+    if (m->team != o->team)
+        return refuse_all(c, channel, m, m->team == 1 - o->team ? "message names the other team" : "bad team");
+    int refused = 0;
+    for (int k = 0; k < m->num_commands; k++) {
+        const xb_robot_command_t *cmd = &m->commands[k];
+        if (cmd->id < 0 || cmd->id > XB_MAX_ROBOT_ID || !(o->ids & (1u << cmd->id))) {
+            c->st.refused++;
+            refused++;
+            radio_core_report(c, 1, "%s (agent '%s') may not command %s robot %d: refused", channel, m->source,
+                   radio_team_name(o->team), cmd->id);
+            continue;
+        }
+        radio_want_t w;
+        const char *why = "";
+        int rc = radio_map_command(cmd, xb_robot_addr(o->team, cmd->id), &w, &why);
+        if (rc != XB_OK) {
+            c->st.invalid++;
+            refused++;
+            radio_core_report(c, 1, "%s (agent '%s'): %s robot %d: %s (%s): refused", channel, m->source,
+                   radio_team_name(o->team), cmd->id, why, xb_strerror(rc));
+            continue;
+        }
+        radio_robot_apply(&c->robot[o->team * 16 + cmd->id], &w, now);
+    }
+    return refused;
+}
+
+/* ---- the cycle ---- */
+
+typedef struct {
+    xb_packet_t p[RADIO_CYCLE_MAX_PACKETS];
+    int n;
+} cycle_buf_t;
+
+static bool put_msg(cycle_buf_t *b, const xb_msg_t *m)
+{
+    if (b->n + XB_MAX_PARTS > RADIO_CYCLE_MAX_PACKETS)
+        return false;
+    int k = xb_encode(m, 0, b->p + b->n);
+    if (k > 0)
+        b->n += k;
+    return k > 0;
+}
+
+static void housekeeping(radio_core_t *c, radio_robot_t *r, int64_t now)
+{
+    const radio_config_t *cfg = c->cfg;
+    if (r->active && (double)(now - r->last_cmd_utime) > cfg->command_timeout * 1e6) {
+        radio_robot_timeout(r);
+        c->st.timeouts++;
+        radio_core_report(c, 0, "%s robot %d: no command for %.0f ms: sending STOP", radio_team_name(xb_addr_team(r->addr)),
+               xb_addr_id(r->addr), cfg->command_timeout * 1e3);
+    }
+    int lost = radio_robot_expire(r, now, cfg->ack_timeout, cfg->ack_retries);
+    if (lost) {
+        c->st.ack_lost += lost;
+        radio_core_report(c, 0, "%s robot %d: %d command(s) not acknowledged after %d tries",
+               radio_team_name(xb_addr_team(r->addr)), xb_addr_id(r->addr), lost, cfg->ack_retries + 1);
+    }
+    if (r->active && r->have_aux && r->aux.state == RADIO_SLOT_IDLE &&
+        (double)(now - r->aux_sent_utime) >= cfg->aux_refresh * 1e6)
+        radio_robot_refresh_aux(r);
+}
+
+static void emit_slot(radio_core_t *c, cycle_buf_t *b, radio_robot_t *r, radio_slot_t *s, int64_t now)
+{
+    if (s->state != RADIO_SLOT_DUE)
+        return;
+    int k = radio_slot_emit(s, r, now, b->p + b->n, RADIO_CYCLE_MAX_PACKETS - b->n);
+    if (k <= 0) {
+        c->st.deferred++;
+        return;
+    }
+    b->n += k;
+    c->st.resent += s->tries > 1;
+    r->last_tx_utime = now;
+    if (s == &r->aux)
+        r->aux_sent_utime = now;
+}
+
+static void status_request(cycle_buf_t *b, radio_robot_t *r, int page, int64_t now)
+{
+    xb_msg_t m;
+    memset(&m, 0, sizeof m);
+    m.code = XB_CMD_STATUS_REQUEST;
+    m.dst = r->addr;
+    m.src = XB_ADDR_MASTER;
+    m.u.status_page = (uint8_t)page;
+    if (put_msg(b, &m))
+        r->last_tx_utime = now;
+}
+
+/* Page 1 first: the page 0 reply, which publishes STATUS, then carries fresh wheel speeds. */
+static void polls(radio_core_t *c, cycle_buf_t *b, int64_t now)
+{
+    for (int done = 0, tried = 0; done < c->cfg->polls_per_cycle && tried < RADIO_ROBOTS; tried++) {
+        radio_robot_t *r = &c->robot[c->poll_next];
+        c->poll_next = (c->poll_next + 1) % RADIO_ROBOTS;
+        if (!r->known)
+            continue;
+        status_request(b, r, XB_STATUS_PAGE_WHEELS, now);
+        status_request(b, r, XB_STATUS_PAGE_BASIC, now);
+        c->st.polls++;
+        done++;
+    }
+}
+
+size_t radio_core_cycle(radio_core_t *c, int64_t now, uint8_t *buf)
+{
+    cycle_buf_t b;
+    b.n = 0;
+    for (int i = 0; i < RADIO_ROBOTS; i++)
+        housekeeping(c, &c->robot[i], now);
+    /* Push: the motion packets first, so the whole team gets them back to back. */
+    for (int i = 0; i < RADIO_ROBOTS; i++) {
+        radio_robot_t *r = &c->robot[i];
+        if (!r->active || !r->have_motion)
+            continue;
+        xb_msg_t m = r->motion;
+        m.want_ack = c->cfg->ack_all;
+        if (put_msg(&b, &m))
+            r->last_tx_utime = now;
+    }
+    for (int i = 0; i < RADIO_ROBOTS; i++) {
+        radio_robot_t *r = &c->robot[i];
+        emit_slot(c, &b, r, &r->stop, now);
+        emit_slot(c, &b, r, &r->path, now);
+        emit_slot(c, &b, r, &r->aux, now);
+        /* A robot running a path hears nothing else: keep its radio watchdog fed. */
+        if (r->active && !r->have_motion && (double)(now - r->last_tx_utime) >= c->cfg->keepalive * 1e6)
+            status_request(&b, r, XB_STATUS_PAGE_BASIC, now);
+    }
+    polls(c, &b, now);
+    for (int i = 0; i < b.n; i++) {
+        xb_frame_packet(&b.p[i], buf + (size_t)i * XB_FRAME_LEN);
+        c->st.sent[XB_CMD_CODE(b.p[i].cmd)]++;
+    }
+    size_t bytes = (size_t)b.n * XB_FRAME_LEN;
+    c->st.cycles++;
+    c->st.packets_out += b.n;
+    c->st.bytes_out += (int64_t)bytes;
+    if ((int64_t)bytes > c->st.max_cycle_bytes)
+        c->st.max_cycle_bytes = (int64_t)bytes;
+    return bytes;
+}

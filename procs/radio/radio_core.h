@@ -1,0 +1,75 @@
+/* The radio's logic, free of I/O (§3.5.1, §4.1): commands from agent
+ * channels in (ownership checked), one cycle's framed bytes out (push mode:
+ * every commanded robot's motion packet first, then the one-shot commands,
+ * then the round-robin status polls), reply bytes in (deframed and decoded
+ * exactly as on the serial line), robot_status_t out.  Times are passed in by
+ * the caller (µs); nothing here reads a clock. */
+#ifndef RADIO_CORE_H
+#define RADIO_CORE_H
+#include <stddef.h>
+#include <stdint.h>
+
+#include "radio_config.h"
+#include "radio_robot.h"
+#include "xb_robot_cmd_t.h"
+#include "xb_robot_status_t.h"
+
+#define RADIO_CYCLE_MAX_PACKETS 512
+#define RADIO_CYCLE_MAX_BYTES (RADIO_CYCLE_MAX_PACKETS * XB_FRAME_LEN)
+#define RADIO_CODES (XB_CMD_LAST_MASTER + 1)
+
+typedef struct {
+    int64_t cycles, bytes_out, packets_out, max_cycle_bytes;
+    int64_t sent[RADIO_CODES];  /* packets per command code */
+    int64_t acked[RADIO_CODES]; /* ACKs per command code */
+    int64_t nacked;             /* ACKs saying "not accepted" */
+    int64_t ack_lost;           /* one-shot messages given up after the retries */
+    int64_t resent;             /* one-shot emissions after the first */
+    int64_t refused;            /* commands refused by the ownership table */
+    int64_t invalid;            /* commands with values the wire cannot hold */
+    int64_t timeouts;           /* robots stopped because their agent went quiet */
+    int64_t polls, status_out, replies, replies_bad, unexpected, deferred;
+} radio_stats_t;
+
+/* Report sink: count bad-input events described by msg (0: a notice, not bad input). */
+typedef void (*radio_report_fn)(void *ctx, int count, const char *msg);
+
+typedef struct {
+    const radio_config_t *cfg;
+    radio_robot_t robot[RADIO_ROBOTS];
+    int poll_next;
+    xb_deframer_t rx;
+    xb_assembler_t rx_asm;
+    uint32_t rx_rejected_seen;
+    int64_t status_seq;
+    radio_stats_t st;
+    radio_report_fn report;
+    void *report_ctx;
+} radio_core_t;
+
+void radio_core_init(radio_core_t *c, const radio_config_t *cfg, radio_report_fn report, void *ctx);
+
+/* One robot_cmd_t received on channel at now.  Returns the commands refused
+ * (ownership or values), each reported. */
+int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd_t *m, int64_t now);
+
+/* Builds the bytes of the cycle at now into buf (RADIO_CYCLE_MAX_BYTES);
+ * returns their count (a multiple of XB_FRAME_LEN). */
+size_t radio_core_cycle(radio_core_t *c, int64_t now, uint8_t *buf);
+
+/* Reply bytes from the line.  Writes up to max decoded statuses to out and
+ * returns how many. */
+int radio_core_rx(radio_core_t *c, const uint8_t *bytes, size_t n, int64_t now, xb_robot_status_t *out, int max);
+
+/* Reports count bad-input events through the report sink. */
+void radio_core_report(radio_core_t *c, int count, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* The line was reopened: a half-received reply is gone. */
+void radio_core_link_reset(radio_core_t *c);
+
+/* Line time of n bytes at baud (8N1: 10 bits a byte), seconds. */
+double radio_airtime(size_t bytes, int baud);
+
+/* One line "key=value ..." of the counters, for logs and tests. */
+void radio_stats_format(const radio_stats_t *s, char *buf, size_t len);
+#endif

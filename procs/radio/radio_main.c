@@ -1,0 +1,274 @@
+/* radio: COMMANDS_<team> of any number of agents -> RoboCon packets on the
+ * serial modem (libserialport) or on PACKETS for the simulator; robots'
+ * replies (serial line or PACKETS_REPLY) -> STATUS.  Thin wiring around
+ * radio_core; see docs/radio.md. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "radio_core.h"
+#include "radio_link.h"
+#include "xb_params.h"
+#include "xb_proc.h"
+#include "xb_radio_packet_t.h"
+
+#define MAX_SEQ_CHANNELS 32
+#define REPORT_LINES_PER_S 10
+
+typedef struct {
+    char name[64];
+    xb_seq_t seq;
+} chan_seq_t;
+
+typedef struct {
+    xb_proc_t proc;
+    radio_config_t cfg;
+    radio_core_t core;
+    bool sim;
+    radio_link_t link;
+    bool link_was_up;
+    int64_t packets_seq;
+    xb_seq_t reply_seq;
+    chan_seq_t chans[MAX_SEQ_CHANNELS];
+    int num_chans;
+    double stats_every;
+    int64_t next_stats_utime, report_window_utime;
+    int report_lines;
+} radio_app_t;
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: radio (--serial PORT [--baud N] | --sim | --tty-raw PATH) [options]\n"
+            "  --serial PORT    serial modem through libserialport (e.g. /dev/ttyUSB0)\n"
+            "  --baud N         line speed, default 115200\n"
+            "  --sim            publish PACKETS, read PACKETS_REPLY (the simulator)\n"
+            "  --tty-raw PATH   TEST ONLY: open a tty (a socat pty) with termios, bypassing\n"
+            "                   libserialport, which cannot open a Linux pty\n"
+            "  --config FILE    ownership and timing, default $XB_CONFIG_DIR/radio.cfg\n"
+            "  --lcm-url URL    LCM provider, default $LCM_DEFAULT_URL\n"
+            "  --stats-every S  print the counters to stderr every S seconds (0: at exit only)\n"
+            "  --help\n");
+}
+
+/* Bad input is always counted; stderr gets the first few lines each second. */
+static void on_report(void *ctx, int count, const char *msg)
+{
+    radio_app_t *a = ctx;
+    int64_t now = xb_now_utime();
+    if (now - a->report_window_utime >= 1000000) {
+        a->report_window_utime = now;
+        a->report_lines = 0;
+    }
+    bool loud = a->report_lines++ < REPORT_LINES_PER_S;
+    if (count == 0) {
+        if (loud)
+            fprintf(stderr, "radio: %s\n", msg);
+        return;
+    }
+    if (loud) {
+        xb_proc_bad_input(&a->proc, "%s", msg);
+        count--;
+    } else {
+        snprintf(a->proc.last_error, sizeof a->proc.last_error, "%s", msg);
+    }
+    a->proc.bad_input += count;
+}
+
+static xb_seq_t *channel_seq(radio_app_t *a, const char *channel)
+{
+    for (int i = 0; i < a->num_chans; i++)
+        if (!strcmp(a->chans[i].name, channel))
+            return &a->chans[i].seq;
+    if (a->num_chans == MAX_SEQ_CHANNELS)
+        return NULL;
+    chan_seq_t *c = &a->chans[a->num_chans++];
+    snprintf(c->name, sizeof c->name, "%s", channel);
+    return &c->seq;
+}
+
+static void on_commands(const lcm_recv_buf_t *rbuf, const char *channel, const xb_robot_cmd_t *m, void *ctx)
+{
+    (void)rbuf;
+    radio_app_t *a = ctx;
+    xb_seq_t *s = channel_seq(a, channel);
+    if (s)
+        xb_proc_seq(&a->proc, s, m->seq);
+    radio_core_commands(&a->core, channel, m, xb_now_utime());
+}
+
+static void publish_statuses(radio_app_t *a, const uint8_t *bytes, size_t n, int64_t now)
+{
+    xb_robot_status_t st[64];
+    int k = radio_core_rx(&a->core, bytes, n, now, st, 64);
+    for (int i = 0; i < k; i++) {
+        xb_robot_status_t_publish(a->proc.lcm, "STATUS", &st[i]);
+        a->proc.messages_out++;
+    }
+}
+
+static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, const xb_radio_packet_t *m, void *ctx)
+{
+    (void)rbuf;
+    (void)channel;
+    radio_app_t *a = ctx;
+    xb_proc_seq(&a->proc, &a->reply_seq, m->seq);
+    if (m->num_bytes % XB_FRAME_LEN)
+        xb_proc_bad_input(&a->proc, "PACKETS_REPLY: %d bytes, not a multiple of %d (decoding them anyway)",
+                          m->num_bytes, XB_FRAME_LEN);
+    publish_statuses(a, m->bytes, (size_t)m->num_bytes, xb_now_utime());
+}
+
+static void serial_cycle(radio_app_t *a, const uint8_t *buf, size_t n, int64_t now)
+{
+    bool up = radio_link_ensure(&a->link, now);
+    if (up && !a->link_was_up) {
+        fprintf(stderr, "radio: %s reopened after %.3f s (open #%lld)\n", a->link.path, a->link.last_outage,
+                (long long)a->link.opens);
+        radio_core_link_reset(&a->core);
+    }
+    uint8_t rx[4096];
+    ssize_t k;
+    while (up && (k = radio_link_read(&a->link, rx, sizeof rx, now)) > 0)
+        publish_statuses(a, rx, (size_t)k, now);
+    /* Half a cycle at most on the line: stale commands are dropped, not queued. */
+    radio_link_write(&a->link, buf, n, (int)(a->cfg.cycle * 500), now);
+    if (a->link_was_up && a->link.fd < 0)
+        fprintf(stderr, "radio: %s; reconnecting\n", a->link.last_error);
+    a->link_was_up = a->link.fd >= 0;
+}
+
+static void print_stats(radio_app_t *a)
+{
+    char line[2048];
+    radio_stats_format(&a->core.st, line, sizeof line);
+    fprintf(stderr, "radio: stats %s", line);
+    if (!a->sim)
+        fprintf(stderr, " link_opens=%lld link_losses=%lld bytes_dropped=%lld", (long long)a->link.opens,
+                (long long)a->link.losses, (long long)a->link.bytes_dropped);
+    fprintf(stderr, "\n");
+}
+
+static void on_cycle(void *ctx, int64_t now)
+{
+    radio_app_t *a = ctx;
+    static uint8_t buf[RADIO_CYCLE_MAX_BYTES];
+    size_t n = radio_core_cycle(&a->core, now, buf);
+    if (a->sim) {
+        if (n) {
+            xb_radio_packet_t m = {.utime = now, .seq = a->packets_seq++, .num_bytes = (int32_t)n, .bytes = buf};
+            xb_radio_packet_t_publish(a->proc.lcm, "PACKETS", &m);
+            a->proc.messages_out++;
+        }
+    } else {
+        serial_cycle(a, buf, n, now);
+    }
+    if (a->stats_every > 0 && now >= a->next_stats_utime) {
+        print_stats(a);
+        a->next_stats_utime = now + (int64_t)(a->stats_every * 1e6);
+    }
+}
+
+/* §4.1: the thesis pushes the whole team in about 3 ms. */
+static void report_airtime(const radio_app_t *a, int baud)
+{
+    for (int t = 0; t < RADIO_TEAMS; t++) {
+        int robots = 0;
+        for (int i = 0; i < a->cfg.num_owners; i++)
+            if (a->cfg.owners[i].team == t)
+                robots += __builtin_popcount(a->cfg.owners[i].ids);
+        if (!robots)
+            continue;
+        size_t bytes = (size_t)robots * XB_FRAME_LEN;
+        fprintf(stderr, "radio: push of %d %s robots = %zu bytes = %.2f ms at %d baud (3 ms needs >= %.0f baud)\n",
+                robots, radio_team_name(t), bytes, radio_airtime(bytes, baud) * 1e3, baud,
+                (double)bytes * 10.0 / 0.003);
+    }
+}
+
+typedef struct {
+    const char *serial, *tty_raw, *config, *lcm_url;
+    int baud;
+    bool sim;
+    double stats_every;
+} radio_opts_t;
+
+static int parse_opts(int argc, char **argv, radio_opts_t *o)
+{
+    static const struct option longopts[] = {
+        {"serial", required_argument, 0, 's'},  {"baud", required_argument, 0, 'b'},
+        {"sim", no_argument, 0, 'S'},           {"tty-raw", required_argument, 0, 't'},
+        {"config", required_argument, 0, 'c'},  {"lcm-url", required_argument, 0, 'l'},
+        {"stats-every", required_argument, 0, 'e'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0},
+    };
+    memset(o, 0, sizeof *o);
+    o->baud = 115200;
+    int c;
+    while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
+        switch (c) {
+        case 's': o->serial = optarg; break;
+        case 'b': o->baud = atoi(optarg); break;
+        case 'S': o->sim = true; break;
+        case 't': o->tty_raw = optarg; break;
+        case 'c': o->config = optarg; break;
+        case 'l': o->lcm_url = optarg; break;
+        case 'e': o->stats_every = atof(optarg); break;
+        case 'h': usage(stdout); exit(0);
+        default: usage(stderr); return -1;
+        }
+    }
+    int backends = (o->serial != NULL) + (o->tty_raw != NULL) + o->sim;
+    if (optind != argc || backends != 1 || o->baud <= 0) {
+        fprintf(stderr, "radio: give exactly one of --serial PORT, --sim, --tty-raw PATH (and a positive --baud)\n");
+        usage(stderr);
+        return -1;
+    }
+    return 0;
+}
+
+static int setup(radio_app_t *a, const radio_opts_t *o)
+{
+    char path[1024], err[512];
+    if (!o->config)
+        snprintf(path, sizeof path, "%s/radio.cfg", xb_config_dir());
+    if (radio_config_load(o->config ? o->config : path, &a->cfg, err, sizeof err)) {
+        fprintf(stderr, "radio: %s\n", err);
+        return -1;
+    }
+    a->sim = o->sim;
+    a->stats_every = o->stats_every;
+    radio_core_init(&a->core, &a->cfg, on_report, a);
+    if (!a->sim) {
+        radio_link_init(&a->link, o->serial ? RADIO_LINK_SERIAL : RADIO_LINK_TTY_RAW, o->serial ? o->serial : o->tty_raw,
+                        o->baud);
+        if (radio_link_open(&a->link, xb_now_utime())) {
+            fprintf(stderr, "radio: %s\n", a->link.last_error);
+            return -1;
+        }
+        a->link_was_up = true;
+        report_airtime(a, o->baud);
+    }
+    if (xb_proc_init(&a->proc, "radio", o->lcm_url))
+        return -1;
+    xb_robot_cmd_t_subscribe(a->proc.lcm, "COMMANDS_.*", on_commands, a);
+    if (a->sim)
+        xb_radio_packet_t_subscribe(a->proc.lcm, "PACKETS_REPLY", on_reply, a);
+    return xb_proc_add_timer(&a->proc, a->cfg.cycle, on_cycle, a);
+}
+
+int main(int argc, char **argv)
+{
+    radio_opts_t o;
+    if (parse_opts(argc, argv, &o))
+        return 2;
+    static radio_app_t app;
+    if (setup(&app, &o))
+        return 1;
+    int rc = xb_proc_run(&app.proc);
+    print_stats(&app);
+    if (!app.sim)
+        radio_link_close(&app.link);
+    xb_proc_destroy(&app.proc);
+    return rc ? 1 : 0;
+}

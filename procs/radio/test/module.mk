@@ -1,0 +1,9 @@
+# procs/radio/test/: unit tests of the radio (Check), the pty relay and the
+# LCM test driver used by the integration tests, the cycle benchmark.
+RADIO_TEST_UTIL := $(BUILD)/obj/procs/radio/test/radio_test_util.o
+$(BUILD)/obj/procs/radio/test/%.o: CFLAGS += -Iprocs/radio
+
+$(BUILD)/test/test_radio_%: $(BUILD)/obj/procs/radio/test/test_radio_%.o $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(BUILD)/test/test_radio_map $(BUILD)/test/test_radio_core

@@ -74,11 +74,11 @@ ssize_t radio_fd_read(int fd, void *buf, size_t cap)
         }
         if (k < 0 && errno == EINTR)
             continue;
-        if (k < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+        /* Raw mode with VMIN = VTIME = 0 reads 0 when nothing is waiting. */
+        if (k == 0 || errno == EAGAIN || errno == EWOULDBLOCK)
             break;
-        return -1; /* EOF or EIO: the other end of the line is gone */
+        return -1; /* EIO: the other end of the line is gone */
     }
-    /* A pty whose master closed can read as "nothing waiting" before EIO. */
     if (got == 0 && radio_fd_hung_up(fd))
         return -1;
     return (ssize_t)got;

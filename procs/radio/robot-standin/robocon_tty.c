@@ -167,7 +167,7 @@ static void try_reopen(standin_t *s, uint32_t ms)
     next_ms = ms + 50;
     if (s->fd >= 0) {
         s->reopens++;
-        fprintf(stderr, "robocon-tty: %s reopened\n", s->tty);
+        fprintf(stderr, "robocon-tty: %s reopened at %u ms\n", s->tty, ms);
     }
 }
 

@@ -13,3 +13,9 @@ $(BUILD)/bin/radio-cmd: $(BUILD)/obj/procs/radio/test/radio_cmd.o $(BUILD)/obj/p
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $(filter %.o,$^) $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/radio-cmd
+$(BUILD)/bin/pty-relay: $(BUILD)/obj/procs/radio/test/pty_relay.o
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< -lutil
+BINS += $(BUILD)/bin/pty-relay
+
+INTEG_TESTS += $(sort $(wildcard procs/radio/test/test_radio_*.sh))

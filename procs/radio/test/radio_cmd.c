@@ -58,9 +58,9 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch, const xb_robot_s
     a->statuses++;
     if (a->print_status)
         printf("status team=%d id=%d level=%d watchdog=%d ball=%d busy=%d battery=%.1f accepted=%d rejected=%d "
-               "wheel=%.2f,%.2f,%.2f\n",
+               "wheel=%.2f,%.2f,%.2f utime=%lld\n",
                s->team, s->id, s->level, s->watchdog, s->ball, s->busy, s->battery, s->accepted, s->rejected,
-               s->wheel_speed[0], s->wheel_speed[1], s->wheel_speed[2]);
+               s->wheel_speed[0], s->wheel_speed[1], s->wheel_speed[2], (long long)s->utime);
     if (a->have_want && cmdp_status_matches(&a->want, s))
         a->matched = true;
 }

@@ -173,6 +173,14 @@ static void on_cycle(void *ctx, int64_t now)
 /* §4.1: the thesis pushes the whole team in about 3 ms. */
 static void report_airtime(const radio_app_t *a, int baud)
 {
+    int all = 0;
+    for (int i = 0; i < a->cfg.num_owners; i++)
+        all += __builtin_popcount(a->cfg.owners[i].ids);
+    /* Every robot's motion packet plus one poll (two requests) each cycle. */
+    double line = radio_airtime((size_t)(all + 2 * a->cfg.polls_per_cycle) * XB_FRAME_LEN, baud);
+    if (line > a->cfg.cycle)
+        fprintf(stderr, "radio: warning: a cycle for all %d owned robots takes %.1f ms of line time at %d baud, "
+                "more than the %.0f ms cycle\n", all, line * 1e3, baud, a->cfg.cycle * 1e3);
     for (int t = 0; t < RADIO_TEAMS; t++) {
         int robots = 0;
         for (int i = 0; i < a->cfg.num_owners; i++)

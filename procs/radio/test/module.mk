@@ -5,8 +5,8 @@ $(BUILD)/obj/procs/radio/test/%.o: CFLAGS += -Iprocs/radio
 
 $(BUILD)/test/test_radio_%: $(BUILD)/obj/procs/radio/test/test_radio_%.o $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS)
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS)
-UNIT_TESTS += $(BUILD)/test/test_radio_map $(BUILD)/test/test_radio_core
+	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS) -lutil
+UNIT_TESTS += $(BUILD)/test/test_radio_map $(BUILD)/test/test_radio_core $(BUILD)/test/test_radio_link
 
 # Test tools: radio-cmd (an agent publishing COMMANDS_*), pty-relay (a lossy line).
 $(BUILD)/bin/radio-cmd: $(BUILD)/obj/procs/radio/test/radio_cmd.o $(BUILD)/obj/procs/radio/test/radio_cmd_parse.o $(XB_LIBS)
@@ -19,3 +19,8 @@ $(BUILD)/bin/pty-relay: $(BUILD)/obj/procs/radio/test/pty_relay.o
 BINS += $(BUILD)/bin/pty-relay
 
 INTEG_TESTS += $(sort $(wildcard procs/radio/test/test_radio_*.sh))
+
+$(BUILD)/bench/bench_radio_cycle: $(BUILD)/obj/procs/radio/test/bench_radio_cycle.o $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS) -lutil
+BENCHES += $(BUILD)/bench/bench_radio_cycle

@@ -70,8 +70,15 @@ xb_msg_t rt_reply_msg(int code, uint8_t robot)
     return m;
 }
 
-int rt_run_suite(Suite *s)
+int rt_run_tests(const char *name, void (*setup)(void), void (*teardown)(void), const TTest *tests[])
 {
+    Suite *s = suite_create(name);
+    TCase *tc = tcase_create(name);
+    if (setup || teardown)
+        tcase_add_checked_fixture(tc, setup, teardown);
+    for (int i = 0; tests[i]; i++)
+        tcase_add_test(tc, tests[i]);
+    suite_add_tcase(s, tc);
     SRunner *sr = srunner_create(s);
     srunner_run_all(sr, CK_NORMAL);
     int failed = srunner_ntests_failed(sr);

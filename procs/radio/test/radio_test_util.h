@@ -30,7 +30,8 @@ void rt_cmd_init(xb_robot_cmd_t *m, xb_robot_command_t *cmds, int n, int team, i
 /* A robot -> master reply of the given code, fields zero. */
 xb_msg_t rt_reply_msg(int code, uint8_t robot);
 
-/* Runs a Check suite; the process exit status. */
-struct Suite;
-int rt_run_suite(struct Suite *s);
+/* Runs the NULL-terminated tests as one Check suite with an optional
+ * fixture; returns the process exit status. */
+struct TTest;
+int rt_run_tests(const char *name, void (*setup)(void), void (*teardown)(void), const struct TTest *tests[]);
 #endif

@@ -314,18 +314,17 @@ END_TEST
 
 int main(void)
 {
-    Suite *s = suite_create("radio_core");
-    TCase *tc = tcase_create("core");
-    tcase_add_checked_fixture(tc, setup, NULL);
-    tcase_add_test(tc, push_sixteen_robots_motion_first);
-    tcase_add_test(tc, ownership_refuses_other_team_and_foreign_ids);
-    tcase_add_test(tc, lissajous_sent_once_resent_until_acked);
-    tcase_add_test(tc, one_shot_given_up_after_retries);
-    tcase_add_test(tc, timeout_sends_acknowledged_stop);
-    tcase_add_test(tc, status_pages_become_robot_status);
-    tcase_add_test(tc, corrupt_replies_counted_and_resynchronised);
-    tcase_add_test(tc, aux_refresh_never_kicks_twice);
-    tcase_add_test(tc, path_robot_gets_keepalive);
-    suite_add_tcase(s, tc);
-    return rt_run_suite(s);
+    const TTest *tests[] = {
+        push_sixteen_robots_motion_first,
+        ownership_refuses_other_team_and_foreign_ids,
+        lissajous_sent_once_resent_until_acked,
+        one_shot_given_up_after_retries,
+        timeout_sends_acknowledged_stop,
+        status_pages_become_robot_status,
+        corrupt_replies_counted_and_resynchronised,
+        aux_refresh_never_kicks_twice,
+        path_robot_gets_keepalive,
+        NULL,
+    };
+    return rt_run_tests("radio_core", setup, NULL, tests);
 }

@@ -115,12 +115,11 @@ END_TEST
 
 int main(void)
 {
-    Suite *s = suite_create("radio_link");
-    TCase *tc = tcase_create("link");
-    tcase_add_checked_fixture(tc, setup, teardown);
-    tcase_add_test(tc, bytes_both_ways);
-    tcase_add_test(tc, vanished_port_reopened_on_first_retry);
-    tcase_add_test(tc, missing_port_named_in_error);
-    suite_add_tcase(s, tc);
-    return rt_run_suite(s);
+    const TTest *tests[] = {
+        bytes_both_ways,
+        vanished_port_reopened_on_first_retry,
+        missing_port_named_in_error,
+        NULL,
+    };
+    return rt_run_tests("radio_link", setup, teardown, tests);
 }

@@ -218,15 +218,15 @@ END_TEST
 
 int main(void)
 {
-    Suite *s = suite_create("radio_map");
-    TCase *tc = tcase_create("map");
-    tcase_add_test(tc, lissajous_seconds_to_ticks);
-    tcase_add_test(tc, lissajous_out_of_range_refused);
-    tcase_add_test(tc, motion_levels_map_to_codes);
-    tcase_add_test(tc, values_beyond_the_wire_refused);
-    tcase_add_test(tc, track_elements_and_aux);
-    tcase_add_test(tc, config_shipped_files_load);
-    tcase_add_test(tc, config_errors_name_the_problem);
-    suite_add_tcase(s, tc);
-    return rt_run_suite(s);
+    const TTest *tests[] = {
+        lissajous_seconds_to_ticks,
+        lissajous_out_of_range_refused,
+        motion_levels_map_to_codes,
+        values_beyond_the_wire_refused,
+        track_elements_and_aux,
+        config_shipped_files_load,
+        config_errors_name_the_problem,
+        NULL,
+    };
+    return rt_run_tests("radio_map", NULL, NULL, tests);
 }

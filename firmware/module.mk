@@ -17,8 +17,8 @@ $(BUILD)/obj-fwhost/%.o: %.c $(GEN)/xb_robot_defaults.h
 	@mkdir -p $(@D)
 	$(CC) $(FW_CFLAGS) $(shell pkg-config --cflags check 2>/dev/null) $(DEPFLAGS) -c $< -o $@
 
-# Check's assertion macros pass floats to printf-like code.
-$(BUILD)/obj-fwhost/firmware/test/%.o: FW_DOUBLE_PROMOTION :=
+# Check's assertion macros pass floats to printf-like code; tests use M_PI.
+$(BUILD)/obj-fwhost/firmware/test/%.o: FW_DOUBLE_PROMOTION := -D_DEFAULT_SOURCE
 
 $(ROBOCON_HOST_LIB): $(FW_HOST_OBJS)
 	@rm -f $@; ar rcs $@ $^

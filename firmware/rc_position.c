@@ -19,6 +19,21 @@ void rc_position_hold(rc_position_t *c, rc_pose_t target)
     c->ff[0] = c->ff[1] = c->ff[2] = 0.0f;
 }
 
+void rc_position_follow(rc_position_t *c, rc_pose_t from, rc_pose_t next, float T)
+{
+    c->target = from;
+    c->ff[0] = (next.x - from.x) / T;
+    c->ff[1] = (next.y - from.y) / T;
+    c->ff[2] = (next.phi - from.phi) / T;
+}
+
+void rc_position_advance(rc_position_t *c, float dt)
+{
+    c->target.x += c->ff[0] * dt;
+    c->target.y += c->ff[1] * dt;
+    c->target.phi += c->ff[2] * dt;
+}
+
 static void limit2(float *x, float *y, float lim)
 {
     float n = sqrtf(*x * *x + *y * *y);

@@ -16,6 +16,11 @@ typedef struct {
 } rc_position_t;
 
 void rc_position_hold(rc_position_t *c, rc_pose_t target);
+/* A new path set-point `next` one generator period T ahead: the target
+ * restarts at `from` and moves toward `next` at the fed-forward velocity. */
+void rc_position_follow(rc_position_t *c, rc_pose_t from, rc_pose_t next, float T);
+/* Move the target along the fed-forward velocity for dt. */
+void rc_position_advance(rc_position_t *c, float dt);
 /* Body velocity (robot frame vx, vy, omega) that drives pose to the target. */
 void rc_position_step(const rc_position_t *c, const rc_params_t *p, rc_pose_t pose, float body[3]);
 /* The characteristic alone: speed for distance d (>= 0) with gain k. */

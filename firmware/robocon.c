@@ -50,7 +50,7 @@ void robocon_get_status(const robocon_t *rc, xb_status_basic_t *out)
         f |= XB_STATUS_WATCHDOG;
     if (h->light_barrier(h->ctx))
         f |= XB_STATUS_BALL;
-    if (rc->level >= XB_LEVEL_LOCAL_POSITION)
+    if (rc->level == XB_LEVEL_LOCAL_POSITION || (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running))
         f |= XB_STATUS_BUSY;
     out->level = rc->level;
     out->flags = f;
@@ -129,6 +129,13 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
         enter_level(rc, XB_LEVEL_LOCAL_POSITION);
         return true;
     }
+    case XB_CMD_LISSAJOUS:
+        if (!rc_liss_start(&rc->liss, &m->u.liss))
+            return false;
+        rc->path_origin = rc->path_sp = rc->odom.pose;
+        rc_position_hold(&rc->position, rc->path_sp);
+        enter_level(rc, XB_LEVEL_LISSAJOUS);
+        return true;
     case XB_CMD_PARAM:
         return rc_params_set(&rc->prm, m->u.param.id, m->u.param.value);
     default:
@@ -174,6 +181,24 @@ static void radio_poll(robocon_t *rc)
     for (int n = 0; n < 256 && rc->hal->radio_read(rc->hal->ctx, &byte) == 1; n++)
         if (xb_deframer_push(&rc->deframer, byte, &p) == 1)
             on_packet(rc, &p);
+}
+
+/* ---------------- path generators (20 ms) ---------------- */
+
+static void path_next(robocon_t *rc, rc_pose_t next)
+{
+    rc_position_follow(&rc->position, rc->path_sp, next, (float)rc->prm.generator_us * 1e-6f);
+    rc->path_sp = next;
+}
+
+static void generator_tick(robocon_t *rc)
+{
+    if (rc->level == XB_LEVEL_LISSAJOUS) {
+        if (rc_liss_tick(&rc->liss))
+            path_next(rc, rc_pose_offset(rc->path_origin, rc->liss.x, rc->liss.y, rc->liss.phi));
+        else
+            rc_position_hold(&rc->position, rc->path_sp);
+    }
 }
 
 /* ---------------- control levels (Abb. 3.23) ---------------- */
@@ -228,8 +253,10 @@ static void control(robocon_t *rc)
     case XB_LEVEL_BODY_VELOCITY:
         body_velocity_loop(rc, rc->body_ref, u_bat, volts);
         break;
+    case XB_LEVEL_LISSAJOUS:
     case XB_LEVEL_LOCAL_POSITION: {
         float body[3];
+        rc_position_advance(&rc->position, rc->prm.dt);
         rc_position_step(&rc->position, &rc->prm, rc->odom.pose, body);
         body_velocity_loop(rc, body, u_bat, volts);
         break;
@@ -279,7 +306,9 @@ void robocon_step(robocon_t *rc)
     radio_poll(rc);
     watchdog_check(rc);
     rc->gen_accum_us += rc->prm.cycle_us;
-    if (rc->gen_accum_us >= rc->prm.generator_us)
+    if (rc->gen_accum_us >= rc->prm.generator_us) {
         rc->gen_accum_us -= rc->prm.generator_us;
+        generator_tick(rc);
+    }
     control(rc);
 }

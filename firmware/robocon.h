@@ -20,6 +20,7 @@
 
 #include "hal/hal.h"
 #include "rc_dynamics.h"
+#include "rc_lissajous.h"
 #include "rc_params.h"
 #include "rc_odometry.h"
 #include "rc_position.h"
@@ -41,6 +42,9 @@ typedef struct {
     rc_odom_t odom;
     rc_dyn_t dyn;
     rc_position_t position;
+    rc_liss_t liss;
+    rc_pose_t path_origin;    /* odometry pose where the running figure started */
+    rc_pose_t path_sp;        /* newest generator set-point, odometry frame */
     float pwm[3];             /* last duty written */
 
     uint32_t now_ms;          /* hal->millis at this step */

@@ -50,8 +50,15 @@ void robocon_get_status(const robocon_t *rc, xb_status_basic_t *out)
         f |= XB_STATUS_WATCHDOG;
     if (h->light_barrier(h->ctx))
         f |= XB_STATUS_BALL;
-    if (rc->level == XB_LEVEL_LOCAL_POSITION || (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running))
+    if (rc->level == XB_LEVEL_LOCAL_POSITION || (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running) ||
+        (rc->level == XB_LEVEL_TRACK && rc->track.running))
         f |= XB_STATUS_BUSY;
+    if (rc->aux.ready)
+        f |= XB_STATUS_KICKER_READY;
+    if (rc->aux.dribbling)
+        f |= XB_STATUS_DRIBBLER;
+    if (rc->track.len >= RC_TRACK_QUEUE)
+        f |= XB_STATUS_QUEUE_FULL;
     out->level = rc->level;
     out->flags = f;
     out->battery = clamp_range(h->battery(h->ctx), 0.0f, 25.5f);
@@ -85,6 +92,9 @@ static void stop_motion(robocon_t *rc)
         rc->wheel[i].speed_ref = 0.0f;
     }
     memset(rc->body_ref, 0, sizeof rc->body_ref);
+    rc_track_reset(&rc->track, rc->odom.pose);
+    rc->liss.running = false;
+    rc->aux.shot_armed = rc->aux.dribble_forced = false;
 }
 
 /* Levels from BODY_VELOCITY up run on the dynamics controller; entering
@@ -98,6 +108,24 @@ static void enter_level(robocon_t *rc, uint8_t level)
         rc_dyn_reset(&rc->dyn, w, &rc->prm);
     }
     rc->level = level;
+}
+
+/* Track elements: a chained one queues behind the running element, any
+ * other replaces the queue; entering the level starts at the measured pose. */
+static bool start_track(robocon_t *rc, const xb_track_params_t *e)
+{
+    bool entering = rc->level != XB_LEVEL_TRACK;
+    if (entering)
+        rc_track_reset(&rc->track, rc->odom.pose);
+    rc_pose_t from = entering ? rc->odom.pose : rc->track.sp;
+    if (!rc_track_add(&rc->track, e, from, rc->prm.max_speed, rc->prm.max_accel))
+        return false;
+    if (entering) {
+        rc->path_sp = rc->track.sp;
+        rc_position_hold(&rc->position, rc->path_sp);
+        enter_level(rc, XB_LEVEL_TRACK);
+    }
+    return true;
 }
 
 static bool execute(robocon_t *rc, const xb_msg_t *m)
@@ -135,6 +163,11 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
         rc->path_origin = rc->path_sp = rc->odom.pose;
         rc_position_hold(&rc->position, rc->path_sp);
         enter_level(rc, XB_LEVEL_LISSAJOUS);
+        return true;
+    case XB_CMD_TRACK:
+        return start_track(rc, &m->u.track);
+    case XB_CMD_AUX:
+        rc_aux_command(&rc->aux, &m->u.aux);
         return true;
     case XB_CMD_PARAM:
         return rc_params_set(&rc->prm, m->u.param.id, m->u.param.value);
@@ -191,13 +224,49 @@ static void path_next(robocon_t *rc, rc_pose_t next)
     rc->path_sp = next;
 }
 
+/* Kicker and dribbler duties of the element that just began (Tab. 3.4). */
+static void arm_track_aux(robocon_t *rc)
+{
+    if (rc->track.started == rc->track_started)
+        return;
+    rc->track_started = rc->track.started;
+    rc->aux.shot_armed = rc->track.running && rc->track.cur.kind == XB_TRACK_SHOT;
+    rc->aux.dribble_forced = rc->track.running && rc->track.cur.kind == XB_TRACK_DRIBBLE;
+}
+
 static void generator_tick(robocon_t *rc)
 {
+    bool more = false;
     if (rc->level == XB_LEVEL_LISSAJOUS) {
-        if (rc_liss_tick(&rc->liss))
+        more = rc_liss_tick(&rc->liss);
+        if (more)
             path_next(rc, rc_pose_offset(rc->path_origin, rc->liss.x, rc->liss.y, rc->liss.phi));
-        else
-            rc_position_hold(&rc->position, rc->path_sp);
+    } else if (rc->level == XB_LEVEL_TRACK) {
+        more = rc_track_tick(&rc->track, (float)rc->prm.generator_us * 1e-6f, rc->prm.max_speed, rc->prm.max_accel);
+        if (more)
+            path_next(rc, rc->track.sp);
+        arm_track_aux(rc);
+        if (!rc->track.running)
+            rc->aux.dribble_forced = false;
+    } else {
+        return;
+    }
+    if (!more)
+        rc_position_hold(&rc->position, rc->path_sp);
+}
+
+/* Light barrier: a dribble element ends on the ball; stop_on_ball brakes. */
+static void on_ball(robocon_t *rc)
+{
+    if (rc->level == XB_LEVEL_TRACK && rc->track.running && rc->track.cur.kind == XB_TRACK_DRIBBLE) {
+        rc->track.sp = rc->path_sp;
+        rc_track_finish_here(&rc->track, rc->prm.max_speed, rc->prm.max_accel);
+        rc_position_hold(&rc->position, rc->path_sp);
+        arm_track_aux(rc);
+    }
+    if (rc->aux.cmd.stop_on_ball && rc->level >= XB_LEVEL_WHEEL_SPEED) {
+        stop_motion(rc);
+        enter_level(rc, XB_LEVEL_BODY_VELOCITY); /* hold still actively */
     }
 }
 
@@ -254,6 +323,7 @@ static void control(robocon_t *rc)
         body_velocity_loop(rc, rc->body_ref, u_bat, volts);
         break;
     case XB_LEVEL_LISSAJOUS:
+    case XB_LEVEL_TRACK:
     case XB_LEVEL_LOCAL_POSITION: {
         float body[3];
         rc_position_advance(&rc->position, rc->prm.dt);
@@ -290,6 +360,7 @@ void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr)
     rc_params_default(&rc->prm);
     xb_deframer_init(&rc->deframer);
     xb_assembler_init(&rc->assembler);
+    rc_aux_init(&rc->aux);
     for (int i = 0; i < RC_MOTORS; i++) {
         rc_wheel_init(&rc->wheel[i], hal->encoder(hal->ctx, i));
         hal->set_pwm(hal->ctx, i, 0.0f);
@@ -310,5 +381,7 @@ void robocon_step(robocon_t *rc)
         rc->gen_accum_us -= rc->prm.generator_us;
         generator_tick(rc);
     }
+    if (rc_aux_step(&rc->aux, &rc->prm, rc->hal, rc->now_ms))
+        on_ball(rc);
     control(rc);
 }

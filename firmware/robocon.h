@@ -19,11 +19,13 @@
 #include <stdint.h>
 
 #include "hal/hal.h"
+#include "rc_aux.h"
 #include "rc_dynamics.h"
 #include "rc_lissajous.h"
 #include "rc_params.h"
 #include "rc_odometry.h"
 #include "rc_position.h"
+#include "rc_track.h"
 #include "rc_wheel.h"
 #include "xb_packet.h"
 #include "xb_protocol.h"
@@ -43,6 +45,9 @@ typedef struct {
     rc_dyn_t dyn;
     rc_position_t position;
     rc_liss_t liss;
+    rc_track_t track;
+    uint32_t track_started;   /* track.started when the aux arming was last set */
+    rc_aux_t aux;
     rc_pose_t path_origin;    /* odometry pose where the running figure started */
     rc_pose_t path_sp;        /* newest generator set-point, odometry frame */
     float pwm[3];             /* last duty written */

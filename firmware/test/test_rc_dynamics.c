@@ -58,15 +58,16 @@ START_TEST(over_limit_keeps_direction)
         worst_dir = fmaxf(worst_dir, d);
         ck_assert_float_le(d, 1.0f);
         ck_assert_float_eq_tol(got[2] / acc[2], lambda, 1e-3f);
-        /* Adhesion: every wheel within mu f_Z, and one of them at the limit. */
+        /* Adhesion: every wheel within mu f_Z, and one of them at the limit
+         * (braking hard backwards, that is wheel 3 lifting: f_Z3 = f_3 = 0). */
         rc_dyn_normal(&P, f, fz);
-        float tight = 0.0f;
+        float slack = -1e9f;
         for (int i = 0; i < 3; i++) {
-            ck_assert_float_ge(fz[i], 0.0f);
+            ck_assert_float_ge(fz[i], -1e-4f);
             ck_assert_float_le(fabsf(f[i]), P.mu * fz[i] + 1e-4f);
-            tight = fmaxf(tight, fabsf(f[i]) / (P.mu * fz[i]));
+            slack = fmaxf(slack, fabsf(f[i]) - P.mu * fz[i]);
         }
-        ck_assert_float_gt(tight, 0.999f);
+        ck_assert_float_gt(slack, -1e-3f);
     }
     printf("over-limit: worst direction error %.2e deg, lambda down to %.3f\n", (double)worst_dir, (double)min_lambda);
 }

@@ -50,8 +50,15 @@ void robocon_get_status(const robocon_t *rc, xb_status_basic_t *out)
         f |= XB_STATUS_WATCHDOG;
     if (h->light_barrier(h->ctx))
         f |= XB_STATUS_BALL;
-    if (rc->level >= XB_LEVEL_LOCAL_POSITION)
+    if (rc->level == XB_LEVEL_LOCAL_POSITION || (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running) ||
+        (rc->level == XB_LEVEL_TRACK && rc->track.running))
         f |= XB_STATUS_BUSY;
+    if (rc->aux.ready)
+        f |= XB_STATUS_KICKER_READY;
+    if (rc->aux.dribbling)
+        f |= XB_STATUS_DRIBBLER;
+    if (rc->track.len >= RC_TRACK_QUEUE)
+        f |= XB_STATUS_QUEUE_FULL;
     out->level = rc->level;
     out->flags = f;
     out->battery = clamp_range(h->battery(h->ctx), 0.0f, 25.5f);
@@ -85,6 +92,40 @@ static void stop_motion(robocon_t *rc)
         rc->wheel[i].speed_ref = 0.0f;
     }
     memset(rc->body_ref, 0, sizeof rc->body_ref);
+    rc_track_reset(&rc->track, rc->odom.pose);
+    rc->liss.running = false;
+    rc->aux.shot_armed = rc->aux.dribble_forced = false;
+}
+
+/* Levels from BODY_VELOCITY up run on the dynamics controller; entering
+ * it from below starts its estimator at the measured wheel speeds. */
+static void enter_level(robocon_t *rc, uint8_t level)
+{
+    if (level >= XB_LEVEL_BODY_VELOCITY && rc->level < XB_LEVEL_BODY_VELOCITY) {
+        float w[3];
+        for (int i = 0; i < RC_MOTORS; i++)
+            w[i] = rc->wheel[i].speed;
+        rc_dyn_reset(&rc->dyn, w, &rc->prm);
+    }
+    rc->level = level;
+}
+
+/* Track elements: a chained one queues behind the running element, any
+ * other replaces the queue; entering the level starts at the measured pose. */
+static bool start_track(robocon_t *rc, const xb_track_params_t *e)
+{
+    bool entering = rc->level != XB_LEVEL_TRACK;
+    if (entering)
+        rc_track_reset(&rc->track, rc->odom.pose);
+    rc_pose_t from = entering ? rc->odom.pose : rc->track.sp;
+    if (!rc_track_add(&rc->track, e, from, rc->prm.max_speed, rc->prm.max_accel))
+        return false;
+    if (entering) {
+        rc->path_sp = rc->track.sp;
+        rc_position_hold(&rc->position, rc->path_sp);
+        enter_level(rc, XB_LEVEL_TRACK);
+    }
+    return true;
 }
 
 static bool execute(robocon_t *rc, const xb_msg_t *m)
@@ -96,26 +137,38 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
     case XB_CMD_VOLTAGE:
     case XB_CMD_WHEEL_SPEED:
         memcpy(rc->wheel_cmd, m->u.wheels, sizeof rc->wheel_cmd);
-        rc->level = m->code == XB_CMD_VOLTAGE ? XB_LEVEL_VOLTAGE : XB_LEVEL_WHEEL_SPEED;
+        enter_level(rc, m->code == XB_CMD_VOLTAGE ? XB_LEVEL_VOLTAGE : XB_LEVEL_WHEEL_SPEED);
         return true;
     case XB_CMD_WHEEL_POSITION:
         /* Relative to where each wheel stands now. */
         for (int i = 0; i < RC_MOTORS; i++)
             rc->wheel[i].angle_ref = rc->wheel[i].angle + m->u.wheels[i];
-        rc->level = XB_LEVEL_WHEEL_POSITION;
+        enter_level(rc, XB_LEVEL_WHEEL_POSITION);
         return true;
     case XB_CMD_BODY_VELOCITY:
         rc->body_ref[0] = m->u.vel.vx;
         rc->body_ref[1] = m->u.vel.vy;
         rc->body_ref[2] = m->u.vel.omega;
-        rc->level = XB_LEVEL_BODY_VELOCITY;
+        enter_level(rc, XB_LEVEL_BODY_VELOCITY);
         return true;
     case XB_CMD_LOCAL_POSITION: {
         rc_pose_t t = rc_pose_offset(rc->odom.pose, m->u.pos.dx, m->u.pos.dy, m->u.pos.dphi);
         rc_position_hold(&rc->position, t);
-        rc->level = XB_LEVEL_LOCAL_POSITION;
+        enter_level(rc, XB_LEVEL_LOCAL_POSITION);
         return true;
     }
+    case XB_CMD_LISSAJOUS:
+        if (!rc_liss_start(&rc->liss, &m->u.liss))
+            return false;
+        rc->path_origin = rc->path_sp = rc->odom.pose;
+        rc_position_hold(&rc->position, rc->path_sp);
+        enter_level(rc, XB_LEVEL_LISSAJOUS);
+        return true;
+    case XB_CMD_TRACK:
+        return start_track(rc, &m->u.track);
+    case XB_CMD_AUX:
+        rc_aux_command(&rc->aux, &m->u.aux);
+        return true;
     case XB_CMD_PARAM:
         return rc_params_set(&rc->prm, m->u.param.id, m->u.param.value);
     default:
@@ -163,6 +216,60 @@ static void radio_poll(robocon_t *rc)
             on_packet(rc, &p);
 }
 
+/* ---------------- path generators (20 ms) ---------------- */
+
+static void path_next(robocon_t *rc, rc_pose_t next)
+{
+    rc_position_follow(&rc->position, rc->path_sp, next, (float)rc->prm.generator_us * 1e-6f);
+    rc->path_sp = next;
+}
+
+/* Kicker and dribbler duties of the element that just began (Tab. 3.4). */
+static void arm_track_aux(robocon_t *rc)
+{
+    if (rc->track.started == rc->track_started)
+        return;
+    rc->track_started = rc->track.started;
+    rc->aux.shot_armed = rc->track.running && rc->track.cur.kind == XB_TRACK_SHOT;
+    rc->aux.dribble_forced = rc->track.running && rc->track.cur.kind == XB_TRACK_DRIBBLE;
+}
+
+static void generator_tick(robocon_t *rc)
+{
+    bool more = false;
+    if (rc->level == XB_LEVEL_LISSAJOUS) {
+        more = rc_liss_tick(&rc->liss);
+        if (more)
+            path_next(rc, rc_pose_offset(rc->path_origin, rc->liss.x, rc->liss.y, rc->liss.phi));
+    } else if (rc->level == XB_LEVEL_TRACK) {
+        more = rc_track_tick(&rc->track, (float)rc->prm.generator_us * 1e-6f, rc->prm.max_speed, rc->prm.max_accel);
+        if (more)
+            path_next(rc, rc->track.sp);
+        arm_track_aux(rc);
+        if (!rc->track.running)
+            rc->aux.dribble_forced = false;
+    } else {
+        return;
+    }
+    if (!more)
+        rc_position_hold(&rc->position, rc->path_sp);
+}
+
+/* Light barrier: a dribble element ends on the ball; stop_on_ball brakes. */
+static void on_ball(robocon_t *rc)
+{
+    if (rc->level == XB_LEVEL_TRACK && rc->track.running && rc->track.cur.kind == XB_TRACK_DRIBBLE) {
+        rc->track.sp = rc->path_sp;
+        rc_track_finish_here(&rc->track, rc->prm.max_speed, rc->prm.max_accel);
+        rc_position_hold(&rc->position, rc->path_sp);
+        arm_track_aux(rc);
+    }
+    if (rc->aux.cmd.stop_on_ball && rc->level >= XB_LEVEL_WHEEL_SPEED) {
+        stop_motion(rc);
+        enter_level(rc, XB_LEVEL_BODY_VELOCITY); /* hold still actively */
+    }
+}
+
 /* ---------------- control levels (Abb. 3.23) ---------------- */
 
 static void measure(robocon_t *rc)
@@ -180,17 +287,19 @@ static void measure(robocon_t *rc)
 
 static void wheel_speed_loop(robocon_t *rc, float u_bat, float volts[3])
 {
-    for (int i = 0; i < RC_MOTORS; i++)
-        volts[i] = rc_wheel_speed_step(&rc->wheel[i], rc->prm.wheel_kp, rc->prm.wheel_ki, u_bat, rc->prm.dt);
+    for (int i = 0; i < RC_MOTORS; i++) {
+        rc_wheel_t *w = &rc->wheel[i];
+        float ff = rc_dyn_hold_voltage(&rc->prm, w->speed_ref);
+        volts[i] = rc_wheel_speed_step(w, rc->prm.wheel_kp, rc->prm.wheel_ki, ff, u_bat, rc->prm.dt);
+    }
 }
 
 static void body_velocity_loop(robocon_t *rc, const float body[3], float u_bat, float volts[3])
 {
     float w[3];
-    rc_body_to_wheels(&rc->prm, body, w);
     for (int i = 0; i < RC_MOTORS; i++)
-        rc->wheel[i].speed_ref = w[i];
-    wheel_speed_loop(rc, u_bat, volts);
+        w[i] = rc->wheel[i].speed;
+    rc_dyn_step(&rc->dyn, &rc->prm, body, w, u_bat, volts);
 }
 
 static void control(robocon_t *rc)
@@ -213,8 +322,11 @@ static void control(robocon_t *rc)
     case XB_LEVEL_BODY_VELOCITY:
         body_velocity_loop(rc, rc->body_ref, u_bat, volts);
         break;
+    case XB_LEVEL_LISSAJOUS:
+    case XB_LEVEL_TRACK:
     case XB_LEVEL_LOCAL_POSITION: {
         float body[3];
+        rc_position_advance(&rc->position, rc->prm.dt);
         rc_position_step(&rc->position, &rc->prm, rc->odom.pose, body);
         body_velocity_loop(rc, body, u_bat, volts);
         break;
@@ -248,6 +360,7 @@ void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr)
     rc_params_default(&rc->prm);
     xb_deframer_init(&rc->deframer);
     xb_assembler_init(&rc->assembler);
+    rc_aux_init(&rc->aux);
     for (int i = 0; i < RC_MOTORS; i++) {
         rc_wheel_init(&rc->wheel[i], hal->encoder(hal->ctx, i));
         hal->set_pwm(hal->ctx, i, 0.0f);
@@ -264,7 +377,11 @@ void robocon_step(robocon_t *rc)
     radio_poll(rc);
     watchdog_check(rc);
     rc->gen_accum_us += rc->prm.cycle_us;
-    if (rc->gen_accum_us >= rc->prm.generator_us)
+    if (rc->gen_accum_us >= rc->prm.generator_us) {
         rc->gen_accum_us -= rc->prm.generator_us;
+        generator_tick(rc);
+    }
+    if (rc_aux_step(&rc->aux, &rc->prm, rc->hal, rc->now_ms))
+        on_ball(rc);
     control(rc);
 }

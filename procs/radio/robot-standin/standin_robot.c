@@ -54,8 +54,21 @@ static void log_setpoints(const robocon_t *rc, FILE *log)
         fprintf(log, " v=%.4f,%.4f,%.4f", c * dx + s * dy, -s * dx + c * dy, t.phi - p.phi);
         break;
     }
+    case XB_LEVEL_LISSAJOUS: {
+        const xb_lissajous_params_t *l = &rc->liss.p;
+        fprintf(log, " liss=%.4f,%.4f,%u,%u", l->amp_x, l->amp_y, l->dur_x, l->dur_y);
+        break;
+    }
+    case XB_LEVEL_TRACK: {
+        const xb_track_params_t *t = &rc->track.cur;
+        fprintf(log, " track=%u,%.4f,%.4f started=%u queued=%u", t->kind, t->length, t->speed, rc->track.started,
+                rc->track.len);
+        break;
+    }
     default: break;
     }
+    const xb_aux_params_t *a = &rc->aux.cmd;
+    fprintf(log, " aux=%u,%.3f,%u,%d", a->kick_mode, a->kick_speed, a->dribbler, a->stop_on_ball);
 }
 
 void standin_robot_log(standin_robot_t *r, FILE *log, uint32_t millis)

@@ -56,7 +56,11 @@ check "Y2 executed the body velocity" test "$(ex 'Y2 exec .*level=4 v=0.4000,0.1
 check "Y3 executed the local position of the second agent" test "$(ex 'Y3 exec .*level=5 v=0.2000,0.1000,0.3000')" -gt 0
 check "Y0 executed the wheel steps" test "$(ex 'Y0 exec .*level=3 v=1.0000,-1.0000,0.5000')" -gt 0
 check "Y0 executed the stop" test "$(ex 'Y0 exec .*level=0')" -gt 0
-check "Y1 answered the Lissajous figure" test "$(ex 'Y1 \(exec\|refuse\) .*')" -gt 0
+check "Y1 executed the Lissajous figure (2 s periods = 100 ticks)" test "$(ex 'Y1 exec .*level=6 liss=0.5000,0.3000,100,100')" -gt 0
+check "Y2 executed the track (straight 1 m at 1 m/s, then an arc queued)" \
+    test "$(ex 'Y2 exec .*level=7 track=0,1.0000,1.0000')" -gt 0
+check "Y2 executed the AUX (kick on barrier at 2 m/s, dribbler on, stop on ball)" test "$(ex 'Y2 exec .*aux=2,2.000,1,1')" -gt 0
+check "no command refused by a firmware" test "$(stat $r nacked)" = 0
 st() { grep -c "$2" "$work/$1"; }
 check "STATUS shows Y0 at voltage level" test "$(st status_a.txt 'team=0 id=0 level=1 ')" -gt 0
 check "STATUS shows Y2 at body velocity level" test "$(st status_a.txt 'team=0 id=2 level=4 ')" -gt 0
@@ -64,6 +68,8 @@ check "STATUS shows Y1 wheels near 5,-5,2 rad/s" \
     test "$(grep 'team=0 id=1 level=2 ' "$work/status_a.txt" | tail -1 | sed 's/.*wheel=//' |
            awk -F, '{ok = ($1 > 4 && $1 < 6 && $2 < -4 && $2 > -6 && $3 > 1 && $3 < 3); print ok}')" = 1
 check "STATUS shows Y0 at wheel position level" test "$(st status_b.txt 'team=0 id=0 level=3 ')" -gt 0
+check "STATUS shows Y1 running the Lissajous figure" test "$(st status_b.txt 'team=0 id=1 level=6 .*busy=1')" -gt 0
+check "STATUS shows Y2 running the track" test "$(st status_b.txt 'team=0 id=2 level=7 .*busy=1')" -gt 0
 check "commands outside an agent's set refused ($(stat $r refused))" test "$(stat $r refused)" -ge 4
 check "refusals reported" test "$(grep -c 'may not command YELLOW robot 3\|other team\|may not command BLUE robot 5\|not in the ownership table' $r)" -ge 4
 check "the blue robot never executed anything" test "$(robot "$work/robots.err" B0 executed)" = 0

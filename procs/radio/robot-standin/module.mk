@@ -5,7 +5,7 @@ STANDIN_OBJS := $(call objs,procs/radio/robot-standin)
 $(STANDIN_OBJS): CFLAGS += $(ROBOCON_CFLAGS) -Iprocs/radio
 $(STANDIN_OBJS): $(GEN)/xb_robot_defaults.h
 
-$(BUILD)/bin/robocon-tty: $(STANDIN_OBJS) $(BUILD)/obj/procs/radio/radio_tty.o $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a
+$(BUILD)/bin/robocon-tty: $(STANDIN_OBJS) $(BUILD)/obj/procs/radio/radio_tty.o $(ROBOCON_HOST_LIB) $(XB_LIBS)
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS) -o $@ $(STANDIN_OBJS) $(BUILD)/obj/procs/radio/radio_tty.o $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a -lm
+	$(CC) $(LDFLAGS) -o $@ $(STANDIN_OBJS) $(BUILD)/obj/procs/radio/radio_tty.o $(ROBOCON_HOST_LIB) $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/robocon-tty

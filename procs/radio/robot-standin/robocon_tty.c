@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "radio_tty.h"
+#include "standin_lcm.h"
 #include "standin_robot.h"
 
 #define MAX_ROBOTS 32
@@ -21,7 +22,9 @@
 #define LINE_FIFO 65536
 
 typedef struct {
-    const char *tty, *log_path;
+    const char *tty, *log_path, *lcm_url;
+    bool packets; /* the simulator link (PACKETS / PACKETS_REPLY) instead of a tty */
+    standin_lcm_t lcm;
     int baud;
     double duration;
     standin_robot_t robot[MAX_ROBOTS];
@@ -39,8 +42,10 @@ static void on_signal(int s) { (void)s; g_stop = 1; }
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: robocon-tty --tty PATH --robots TEAM:ID[,ID...] [--robots ...] [options]\n"
+    fprintf(f, "usage: robocon-tty (--tty PATH | --packets) --robots TEAM:ID[,ID...] [--robots ...] [options]\n"
                "  --tty PATH        tty of the robots' modem end (e.g. a socat pty)\n"
+               "  --packets         the simulator link instead: bytes from PACKETS, replies on PACKETS_REPLY\n"
+               "  --lcm-url URL     with --packets, default $LCM_DEFAULT_URL\n"
                "  --robots SPEC     YELLOW:0,1,2 or BLUE:4; repeatable\n"
                "  --baud N          modem byte rate the robots receive at, default 115200 (0: unpaced)\n"
                "  --log FILE        what each firmware executed, one line per change ('-' = stdout)\n"
@@ -77,7 +82,8 @@ static int parse(int argc, char **argv, standin_t *s)
     static const struct option opts[] = {
         {"tty", required_argument, 0, 't'}, {"robots", required_argument, 0, 'r'},
         {"baud", required_argument, 0, 'b'}, {"log", required_argument, 0, 'l'},
-        {"duration", required_argument, 0, 'd'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0},
+        {"duration", required_argument, 0, 'd'}, {"packets", no_argument, 0, 'p'},
+        {"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0},
     };
     s->baud = 115200;
     int c;
@@ -93,11 +99,13 @@ static int parse(int argc, char **argv, standin_t *s)
         case 'b': s->baud = atoi(optarg); break;
         case 'l': s->log_path = optarg; break;
         case 'd': s->duration = atof(optarg); break;
+        case 'p': s->packets = true; break;
+        case 'u': s->lcm_url = optarg; break;
         case 'h': usage(stdout); exit(0);
         default: usage(stderr); return -1;
         }
     }
-    if (!s->tty || s->n == 0 || optind != argc || s->baud < 0) {
+    if (!s->tty == !s->packets || s->n == 0 || optind != argc || s->baud < 0) {
         usage(stderr);
         return -1;
     }
@@ -131,6 +139,12 @@ static void line_lost(standin_t *s)
 
 static void pump_in(standin_t *s)
 {
+    if (s->packets) {
+        size_t before = s->fifo_len;
+        standin_lcm_poll(&s->lcm);
+        s->bytes_in += (int64_t)(s->fifo_len - before);
+        return;
+    }
     if (s->fd < 0)
         return;
     ssize_t k = radio_fd_read(s->fd, s->fifo + s->fifo_len, LINE_FIFO - s->fifo_len);
@@ -147,7 +161,10 @@ static void pump_out(standin_t *s)
     uint8_t buf[RC_HOST_RING];
     for (int i = 0; i < s->n; i++) {
         size_t k = rc_host_tx_pop(&s->robot[i].host, buf, sizeof buf);
-        if (k && s->fd >= 0) {
+        if (k && s->packets) {
+            standin_lcm_reply(&s->lcm, buf, k);
+            s->bytes_out += (int64_t)k;
+        } else if (k && s->fd >= 0) {
             ssize_t w = radio_fd_write(s->fd, buf, k, 2);
             if (w < 0)
                 line_lost(s);
@@ -160,7 +177,7 @@ static void pump_out(standin_t *s)
 static void try_reopen(standin_t *s, uint32_t ms)
 {
     static uint32_t next_ms;
-    if (s->fd >= 0 || ms < next_ms)
+    if (s->packets || s->fd >= 0 || ms < next_ms)
         return;
     char err[300];
     s->fd = radio_tty_open(s->tty, 115200, err, sizeof err);
@@ -227,8 +244,11 @@ int main(int argc, char **argv)
     if (parse(argc, argv, &s))
         return 2;
     char err[300];
-    s.fd = radio_tty_open(s.tty, 115200, err, sizeof err);
-    if (s.fd < 0) {
+    s.fd = -1;
+    if (s.packets) {
+        if (standin_lcm_open(&s.lcm, s.lcm_url, s.fifo, &s.fifo_len, LINE_FIFO))
+            return 1;
+    } else if ((s.fd = radio_tty_open(s.tty, 115200, err, sizeof err)) < 0) {
         fprintf(stderr, "robocon-tty: %s\n", err);
         return 1;
     }
@@ -251,5 +271,6 @@ int main(int argc, char **argv)
         fclose(s.log);
     if (s.fd >= 0)
         close(s.fd);
+    standin_lcm_close(&s.lcm);
     return 0;
 }

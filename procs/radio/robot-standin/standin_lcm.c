@@ -1,0 +1,59 @@
+#include "standin_lcm.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <sys/time.h>
+
+#include "xb_radio_packet_t.h"
+
+static void on_packets(const lcm_recv_buf_t *rb, const char *ch, const xb_radio_packet_t *m, void *ctx)
+{
+    (void)rb;
+    (void)ch;
+    standin_lcm_t *l = ctx;
+    size_t n = (size_t)m->num_bytes, room = l->fifo_cap - *l->fifo_len;
+    if (n > room) {
+        l->dropped += (int64_t)(n - room);
+        n = room;
+    }
+    memcpy(l->fifo + *l->fifo_len, m->bytes, n);
+    *l->fifo_len += n;
+    l->packets_in++;
+}
+
+int standin_lcm_open(standin_lcm_t *l, const char *url, uint8_t *fifo, size_t *fifo_len, size_t cap)
+{
+    memset(l, 0, sizeof *l);
+    l->lcm = lcm_create(url);
+    if (!l->lcm) {
+        fprintf(stderr, "robocon-tty: cannot open LCM at '%s'\n", url ? url : "(LCM_DEFAULT_URL)");
+        return -1;
+    }
+    l->fifo = fifo;
+    l->fifo_len = fifo_len;
+    l->fifo_cap = cap;
+    xb_radio_packet_t_subscribe(l->lcm, "PACKETS", on_packets, l);
+    return 0;
+}
+
+void standin_lcm_poll(standin_lcm_t *l)
+{
+    while (lcm_handle_timeout(l->lcm, 0) > 0) {
+    }
+}
+
+void standin_lcm_reply(standin_lcm_t *l, const uint8_t *bytes, size_t n)
+{
+    struct timeval tv;
+    gettimeofday(&tv, NULL);
+    xb_radio_packet_t m = {.utime = (int64_t)tv.tv_sec * 1000000 + tv.tv_usec, .seq = l->seq++,
+                           .num_bytes = (int32_t)n, .bytes = (uint8_t *)bytes};
+    xb_radio_packet_t_publish(l->lcm, "PACKETS_REPLY", &m);
+}
+
+void standin_lcm_close(standin_lcm_t *l)
+{
+    if (l->lcm)
+        lcm_destroy(l->lcm);
+    l->lcm = NULL;
+}

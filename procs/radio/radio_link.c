@@ -35,8 +35,13 @@ static int sp_fail(radio_link_t *l, const char *what)
 
 static int open_serial(radio_link_t *l)
 {
-    if (sp_get_port_by_name(l->path, &l->port) != SP_OK)
-        return sp_fail(l, "no such serial port");
+    if (sp_get_port_by_name(l->path, &l->port) != SP_OK) {
+        /* libserialport finds ports through /sys: a missing device or a pty lands here. */
+        snprintf(l->last_error, sizeof l->last_error,
+                 "%s: no such serial port (libserialport does not know it; a pty needs --tty-raw)", l->path);
+        l->port = NULL;
+        return -1;
+    }
     if (sp_open(l->port, SP_MODE_READ_WRITE) != SP_OK)
         return sp_fail(l, "cannot open");
     if (sp_set_baudrate(l->port, l->baud) != SP_OK || sp_set_bits(l->port, 8) != SP_OK ||

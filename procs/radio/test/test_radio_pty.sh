@@ -56,6 +56,8 @@ check "Y2 executed the body velocity" test "$(ex 'Y2 exec .*level=4 v=0.4000,0.1
 check "Y3 executed the local position of the second agent" test "$(ex 'Y3 exec .*level=5 v=0.2000,0.1000,0.3000')" -gt 0
 check "Y0 executed the wheel steps" test "$(ex 'Y0 exec .*level=3 v=1.0000,-1.0000,0.5000')" -gt 0
 check "Y0 executed the stop" test "$(ex 'Y0 exec .*level=0')" -gt 0
+check "Y3 stopped by the radio after its agent went quiet (timeouts $(stat $r timeouts))" \
+    test "$(ex 'Y3 exec .*level=0')" -gt 0 -a "$(stat $r timeouts)" -gt 0
 check "Y1 executed the Lissajous figure (2 s periods = 100 ticks)" test "$(ex 'Y1 exec .*level=6 liss=0.5000,0.3000,100,100')" -gt 0
 check "Y2 executed the track (straight 1 m at 1 m/s, then an arc queued)" \
     test "$(ex 'Y2 exec .*level=7 track=0,1.0000,1.0000')" -gt 0

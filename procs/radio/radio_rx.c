@@ -70,6 +70,15 @@ static int on_packet(radio_core_t *c, const xb_packet_t *p, int64_t now, xb_robo
         memcpy(r->wheel_speed, m.u.status.wheel_speed, sizeof r->wheel_speed);
         return 0;
     }
+    /* The firmware watchdog stopped a path the radio still wants (the line
+     * was down longer than watchdog_ms): run it again.  A path that simply
+     * ended leaves the flag clear, so finished figures are not restarted. */
+    if ((m.u.status.basic.flags & XB_STATUS_WATCHDOG) && r->active && radio_level_is_path(r->level) &&
+        r->path.state == RADIO_SLOT_IDLE && r->path.n > 0) {
+        r->path.state = RADIO_SLOT_DUE;
+        r->path.tries = 0;
+        c->st.path_restarts++;
+    }
     fill_status(r, &m.u.status.basic, out);
     out->utime = now;
     out->seq = c->status_seq++;
@@ -136,5 +145,6 @@ void radio_stats_format(const radio_stats_t *s, char *buf, size_t len)
     at = put(buf, len, at, "replies", s->replies);
     at = put(buf, len, at, "replies_bad", s->replies_bad);
     at = put(buf, len, at, "unexpected", s->unexpected);
+    at = put(buf, len, at, "path_restarts", s->path_restarts);
     put(buf, len, at, "deferred", s->deferred);
 }

@@ -245,6 +245,32 @@ START_TEST(status_pages_become_robot_status)
 }
 END_TEST
 
+START_TEST(watchdog_stopped_path_resent_once)
+{
+    send_lissajous(0.5, T0);
+    const rt_decoded_t *d = cycle(T0 + MS);
+    int k = rt_find(d, XB_CMD_LISSAJOUS, 0);
+    ack(0, XB_CMD_LISSAJOUS, d->param[k], T0 + 2 * MS);
+    ack(0, XB_CMD_AUX, 0, T0 + 2 * MS);
+    xb_msg_t m = rt_reply_msg(XB_CMD_STATUS, 0);
+    m.u.status.page = XB_STATUS_PAGE_BASIC;
+    m.u.status.basic.level = XB_LEVEL_LOCAL_POSITION; /* the figure ended by itself */
+    xb_robot_status_t st[2];
+    reply(&m, T0 + 10 * MS, st, 2);
+    send_lissajous(0.5, T0 + 20 * MS);
+    ck_assert_int_eq(rt_count(cycle(T0 + 21 * MS), XB_CMD_LISSAJOUS, 0), 0);
+    m.u.status.basic.level = XB_LEVEL_STOP; /* the watchdog stopped it */
+    m.u.status.basic.flags = XB_STATUS_WATCHDOG;
+    reply(&m, T0 + 30 * MS, st, 2);
+    send_lissajous(0.5, T0 + 40 * MS);
+    ck_assert_int_eq(rt_count(cycle(T0 + 41 * MS), XB_CMD_LISSAJOUS, 0), 1);
+    ck_assert_int_eq(core.st.path_restarts, 1);
+    /* Still flagged while the resend is unacknowledged: no second restart. */
+    reply(&m, T0 + 50 * MS, st, 2);
+    ck_assert_int_eq(core.st.path_restarts, 1);
+}
+END_TEST
+
 START_TEST(corrupt_replies_counted_and_resynchronised)
 {
     xb_msg_t m = rt_reply_msg(XB_CMD_STATUS, 3);
@@ -321,6 +347,7 @@ int main(void)
         one_shot_given_up_after_retries,
         timeout_sends_acknowledged_stop,
         status_pages_become_robot_status,
+        watchdog_stopped_path_resent_once,
         corrupt_replies_counted_and_resynchronised,
         aux_refresh_never_kicks_twice,
         path_robot_gets_keepalive,

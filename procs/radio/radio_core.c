@@ -31,7 +31,7 @@ static int refuse_all(radio_core_t *c, const char *channel, const xb_robot_cmd_t
 {
     c->st.refused += m->num_commands;
     radio_core_report(c, m->num_commands, "%s (agent '%s'): %s: %d commands refused", channel, m->source, why,
-           m->num_commands);
+                      m->num_commands);
     return m->num_commands;
 }
 
@@ -49,7 +49,7 @@ int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd
             c->st.refused++;
             refused++;
             radio_core_report(c, 1, "%s (agent '%s') may not command %s robot %d: refused", channel, m->source,
-                   radio_team_name(o->team), cmd->id);
+                              radio_team_name(o->team), cmd->id);
             continue;
         }
         radio_want_t w;
@@ -59,7 +59,7 @@ int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd
             c->st.invalid++;
             refused++;
             radio_core_report(c, 1, "%s (agent '%s'): %s robot %d: %s (%s): refused", channel, m->source,
-                   radio_team_name(o->team), cmd->id, why, xb_strerror(rc));
+                              radio_team_name(o->team), cmd->id, why, xb_strerror(rc));
             continue;
         }
         radio_robot_apply(&c->robot[o->team * 16 + cmd->id], &w, now);
@@ -90,14 +90,14 @@ static void housekeeping(radio_core_t *c, radio_robot_t *r, int64_t now)
     if (r->active && (double)(now - r->last_cmd_utime) > cfg->command_timeout * 1e6) {
         radio_robot_timeout(r);
         c->st.timeouts++;
-        radio_core_report(c, 0, "%s robot %d: no command for %.0f ms: sending STOP", radio_team_name(xb_addr_team(r->addr)),
-               xb_addr_id(r->addr), cfg->command_timeout * 1e3);
+        radio_core_report(c, 0, "%s robot %d: no command for %.0f ms: sending STOP",
+                          radio_team_name(xb_addr_team(r->addr)), xb_addr_id(r->addr), cfg->command_timeout * 1e3);
     }
     int lost = radio_robot_expire(r, now, cfg->ack_timeout, cfg->ack_retries);
     if (lost) {
         c->st.ack_lost += lost;
         radio_core_report(c, 0, "%s robot %d: %d command(s) not acknowledged after %d tries",
-               radio_team_name(xb_addr_team(r->addr)), xb_addr_id(r->addr), lost, cfg->ack_retries + 1);
+                          radio_team_name(xb_addr_team(r->addr)), xb_addr_id(r->addr), lost, cfg->ack_retries + 1);
     }
     if (r->active && r->have_aux && r->aux.state == RADIO_SLOT_IDLE &&
         (double)(now - r->aux_sent_utime) >= cfg->aux_refresh * 1e6)

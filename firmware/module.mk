@@ -33,3 +33,37 @@ UNIT_TESTS += $(FW_UNIT_TESTS)
 BINS += $(ROBOCON_HOST_LIB)
 
 -include $(shell find $(BUILD)/obj-fwhost -name '*.d' 2>/dev/null)
+
+# ---- STM32F405 image (arm-none-eabi-gcc, newlib-nano, own startup and linker script) ----
+ARM_CC := arm-none-eabi-gcc
+ARM_SIZE := arm-none-eabi-size
+ARM_OBJCOPY := arm-none-eabi-objcopy
+RC_TEAM ?= 0
+RC_ID ?= 0
+ARM_ARCH := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+ARM_CFLAGS := $(ARM_ARCH) -std=c11 -O2 -g -Wall -Wextra -Wdouble-promotion -ffunction-sections -fdata-sections \
+              -DXB_REAL_FLOAT -DRC_TEAM=$(RC_TEAM) -DRC_ID=$(RC_ID) -Ilib -Ifirmware -I$(GEN)
+ARM_LDFLAGS := $(ARM_ARCH) --specs=nano.specs -nostartfiles -Wl,--gc-sections -Wl,-Map=$(BUILD)/firmware/robocon-stm32f405.map \
+               -T firmware/hal/stm32f405/stm32f405.ld
+FW_ARM_SRCS := $(FW_CORE_SRCS) $(wildcard firmware/hal/stm32f405/*.c) lib/xb_geom.c lib/xb_kinematics.c \
+               lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c
+FW_ARM_OBJS := $(FW_ARM_SRCS:%.c=$(BUILD)/obj-arm/%.o)
+FW_ELF := $(BUILD)/firmware/robocon-stm32f405.elf
+FW_BIN := $(BUILD)/firmware/robocon-stm32f405.bin
+
+$(BUILD)/obj-arm/%.o: %.c $(GEN)/xb_robot_defaults.h
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_CFLAGS) $(DEPFLAGS) -c $< -o $@
+
+$(FW_ELF): $(FW_ARM_OBJS) firmware/hal/stm32f405/stm32f405.ld
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_LDFLAGS) -o $@ $(FW_ARM_OBJS) -lm
+	@$(ARM_SIZE) $@ | awk 'NR==2 { printf "robocon-stm32f405: flash %d bytes (text %d + data %d) of 1048576, RAM %d bytes (data %d + bss %d) of 131072\n", $$1+$$2, $$1, $$2, $$2+$$3, $$2, $$3 }'
+
+$(FW_BIN): $(FW_ELF)
+	$(ARM_OBJCOPY) -O binary $< $@
+
+firmware: $(FW_BIN)
+	@$(ARM_SIZE) $(FW_ELF)
+
+-include $(shell find $(BUILD)/obj-arm -name '*.d' 2>/dev/null)

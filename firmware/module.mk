@@ -67,3 +67,15 @@ firmware: $(FW_BIN)
 	@$(ARM_SIZE) $(FW_ELF)
 
 -include $(shell find $(BUILD)/obj-arm -name '*.d' 2>/dev/null)
+
+# ---- QEMU test: the image in qemu-system-arm, checked over USART1 (Unix socket, no network) ----
+QEMU_CHECK := $(BUILD)/test/qemu_check
+$(QEMU_CHECK): $(BUILD)/obj/firmware/test/qemu_check.o $(BUILD)/libxbcore.a
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libxbcore.a -lm
+
+qemu-test: $(FW_ELF) $(QEMU_CHECK)
+	XB_BUILD=$(abspath $(BUILD)) firmware/test/qemu-test.sh
+
+BINS += $(FW_BIN) $(QEMU_CHECK)
+INTEG_TESTS += firmware/test/qemu-test.sh

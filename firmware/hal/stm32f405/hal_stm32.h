@@ -2,7 +2,7 @@
  *
  *   clock     168 MHz from the HSI through the PLL (bounded waits: QEMU's
  *             netduinoplus2 has no RCC model and never reports ready)
- *   SysTick   10 kHz: millis, the 1.6 ms control tick, kick pulse timing,
+ *   SysTick   5 kHz: millis, the 1.6 ms control tick, kick pulse timing,
  *             and the USART transmit queue (one byte per tick when TXE;
  *             QEMU raises no TXE interrupt, so no interrupt-driven TX)
  *   USART1    PA9 TX / PA10 RX, 115200 8N1, RXNE interrupt into a ring
@@ -11,7 +11,7 @@
  *   encoders  TIM2 (PA15/PB3), TIM5 (PA0/PA1) 32 bit; TIM4 (PB6/PB7) 16 bit,
  *             extended in software; quadrature x4
  *   barrier   PC4 input, high while the ball interrupts the beam
- *   kicker    charger enable PC5, fire PC6 (pulse timed by SysTick, 0.1 ms)
+ *   kicker    charger enable PC5, fire PC6 (pulse timed by SysTick, 0.2 ms)
  *   ADC1      PA2 kicker voltage (divider 1:100), PA3 battery (1:11)
  * The pin assignment is ours (the thesis names none). */
 #ifndef RC_HAL_STM32_H
@@ -22,12 +22,12 @@
 #include "hal/hal.h"
 
 #define RC_STM32_RING 256 /* power of two */
-#define RC_STM32_TICK_HZ 10000u
+#define RC_STM32_TICK_HZ 5000u /* 0.2 ms: 8 ticks per 1.6 ms control cycle */
 
 typedef struct {
     volatile uint8_t rx[RC_STM32_RING], tx[RC_STM32_RING];
     volatile uint16_t rx_head, rx_tail, tx_head, tx_tail;
-    volatile uint32_t ticks;          /* 0.1 ms */
+    volatile uint32_t ticks;          /* 1 / RC_STM32_TICK_HZ */
     volatile uint32_t kick_off_tick;  /* fire pin low again at this tick */
     volatile bool kicking;
     volatile uint32_t rx_dropped;

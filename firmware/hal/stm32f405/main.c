@@ -1,5 +1,5 @@
 /* RoboCon on the STM32F405: board init, boot banner, then one robocon_step
- * every 1.6 ms (16 SysTick ticks), sleeping in between.  The robot's
+ * every 1.6 ms (8 SysTick ticks), sleeping in between.  The robot's
  * address comes from the build (RC_TEAM, RC_ID). */
 #include <stdint.h>
 
@@ -14,7 +14,7 @@
 #define RC_ID 0
 #endif
 
-#define RC_CYCLE_TICKS ((uint32_t)(XB_ROBOT_LOOP_PERIOD * 10000.0f + 0.5f))
+#define RC_CYCLE_TICKS ((uint32_t)(XB_ROBOT_LOOP_PERIOD * (float)RC_STM32_TICK_HZ + 0.5f))
 
 static rc_stm32_t board_state;
 static robocon_t robot;

@@ -24,7 +24,7 @@ $(ROBOCON_HOST_LIB): $(FW_HOST_OBJS)
 	@rm -f $@; ar rcs $@ $^
 
 # Unit tests: firmware/test/test_*.c, each linked with the host library.
-FW_TEST_HELPERS := $(patsubst %.c,$(BUILD)/obj-fwhost/%.o,$(filter-out firmware/test/test_%.c,$(wildcard firmware/test/*.c)))
+FW_TEST_HELPERS := $(patsubst %.c,$(BUILD)/obj-fwhost/%.o,$(filter-out firmware/test/test_%.c firmware/test/qemu_check.c,$(wildcard firmware/test/*.c)))
 FW_UNIT_TESTS := $(patsubst firmware/test/%.c,$(BUILD)/test/fw_%,$(wildcard firmware/test/test_*.c))
 $(FW_UNIT_TESTS): $(BUILD)/test/fw_%: $(BUILD)/obj-fwhost/firmware/test/%.o $(FW_TEST_HELPERS) $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a
 	@mkdir -p $(@D)

@@ -61,3 +61,9 @@ void rc_position_step(const rc_position_t *c, const rc_params_t *p, rc_pose_t po
     body[1] = local.y;
     body[2] = fmaxf(-p->max_omega, fminf(p->max_omega, w));
 }
+
+bool rc_position_reached(const rc_position_t *c, rc_pose_t pose)
+{
+    float ex = c->target.x - pose.x, ey = c->target.y - pose.y;
+    return ex * ex + ey * ey < RC_POS_LIN_M * RC_POS_LIN_M && fabsf(c->target.phi - pose.phi) < 0.0175f;
+}

@@ -7,6 +7,8 @@
  * fed forward.  Output: body velocity in the robot frame. */
 #ifndef RC_POSITION_H
 #define RC_POSITION_H
+#include <stdbool.h>
+
 #include "rc_params.h"
 #include "rc_pose.h"
 
@@ -23,6 +25,8 @@ void rc_position_follow(rc_position_t *c, rc_pose_t from, rc_pose_t next, float 
 void rc_position_advance(rc_position_t *c, float dt);
 /* Body velocity (robot frame vx, vy, omega) that drives pose to the target. */
 void rc_position_step(const rc_position_t *c, const rc_params_t *p, rc_pose_t pose, float body[3]);
+/* Within 5 mm and 1 degree of the target (the BUSY flag of LOCAL_POSITION). */
+bool rc_position_reached(const rc_position_t *c, rc_pose_t pose);
 /* The characteristic alone: speed for distance d (>= 0) with gain k. */
 float rc_sqrt_characteristic(float d, float k, float d_lin);
 #endif

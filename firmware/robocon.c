@@ -50,7 +50,8 @@ void robocon_get_status(const robocon_t *rc, xb_status_basic_t *out)
         f |= XB_STATUS_WATCHDOG;
     if (h->light_barrier(h->ctx))
         f |= XB_STATUS_BALL;
-    if (rc->level == XB_LEVEL_LOCAL_POSITION || (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running) ||
+    if ((rc->level == XB_LEVEL_LOCAL_POSITION && !rc_position_reached(&rc->position, rc->odom.pose)) ||
+        (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running) ||
         (rc->level == XB_LEVEL_TRACK && rc->track.running))
         f |= XB_STATUS_BUSY;
     if (rc->aux.ready)

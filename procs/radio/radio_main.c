@@ -35,6 +35,7 @@ typedef struct {
     double stats_every;
     int64_t next_stats_utime, report_window_utime;
     int report_lines;
+    uint8_t cycle_buf[RADIO_CYCLE_MAX_BYTES];
 } radio_app_t;
 
 static void usage(FILE *f)
@@ -153,7 +154,7 @@ static void print_stats(radio_app_t *a)
 static void on_cycle(void *ctx, int64_t now)
 {
     radio_app_t *a = ctx;
-    static uint8_t buf[RADIO_CYCLE_MAX_BYTES];
+    uint8_t *buf = a->cycle_buf;
     size_t n = radio_core_cycle(&a->core, now, buf);
     if (a->sim) {
         if (n) {

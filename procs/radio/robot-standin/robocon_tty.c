@@ -35,6 +35,7 @@ typedef struct {
     size_t fifo_len;
     double byte_credit;
     int64_t bytes_in, bytes_out, reopens;
+    uint32_t next_open_ms; /* reopen attempts while the tty is gone, 50 ms apart */
 } standin_t;
 
 static volatile sig_atomic_t g_stop;
@@ -176,12 +177,11 @@ static void pump_out(standin_t *s)
 
 static void try_reopen(standin_t *s, uint32_t ms)
 {
-    static uint32_t next_ms;
-    if (s->packets || s->fd >= 0 || ms < next_ms)
+    if (s->packets || s->fd >= 0 || ms < s->next_open_ms)
         return;
     char err[300];
     s->fd = radio_tty_open(s->tty, 115200, err, sizeof err);
-    next_ms = ms + 50;
+    s->next_open_ms = ms + 50;
     if (s->fd >= 0) {
         s->reopens++;
         fprintf(stderr, "robocon-tty: %s reopened at %u ms\n", s->tty, ms);

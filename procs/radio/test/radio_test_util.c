@@ -6,10 +6,10 @@
 
 void rt_decode(const uint8_t *bytes, size_t n, rt_decoded_t *out)
 {
-    static xb_assembler_t as[256];
+    memset(out, 0, sizeof *out);
+    xb_assembler_t *as = out->as;
     for (int i = 0; i < 256; i++)
         xb_assembler_init(&as[i]);
-    memset(out, 0, sizeof *out);
     xb_deframer_t d;
     xb_deframer_init(&d);
     for (size_t i = 0; i < n; i++) {

@@ -15,6 +15,7 @@ typedef struct {
     uint8_t cmd_byte[RT_MAX_MSGS]; /* of the last packet of each message */
     uint8_t param[RT_MAX_MSGS];
     int n, packets, bad;
+    xb_assembler_t as[256]; /* one per destination address */
 } rt_decoded_t;
 
 /* Deframes and decodes bytes (one assembler per destination). */

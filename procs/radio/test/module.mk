@@ -24,3 +24,11 @@ $(BUILD)/bench/bench_radio_cycle: $(BUILD)/obj/procs/radio/test/bench_radio_cycl
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS) -lutil
 BENCHES += $(BUILD)/bench/bench_radio_cycle
+
+# libFuzzer target: line bytes into the reply side, cycles in between.
+RADIO_FUZZ_SRCS := $(filter-out procs/radio/radio_main.c procs/radio/radio_link.c procs/radio/radio_tty.c,$(wildcard procs/radio/*.c))
+$(BUILD)/fuzz/fuzz_radio_rx: procs/radio/test/fuzz_radio_rx.c $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) procs/radio/*.h | $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/radio -I$(GEN)/c -o $@ procs/radio/test/fuzz_radio_rx.c \
+	    $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) $(CONFIG_LIBS) -lm
+FUZZERS += $(BUILD)/fuzz/fuzz_radio_rx

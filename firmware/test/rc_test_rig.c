@@ -125,3 +125,11 @@ int rig_run_suite(Suite *s)
     srunner_free(sr);
     return failed ? 1 : 0;
 }
+
+xb_msg_t rig_msg(uint8_t code)
+{
+    xb_msg_t m;
+    memset(&m, 0, sizeof m);
+    m.code = code;
+    return m;
+}

@@ -33,6 +33,8 @@ void rig_init(rc_rig_t *r, uint8_t addr, int plant);
 /* One control cycle: plant over 1.6 ms, millis, robocon_step. */
 void rig_cycle(rc_rig_t *r);
 void rig_run(rc_rig_t *r, float seconds);
+/* A zeroed message with the given command code. */
+xb_msg_t rig_msg(uint8_t code);
 /* Encode m (dst/src filled in: to addr, from the master) and push its frames. */
 void rig_send(rc_rig_t *r, xb_msg_t *m, uint8_t dst);
 /* Repeat m every 20 ms (the radio's push cycle) for the given time. */

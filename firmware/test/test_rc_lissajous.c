@@ -103,16 +103,12 @@ START_TEST(robot_drives_circle)
 {
     static rc_rig_t r;
     rig_init(&r, 0x01, RIG_BODY);
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = XB_CMD_LISSAJOUS;
+    xb_msg_t m = rig_msg(XB_CMD_LISSAJOUS);
     m.u.liss = figure(0.25f, 0.25f, (float)(M_PI / 2), 200, 100 * 2, 1); /* 4 s per lap, 0.39 m/s */
     rig_send(&r, &m, 0x01);
     rig_cycle(&r);
     ck_assert_int_eq(r.rc.level, XB_LEVEL_LISSAJOUS);
-    xb_msg_t poll;
-    memset(&poll, 0, sizeof poll);
-    poll.code = XB_CMD_STATUS_REQUEST;
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     float worst = 0.0f;
     for (int k = 0; k < 225; k++) { /* 4.5 s */
         rig_drive(&r, &poll, 0x01, 0.02f);

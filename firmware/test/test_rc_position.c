@@ -34,9 +34,7 @@ START_TEST(robot_reaches_relative_pose)
 {
     static rc_rig_t r;
     rig_init(&r, 0x07, RIG_BODY);
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = XB_CMD_LOCAL_POSITION;
+    xb_msg_t m = rig_msg(XB_CMD_LOCAL_POSITION);
     m.u.pos.dx = 0.6f;
     m.u.pos.dy = -0.3f;
     m.u.pos.dphi = 1.0f;
@@ -46,9 +44,7 @@ START_TEST(robot_reaches_relative_pose)
     robocon_get_status(&r.rc, &s);
     ck_assert_int_eq(s.level, XB_LEVEL_LOCAL_POSITION);
     ck_assert_int_ne(s.flags & XB_STATUS_BUSY, 0);
-    xb_msg_t poll;
-    memset(&poll, 0, sizeof poll);
-    poll.code = XB_CMD_STATUS_REQUEST;
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     float t_done = -1.0f, peak = 0.0f;
     for (int k = 0; k < 150 && t_done < 0.0f; k++) { /* up to 3 s */
         rig_drive(&r, &poll, 0x07, 0.02f);

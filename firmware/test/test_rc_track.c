@@ -92,21 +92,11 @@ END_TEST
 
 static void send_track(rc_rig_t *r, xb_track_params_t e, bool chain, bool ack)
 {
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = XB_CMD_TRACK;
+    xb_msg_t m = rig_msg(XB_CMD_TRACK);
     m.u.track = e;
     m.u.track.chain = chain;
     m.want_ack = ack;
     rig_send(r, &m, ADDR);
-}
-
-static xb_msg_t status_poll(void)
-{
-    xb_msg_t q;
-    memset(&q, 0, sizeof q);
-    q.code = XB_CMD_STATUS_REQUEST;
-    return q;
 }
 
 START_TEST(chain_runs_in_order)
@@ -125,7 +115,7 @@ START_TEST(chain_runs_in_order)
     uint8_t order[8];
     int seen = 0;
     uint32_t started = 0;
-    xb_msg_t poll = status_poll();
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     for (int k = 0; k < 300 && (r.rc.track.running || seen == 0); k++) {
         rig_drive(&r, &poll, ADDR, 0.02f);
         if (r.rc.track.started != started && r.rc.track.running) {
@@ -162,13 +152,11 @@ START_TEST(stop_preempts_track)
     rig_init(&r, ADDR, RIG_BODY);
     send_track(&r, element(XB_TRACK_STRAIGHT, 3.0f, 0.0f, 0.0f, 0.0f, 1.5f), false, false);
     send_track(&r, element(XB_TRACK_STRAIGHT, 1.0f, 1.0f, 0.0f, 0.0f, 1.5f), true, false);
-    xb_msg_t poll = status_poll();
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     rig_drive(&r, &poll, ADDR, 0.4f);
     ck_assert(r.rc.track.running);
     ck_assert_float_gt(fabsf(r.host.pwm[0]), 0.05f);
-    xb_msg_t stop;
-    memset(&stop, 0, sizeof stop);
-    stop.code = XB_CMD_STOP;
+    xb_msg_t stop = rig_msg(XB_CMD_STOP);
     rig_send(&r, &stop, ADDR);
     rig_cycle(&r);
     ck_assert_int_eq(r.rc.level, XB_LEVEL_STOP);
@@ -211,7 +199,7 @@ START_TEST(dribble_ends_on_ball_and_shot_fires)
     r.host.kicker_voltage = 25.0f;
     send_track(&r, element(XB_TRACK_DRIBBLE, 1.0f, 0.0f, 0.0f, 0.0f, 0.5f), false, false);
     send_track(&r, element(XB_TRACK_SHOT, 0.5f, 0.0f, 0.0f, 0.0f, 0.5f), true, false);
-    xb_msg_t poll = status_poll();
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     rig_drive(&r, &poll, ADDR, 0.5f);
     ck_assert(r.rc.track.running);
     ck_assert_int_eq(r.rc.track.cur.kind, XB_TRACK_DRIBBLE);
@@ -238,9 +226,7 @@ START_TEST(kicker_strength_and_modes)
 
     static rc_rig_t r;
     rig_init(&r, ADDR, RIG_WHEELS);
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = XB_CMD_AUX;
+    xb_msg_t m = rig_msg(XB_CMD_AUX);
     m.u.aux.kick_mode = XB_KICK_ON_BARRIER;
     m.u.aux.kick_speed = 1.0f;
     m.u.aux.dribbler = XB_DRIBBLER_AUTO;

@@ -15,9 +15,7 @@ static const float SETTLE_S = 0.10f;
 
 static xb_msg_t wheels(uint8_t code, float a, float b, float c)
 {
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = code;
+    xb_msg_t m = rig_msg(code);
     m.u.wheels[0] = a;
     m.u.wheels[1] = b;
     m.u.wheels[2] = c;
@@ -92,9 +90,7 @@ START_TEST(position_cascade_reaches_angle)
     xb_msg_t m = wheels(XB_CMD_WHEEL_POSITION, 6.0f, -3.0f, 1.0f);
     rig_send(&r, &m, ADDR);
     rig_run(&r, 0.1f);
-    xb_msg_t poll;
-    memset(&poll, 0, sizeof poll);
-    poll.code = XB_CMD_STATUS_REQUEST;
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     float max_speed = 0.0f;
     for (int k = 0; k < 50; k++) { /* 1 s, link kept alive by polls */
         xb_msg_t c = poll;

@@ -8,17 +8,9 @@
 
 static const uint8_t ADDR = 0x13; /* blue robot 3 */
 
-static xb_msg_t cmd(uint8_t code)
-{
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = code;
-    return m;
-}
-
 static xb_msg_t velocity(float vx, float vy, float w, bool ack)
 {
-    xb_msg_t m = cmd(XB_CMD_BODY_VELOCITY);
+    xb_msg_t m = rig_msg(XB_CMD_BODY_VELOCITY);
     m.u.vel.vx = vx;
     m.u.vel.vy = vy;
     m.u.vel.omega = w;
@@ -28,7 +20,7 @@ static xb_msg_t velocity(float vx, float vy, float w, bool ack)
 
 static xb_status_basic_t poll(rc_rig_t *r)
 {
-    xb_msg_t q = cmd(XB_CMD_STATUS_REQUEST), a;
+    xb_msg_t q = rig_msg(XB_CMD_STATUS_REQUEST), a;
     rig_send(r, &q, ADDR);
     rig_cycle(r);
     ck_assert_int_eq(rig_reply(r, &a), 1);
@@ -60,7 +52,7 @@ START_TEST(status_and_ack)
     ck_assert_int_eq(s.flags & XB_STATUS_WATCHDOG, 0);
 
     /* A refused parameter is NACKed and counted. */
-    xb_msg_t pm = cmd(XB_CMD_PARAM);
+    xb_msg_t pm = rig_msg(XB_CMD_PARAM);
     pm.u.param.id = XB_PARAM_MU;
     pm.u.param.value = 5.0f;
     pm.want_ack = true;
@@ -111,7 +103,7 @@ START_TEST(stop_preempts_motion)
     rig_drive(&r, &v, ADDR, 0.3f);
     ck_assert_float_gt(r.host.pwm[0], 0.05f);
     /* Velocity then stop in the same cycle: stop wins. */
-    xb_msg_t v2 = velocity(-1.0f, 0.0f, 0.0f, false), st = cmd(XB_CMD_STOP);
+    xb_msg_t v2 = velocity(-1.0f, 0.0f, 0.0f, false), st = rig_msg(XB_CMD_STOP);
     rig_send(&r, &v2, ADDR);
     rig_send(&r, &st, ADDR);
     rig_cycle(&r);

@@ -12,6 +12,9 @@
  *   4. the selected control level down to the PWM duty of each motor;
  *   5. kicker, dribbler and light-barrier automatics.
  * Broadcast commands are executed but never answered (replies would collide).
+ * A multi-part command (Lissajous, track element) that repeats one of the
+ * last four with the same tag and content within 500 ms is a retransmission
+ * after a lost ACK: it is acknowledged again but not executed twice.
  * The ACK's accepted byte is 1 when the command was executed, 0 when refused. */
 #ifndef ROBOCON_H
 #define ROBOCON_H
@@ -29,6 +32,14 @@
 #include "rc_wheel.h"
 #include "xb_packet.h"
 #include "xb_protocol.h"
+
+#define RC_RECENT_PATHS 4 /* one per 2-bit tag */
+
+typedef struct {
+    uint8_t code, tag;
+    uint32_t ms;
+    xb_msg_t msg;
+} rc_recent_t;
 
 typedef struct {
     const rc_hal_t *hal;
@@ -60,6 +71,9 @@ typedef struct {
     uint8_t accepted;         /* commands executed, mod 256 */
     uint8_t refused;          /* decoded but refused commands, mod 256 */
     uint32_t decode_errors;   /* packets for us the decoder rejected */
+    rc_recent_t recent[RC_RECENT_PATHS]; /* last executed multi-part commands */
+    uint8_t recent_next;
+    uint32_t duplicates;      /* retransmissions acknowledged, not re-executed */
 } robocon_t;
 
 void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr);

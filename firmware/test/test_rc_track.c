@@ -170,13 +170,47 @@ START_TEST(stop_preempts_track)
 }
 END_TEST
 
+START_TEST(retransmission_not_replayed)
+{
+    static rc_rig_t r;
+    rig_init(&r, ADDR, RIG_BODY);
+    xb_track_params_t e = element(XB_TRACK_STRAIGHT, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    uint8_t tag = r.tag;
+    send_track(&r, e, false, true);
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST), a;
+    rig_drive(&r, &poll, ADDR, 0.2f);
+    ck_assert_uint_eq(r.rc.track.started, 1);
+    while (rig_reply(&r, &a) == 1) /* drop the ACK and the status replies: "lost" */
+        ;
+    /* The master resends with the same tag: acknowledged, not restarted. */
+    r.tag = tag;
+    send_track(&r, e, false, true);
+    rig_cycle(&r);
+    ck_assert_int_eq(rig_reply(&r, &a), 1);
+    ck_assert_int_eq(a.code, XB_CMD_ACK);
+    ck_assert_int_eq(a.u.ack.accepted, 1);
+    ck_assert_uint_eq(r.rc.track.started, 1);
+    ck_assert_uint_eq(r.rc.duplicates, 1);
+    /* The same element under a new tag is a new command. */
+    send_track(&r, e, false, false);
+    rig_cycle(&r);
+    ck_assert_uint_eq(r.rc.track.started, 2);
+    /* And the same tag long after is new as well. */
+    rig_drive(&r, &poll, ADDR, 0.6f);
+    r.tag = (uint8_t)(r.tag - 1u);
+    send_track(&r, e, false, false);
+    rig_cycle(&r);
+    ck_assert_uint_eq(r.rc.track.started, 3);
+}
+END_TEST
+
 START_TEST(full_queue_refused)
 {
     static rc_rig_t r;
     rig_init(&r, ADDR, RIG_WHEELS);
     send_track(&r, element(XB_TRACK_STRAIGHT, 2.0f, 0.0f, 0.0f, 0.0f, 0.5f), false, false);
-    for (int i = 0; i < RC_TRACK_QUEUE; i++)
-        send_track(&r, element(XB_TRACK_STRAIGHT, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f), true, false);
+    for (int i = 0; i < RC_TRACK_QUEUE; i++) /* distinct, or they would pass for retransmissions */
+        send_track(&r, element(XB_TRACK_STRAIGHT, 0.1f + 0.01f * (float)i, 0.0f, 0.0f, 0.0f, 0.5f), true, false);
     rig_cycle(&r);
     send_track(&r, element(XB_TRACK_STRAIGHT, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f), true, true);
     rig_cycle(&r);
@@ -256,6 +290,7 @@ int main(void)
     tcase_add_test(tc, arc_from_start_tangent);
     tcase_add_test(tc, chain_runs_in_order);
     tcase_add_test(tc, stop_preempts_track);
+    tcase_add_test(tc, retransmission_not_replayed);
     tcase_add_test(tc, full_queue_refused);
     tcase_add_test(tc, dribble_ends_on_ball_and_shot_fires);
     tcase_add_test(tc, kicker_strength_and_modes);

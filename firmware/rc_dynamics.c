@@ -1,6 +1,7 @@
 #include "rc_dynamics.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "xb_kinematics.h"
@@ -143,20 +144,25 @@ void rc_dyn_step(rc_dyn_t *d, const rc_params_t *p, const float ref_body[3], con
     estimate(d, p, v_r, v_odo);
     xb_kin_from_robot(ref_body, ref);
 
-    /* PI on each local axis with anti-windup; the integrators also hold
-     * while the force limit scaled the last output down. */
-    float acc[3];
+    /* PI on each local axis.  The translation is limited as a vector (a
+     * per-axis clamp would turn the direction); the integrators hold while
+     * any limit, or last cycle's force scaling, is active (anti-windup). */
+    float acc[3], e[3];
     for (int i = 0; i < 3; i++) {
-        d->pi[i].kp = p->body_kp;
-        d->pi[i].ki = d->lambda >= 0.999f ? p->body_ki : 0.0f;
-        d->pi[i].limit = i < 2 ? p->max_accel : p->max_alpha;
-        acc[i] = rc_pi_step(&d->pi[i], ref[i] - d->v_est[i], 0.0f, p->dt);
+        e[i] = ref[i] - d->v_est[i];
+        acc[i] = p->body_kp * e[i] + d->integ[i];
     }
     float n = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
-    if (n > p->max_accel) {
-        acc[0] *= p->max_accel / n;
-        acc[1] *= p->max_accel / n;
-    }
+    float s = n > p->max_accel ? p->max_accel / n : 1.0f;
+    bool saturated = s < 1.0f || fabsf(acc[2]) > p->max_alpha || d->lambda < 0.999f;
+    if (!saturated)
+        for (int i = 0; i < 3; i++) {
+            float lim = i < 2 ? p->max_accel : p->max_alpha;
+            d->integ[i] = clampf(d->integ[i] + p->body_ki * e[i] * p->dt, -lim, lim);
+        }
+    acc[0] *= s;
+    acc[1] *= s;
+    acc[2] = clampf(acc[2], -p->max_alpha, p->max_alpha);
 
     float f[3], dv_r[3];
     rc_dyn_inverse(p, acc, d->v_est, f);

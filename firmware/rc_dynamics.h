@@ -17,10 +17,9 @@
 #ifndef RC_DYNAMICS_H
 #define RC_DYNAMICS_H
 #include "rc_params.h"
-#include "rc_wheel.h"
 
 typedef struct {
-    rc_pi_t pi[3];    /* body velocity PI per local axis (thesis frame) -> acceleration */
+    float integ[3];   /* body velocity PI integrators per local axis (thesis frame), m/s^2 and rad/s^2 */
     float v_est[3];   /* estimated ground velocity, thesis frame: x, y (m/s), phi (rad/s) */
     float force[3];   /* wheel forces applied in the last cycle, N */
     float slip[3];    /* eq. 3.30 per wheel */

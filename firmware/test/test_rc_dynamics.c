@@ -114,6 +114,35 @@ START_TEST(estimator_distrusts_spinning_wheels)
 }
 END_TEST
 
+START_TEST(closed_loop_keeps_direction)
+{
+    /* A diagonal velocity step far beyond the adhesion limit: the robot
+     * accelerates more slowly than asked, but along the commanded direction. */
+    static rc_rig_t r;
+    rig_init(&r, 0x09, RIG_BODY);
+    xb_msg_t m = rig_msg(XB_CMD_BODY_VELOCITY);
+    m.u.vel.vx = 1.5f;
+    m.u.vel.vy = 1.0f;
+    float want = atan2f(1.0f, 1.5f), worst = 0.0f, min_lambda = 1.0f;
+    for (int k = 0; k < 40; k++) {
+        rig_drive(&r, &m, 0x09, 0.02f);
+        const float *v = r.rc.odom.vel;
+        min_lambda = fminf(min_lambda, r.rc.dyn.lambda);
+        if (hypotf(v[0], v[1]) > 0.1f)
+            worst = fmaxf(worst, fabsf(atan2f(v[1], v[0]) - want) * 57.2958f);
+    }
+    printf("closed loop: velocity direction within %.2f deg of the command, lambda down to %.2f\n",
+           (double)worst, (double)min_lambda);
+    ck_assert_float_lt(min_lambda, 1.0f);
+    /* The forces keep it exactly (over_limit_keeps_direction); the rig's plant
+     * differs from the controller's model (rotor inertia per axis, Coulomb
+     * fade), which costs about a degree. */
+    ck_assert_float_lt(worst, 1.5f);
+    ck_assert_float_eq_tol(r.rc.odom.vel[0], 1.5f, 0.03f);
+    ck_assert_float_eq_tol(r.rc.odom.vel[1], 1.0f, 0.03f);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("rc_dynamics");
@@ -125,6 +154,7 @@ int main(void)
     tcase_add_test(tc, motor_limit_at_speed);
     tcase_add_test(tc, slip_definition);
     tcase_add_test(tc, estimator_distrusts_spinning_wheels);
+    tcase_add_test(tc, closed_loop_keeps_direction);
     suite_add_tcase(s, tc);
     return rig_run_suite(s);
 }

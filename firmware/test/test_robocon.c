@@ -164,6 +164,28 @@ START_TEST(body_velocity_reaches_setpoint)
 }
 END_TEST
 
+START_TEST(wheel_status_page)
+{
+    static rc_rig_t r;
+    rig_init(&r, ADDR, RIG_WHEELS);
+    xb_msg_t w = rig_msg(XB_CMD_WHEEL_SPEED), q = rig_msg(XB_CMD_STATUS_REQUEST), a;
+    w.u.wheels[0] = 20.0f;
+    w.u.wheels[1] = -10.0f;
+    w.u.wheels[2] = 5.0f;
+    rig_drive(&r, &w, ADDR, 0.4f);
+    while (rig_reply(&r, &a) == 1)
+        ;
+    q.u.status_page = XB_STATUS_PAGE_WHEELS;
+    rig_send(&r, &q, ADDR);
+    rig_cycle(&r);
+    ck_assert_int_eq(rig_reply(&r, &a), 1);
+    ck_assert_int_eq(a.code, XB_CMD_STATUS);
+    ck_assert_int_eq(a.u.status.page, XB_STATUS_PAGE_WHEELS);
+    for (int i = 0; i < 3; i++)
+        ck_assert_float_eq_tol(a.u.status.wheel_speed[i], w.u.wheels[i], 0.3f);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("robocon");
@@ -173,6 +195,7 @@ int main(void)
     tcase_add_test(tc, stop_preempts_motion);
     tcase_add_test(tc, watchdog_stops_motors);
     tcase_add_test(tc, body_velocity_reaches_setpoint);
+    tcase_add_test(tc, wheel_status_page);
     suite_add_tcase(s, tc);
     return rig_run_suite(s);
 }

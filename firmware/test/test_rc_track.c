@@ -92,21 +92,11 @@ END_TEST
 
 static void send_track(rc_rig_t *r, xb_track_params_t e, bool chain, bool ack)
 {
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = XB_CMD_TRACK;
+    xb_msg_t m = rig_msg(XB_CMD_TRACK);
     m.u.track = e;
     m.u.track.chain = chain;
     m.want_ack = ack;
     rig_send(r, &m, ADDR);
-}
-
-static xb_msg_t status_poll(void)
-{
-    xb_msg_t q;
-    memset(&q, 0, sizeof q);
-    q.code = XB_CMD_STATUS_REQUEST;
-    return q;
 }
 
 START_TEST(chain_runs_in_order)
@@ -125,7 +115,7 @@ START_TEST(chain_runs_in_order)
     uint8_t order[8];
     int seen = 0;
     uint32_t started = 0;
-    xb_msg_t poll = status_poll();
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     for (int k = 0; k < 300 && (r.rc.track.running || seen == 0); k++) {
         rig_drive(&r, &poll, ADDR, 0.02f);
         if (r.rc.track.started != started && r.rc.track.running) {
@@ -162,13 +152,11 @@ START_TEST(stop_preempts_track)
     rig_init(&r, ADDR, RIG_BODY);
     send_track(&r, element(XB_TRACK_STRAIGHT, 3.0f, 0.0f, 0.0f, 0.0f, 1.5f), false, false);
     send_track(&r, element(XB_TRACK_STRAIGHT, 1.0f, 1.0f, 0.0f, 0.0f, 1.5f), true, false);
-    xb_msg_t poll = status_poll();
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     rig_drive(&r, &poll, ADDR, 0.4f);
     ck_assert(r.rc.track.running);
     ck_assert_float_gt(fabsf(r.host.pwm[0]), 0.05f);
-    xb_msg_t stop;
-    memset(&stop, 0, sizeof stop);
-    stop.code = XB_CMD_STOP;
+    xb_msg_t stop = rig_msg(XB_CMD_STOP);
     rig_send(&r, &stop, ADDR);
     rig_cycle(&r);
     ck_assert_int_eq(r.rc.level, XB_LEVEL_STOP);
@@ -182,13 +170,47 @@ START_TEST(stop_preempts_track)
 }
 END_TEST
 
+START_TEST(retransmission_not_replayed)
+{
+    static rc_rig_t r;
+    rig_init(&r, ADDR, RIG_BODY);
+    xb_track_params_t e = element(XB_TRACK_STRAIGHT, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f);
+    uint8_t tag = r.tag;
+    send_track(&r, e, false, true);
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST), a;
+    rig_drive(&r, &poll, ADDR, 0.2f);
+    ck_assert_uint_eq(r.rc.track.started, 1);
+    while (rig_reply(&r, &a) == 1) /* drop the ACK and the status replies: "lost" */
+        ;
+    /* The master resends with the same tag: acknowledged, not restarted. */
+    r.tag = tag;
+    send_track(&r, e, false, true);
+    rig_cycle(&r);
+    ck_assert_int_eq(rig_reply(&r, &a), 1);
+    ck_assert_int_eq(a.code, XB_CMD_ACK);
+    ck_assert_int_eq(a.u.ack.accepted, 1);
+    ck_assert_uint_eq(r.rc.track.started, 1);
+    ck_assert_uint_eq(r.rc.duplicates, 1);
+    /* The same element under a new tag is a new command. */
+    send_track(&r, e, false, false);
+    rig_cycle(&r);
+    ck_assert_uint_eq(r.rc.track.started, 2);
+    /* And the same tag long after is new as well. */
+    rig_drive(&r, &poll, ADDR, 0.6f);
+    r.tag = (uint8_t)(r.tag - 1u);
+    send_track(&r, e, false, false);
+    rig_cycle(&r);
+    ck_assert_uint_eq(r.rc.track.started, 3);
+}
+END_TEST
+
 START_TEST(full_queue_refused)
 {
     static rc_rig_t r;
     rig_init(&r, ADDR, RIG_WHEELS);
     send_track(&r, element(XB_TRACK_STRAIGHT, 2.0f, 0.0f, 0.0f, 0.0f, 0.5f), false, false);
-    for (int i = 0; i < RC_TRACK_QUEUE; i++)
-        send_track(&r, element(XB_TRACK_STRAIGHT, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f), true, false);
+    for (int i = 0; i < RC_TRACK_QUEUE; i++) /* distinct, or they would pass for retransmissions */
+        send_track(&r, element(XB_TRACK_STRAIGHT, 0.1f + 0.01f * (float)i, 0.0f, 0.0f, 0.0f, 0.5f), true, false);
     rig_cycle(&r);
     send_track(&r, element(XB_TRACK_STRAIGHT, 0.1f, 0.0f, 0.0f, 0.0f, 0.5f), true, true);
     rig_cycle(&r);
@@ -211,7 +233,7 @@ START_TEST(dribble_ends_on_ball_and_shot_fires)
     r.host.kicker_voltage = 25.0f;
     send_track(&r, element(XB_TRACK_DRIBBLE, 1.0f, 0.0f, 0.0f, 0.0f, 0.5f), false, false);
     send_track(&r, element(XB_TRACK_SHOT, 0.5f, 0.0f, 0.0f, 0.0f, 0.5f), true, false);
-    xb_msg_t poll = status_poll();
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
     rig_drive(&r, &poll, ADDR, 0.5f);
     ck_assert(r.rc.track.running);
     ck_assert_int_eq(r.rc.track.cur.kind, XB_TRACK_DRIBBLE);
@@ -238,9 +260,7 @@ START_TEST(kicker_strength_and_modes)
 
     static rc_rig_t r;
     rig_init(&r, ADDR, RIG_WHEELS);
-    xb_msg_t m;
-    memset(&m, 0, sizeof m);
-    m.code = XB_CMD_AUX;
+    xb_msg_t m = rig_msg(XB_CMD_AUX);
     m.u.aux.kick_mode = XB_KICK_ON_BARRIER;
     m.u.aux.kick_speed = 1.0f;
     m.u.aux.dribbler = XB_DRIBBLER_AUTO;
@@ -270,6 +290,7 @@ int main(void)
     tcase_add_test(tc, arc_from_start_tangent);
     tcase_add_test(tc, chain_runs_in_order);
     tcase_add_test(tc, stop_preempts_track);
+    tcase_add_test(tc, retransmission_not_replayed);
     tcase_add_test(tc, full_queue_refused);
     tcase_add_test(tc, dribble_ends_on_ball_and_shot_fires);
     tcase_add_test(tc, kicker_strength_and_modes);

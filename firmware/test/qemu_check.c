@@ -156,6 +156,7 @@ int main(int argc, char **argv)
 
     xb_status_basic_t s0, s;
     CHECK(poll_status(&l, &s0) == 0 && s0.level == XB_LEVEL_STOP, "status poll answered, level STOP");
+    printf("     battery %.1f V, kicker %.0f V, flags 0x%02x\n", (double)s0.battery, (double)s0.kicker_voltage, s0.flags);
 
     /* A long watchdog first, so the command checks do not race the 200 ms default. */
     xb_msg_t pm = {.code = XB_CMD_PARAM, .want_ack = true};

@@ -96,10 +96,30 @@ static void usart_init(void)
     NVIC_ISER(USART1_IRQN / 32u) = 1u << (USART1_IRQN % 32u);
 }
 
+static const uint32_t adc_channel[2] = {2u, 3u};
+
+static void adc_start(uint8_t ch)
+{
+    ADC_SQR3(ADC1) = adc_channel[ch];
+    ADC_CR2(ADC1) |= 1u << 30; /* SWSTART */
+}
+
+/* SysTick: collect a finished conversion and start the other channel. */
+static void adc_poll(rc_stm32_t *s)
+{
+    if (!(ADC_SR(ADC1) & (1u << 1)))
+        return;
+    s->adc_raw[s->adc_ch] = (uint16_t)(ADC_DR(ADC1) & 0xFFFu);
+    s->adc_ch ^= 1u;
+    adc_start(s->adc_ch);
+}
+
 static void adc_init(void)
 {
+    ADC_CCR = 1u << 16;                      /* ADC clock PCLK2 / 4 = 21 MHz (max 36) */
     ADC_SMPR2(ADC1) = (7u << 6) | (7u << 9); /* longest sampling on IN2, IN3 */
     ADC_CR2(ADC1) = 1u;                      /* ADON */
+    adc_start(0);
 }
 
 void rc_usart1_handler(void)
@@ -125,6 +145,7 @@ void rc_systick_handler(void)
         GPIO_BSRR(GPIOC) = 1u << (6 + 16);
         s->kicking = false;
     }
+    adc_poll(s);
     if (s->tx_tail != s->tx_head && (USART_SR(USART1) & USART_SR_TXE)) {
         USART_DR(USART1) = s->tx[s->tx_tail];
         s->tx_tail = (uint16_t)((s->tx_tail + 1u) & (RC_STM32_RING - 1u));
@@ -172,20 +193,9 @@ static void kicker_charge(void *ctx, bool on)
     GPIO_BSRR(GPIOC) = on ? (1u << 5) : (1u << (5 + 16));
 }
 
-static float adc_read(uint32_t channel)
-{
-    ADC_SQR3(ADC1) = channel;
-    ADC_CR2(ADC1) |= 1u << 30; /* SWSTART */
-    if (!wait_bit(&ADC_SR(ADC1), 1u << 1))
-        return 0.0f;
-    return (float)(ADC_DR(ADC1) & 0xFFFu) * (RC_ADC_VREF / 4095.0f);
-}
+static float adc_volts(const rc_stm32_t *s, int ch) { return (float)s->adc_raw[ch] * (RC_ADC_VREF / 4095.0f); }
 
-static float kicker_voltage(void *ctx)
-{
-    (void)ctx;
-    return adc_read(2u) * 100.0f;
-}
+static float kicker_voltage(void *ctx) { return adc_volts(S(ctx), 0) * 100.0f; }
 
 static void kicker_fire(void *ctx, float ms)
 {
@@ -207,11 +217,7 @@ static void dribbler(void *ctx, float duty)
     TIM_CCR(TIM3, 4) = (uint32_t)(duty * (float)TIM_ARR(TIM3));
 }
 
-static float battery(void *ctx)
-{
-    (void)ctx;
-    return adc_read(3u) * 11.0f;
-}
+static float battery(void *ctx) { return adc_volts(S(ctx), 1) * 11.0f; }
 
 static int radio_read(void *ctx, uint8_t *b)
 {

@@ -12,7 +12,9 @@
  *             extended in software; quadrature x4
  *   barrier   PC4 input, high while the ball interrupts the beam
  *   kicker    charger enable PC5, fire PC6 (pulse timed by SysTick, 0.2 ms)
- *   ADC1      PA2 kicker voltage (divider 1:100), PA3 battery (1:11)
+ *   ADC1      PA2 kicker voltage (divider 1:100), PA3 battery (1:11), converted
+ *             alternately in the background (SysTick collects the result),
+ *             so no HAL call waits for the converter
  * The pin assignment is ours (the thesis names none). */
 #ifndef RC_HAL_STM32_H
 #define RC_HAL_STM32_H
@@ -31,6 +33,8 @@ typedef struct {
     volatile uint32_t kick_off_tick;  /* fire pin low again at this tick */
     volatile bool kicking;
     volatile uint32_t rx_dropped;
+    volatile uint16_t adc_raw[2];     /* last conversions: kicker (IN2), battery (IN3) */
+    volatile uint8_t adc_ch;          /* 0 kicker, 1 battery: being converted */
     uint16_t enc4_last;
     int32_t enc4;
 } rc_stm32_t;

@@ -69,4 +69,5 @@
 #define ADC_SMPR2(a) REG32((a) + 0x10u)
 #define ADC_SQR3(a) REG32((a) + 0x34u)
 #define ADC_DR(a) REG32((a) + 0x4Cu)
+#define ADC_CCR REG32(0x40012304u)
 #endif

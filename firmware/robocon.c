@@ -177,48 +177,6 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
     }
 }
 
-/* ---------------- retransmissions of multi-part commands ---------------- */
-
-#define RC_DUPLICATE_MS 500u
-
-static bool same_liss(const xb_lissajous_params_t *a, const xb_lissajous_params_t *b)
-{
-    return a->amp_x == b->amp_x && a->amp_y == b->amp_y && a->phase == b->phase && a->dur_x == b->dur_x &&
-           a->dur_y == b->dur_y && a->periods == b->periods && a->x_min == b->x_min && a->x_max == b->x_max &&
-           a->y_min == b->y_min && a->y_max == b->y_max && a->rotation == b->rotation;
-}
-
-static bool same_track(const xb_track_params_t *a, const xb_track_params_t *b)
-{
-    return a->kind == b->kind && a->chain == b->chain && a->length == b->length && a->direction == b->direction &&
-           a->end_phi == b->end_phi && a->start_phi == b->start_phi && a->width == b->width && a->speed == b->speed;
-}
-
-static bool is_multipart(uint8_t code) { return code == XB_CMD_LISSAJOUS || code == XB_CMD_TRACK; }
-
-static bool is_retransmission(const robocon_t *rc, const xb_msg_t *m, uint8_t tag)
-{
-    for (int i = 0; i < RC_RECENT_PATHS; i++) {
-        const rc_recent_t *r = &rc->recent[i];
-        if (r->code != m->code || r->tag != tag || rc->now_ms - r->ms > RC_DUPLICATE_MS)
-            continue;
-        if (m->code == XB_CMD_LISSAJOUS ? same_liss(&r->msg.u.liss, &m->u.liss)
-                                        : same_track(&r->msg.u.track, &m->u.track))
-            return true;
-    }
-    return false;
-}
-
-static void remember(robocon_t *rc, const xb_msg_t *m, uint8_t tag)
-{
-    rc_recent_t *r = &rc->recent[rc->recent_next];
-    rc->recent_next = (uint8_t)((rc->recent_next + 1u) % RC_RECENT_PATHS);
-    r->code = m->code;
-    r->tag = tag;
-    r->ms = rc->now_ms;
-    r->msg = *m;
-}
-
 static void on_packet(robocon_t *rc, const xb_packet_t *p)
 {
     if (p->dst != rc->addr && p->dst != XB_ADDR_BROADCAST)
@@ -239,15 +197,15 @@ static void on_packet(robocon_t *rc, const xb_packet_t *p)
         return;
     }
     uint8_t tag = (uint8_t)XB_PARAM_TAG(p->param);
-    if (is_multipart(m.code) && is_retransmission(rc, &m, tag)) {
+    if (rc_recent_seen(&rc->recent, &m, tag, rc->now_ms)) {
         rc->duplicates++;
         if (m.want_ack && answer)
             send_ack(rc, p, true);
         return;
     }
     bool ok = execute(rc, &m);
-    if (ok && is_multipart(m.code))
-        remember(rc, &m, tag);
+    if (ok)
+        rc_recent_add(&rc->recent, &m, tag, rc->now_ms);
     if (ok) {
         rc->accepted++;
         rc->watchdog = false; /* reported until the master commands again */

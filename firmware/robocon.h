@@ -28,18 +28,11 @@
 #include "rc_params.h"
 #include "rc_odometry.h"
 #include "rc_position.h"
+#include "rc_recent.h"
 #include "rc_track.h"
 #include "rc_wheel.h"
 #include "xb_packet.h"
 #include "xb_protocol.h"
-
-#define RC_RECENT_PATHS 4 /* one per 2-bit tag */
-
-typedef struct {
-    uint8_t code, tag;
-    uint32_t ms;
-    xb_msg_t msg;
-} rc_recent_t;
 
 typedef struct {
     const rc_hal_t *hal;
@@ -71,8 +64,7 @@ typedef struct {
     uint8_t accepted;         /* commands executed, mod 256 */
     uint8_t refused;          /* decoded but refused commands, mod 256 */
     uint32_t decode_errors;   /* packets for us the decoder rejected */
-    rc_recent_t recent[RC_RECENT_PATHS]; /* last executed multi-part commands */
-    uint8_t recent_next;
+    rc_recent_t recent;       /* last executed multi-part commands */
     uint32_t duplicates;      /* retransmissions acknowledged, not re-executed */
 } robocon_t;
 

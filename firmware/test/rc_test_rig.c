@@ -74,14 +74,18 @@ void rig_cycle(rc_rig_t *r)
         r->host.encoder[i] = (int32_t)floor(r->angle[i] / (double)p->rad_per_count);
     }
     r->time_us += p->cycle_us;
+    if ((int32_t)(r->want_us - r->time_us) < 0)
+        r->want_us = r->time_us; /* a single rig_cycle counts as asked-for time */
     r->host.millis = r->time_us / 1000u;
     robocon_step(&r->rc);
 }
 
 void rig_run(rc_rig_t *r, float seconds)
 {
-    int n = (int)lroundf(seconds / r->rc.prm.dt);
-    for (int i = 0; i < n; i++)
+    /* Whole cycles up to the requested time (12 or 13 per 20 ms), so the
+     * rig's clock does not drift from the caller's. */
+    r->want_us += (uint32_t)lroundf(seconds * 1e6f);
+    while ((int32_t)(r->want_us - r->time_us) > (int32_t)(r->rc.prm.cycle_us / 2u))
         rig_cycle(r);
 }
 

@@ -22,7 +22,8 @@ typedef struct {
     float tau, gain;       /* s, rad/s per V */
     float w[3];            /* true wheel speeds, rad/s */
     double angle[3];       /* true wheel angles, rad */
-    uint32_t time_us;
+    uint32_t time_us;      /* rig clock, whole control cycles */
+    uint32_t want_us;      /* time asked for by rig_run so far */
     xb_deframer_t master_rx;
     xb_assembler_t master_asm;
     uint8_t tag;

@@ -123,6 +123,33 @@ START_TEST(robot_drives_circle)
 }
 END_TEST
 
+START_TEST(robot_drives_pirouette)
+{
+    /* The circle of robot_drives_circle while turning at 1.5 rad/s: the path
+     * stays in the start frame, the heading follows rotation * t. */
+    static rc_rig_t r;
+    rig_init(&r, 0x01, RIG_BODY);
+    xb_msg_t m = rig_msg(XB_CMD_LISSAJOUS);
+    m.u.liss = figure(0.25f, 0.25f, (float)(M_PI / 2), 200, 200, 1);
+    m.u.liss.rotation = 1.5f;
+    rig_send(&r, &m, 0x01);
+    xb_msg_t poll = rig_msg(XB_CMD_STATUS_REQUEST);
+    float worst = 0.0f, worst_phi = 0.0f;
+    for (int k = 0; k < 200; k++) {
+        rig_drive(&r, &poll, 0x01, 0.02f);
+        float rad = hypotf(r.rc.odom.pose.x + 0.25f, r.rc.odom.pose.y);
+        if (k > 20 && k < 190) {
+            worst = fmaxf(worst, fabsf(rad - 0.25f));
+            worst_phi = fmaxf(worst_phi, fabsf(r.rc.odom.pose.phi - 1.5f * 0.02f * (float)(k + 1)));
+        }
+    }
+    printf("pirouette: worst radial error %.1f mm, heading lag up to %.1f deg\n", (double)(worst * 1000.0f),
+           (double)(worst_phi * 57.3f));
+    ck_assert_float_lt(worst, 0.005f);
+    ck_assert_float_lt(worst_phi, 0.06f); /* one 20 ms tick of rotation is 0.03 rad */
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("rc_lissajous");
@@ -131,6 +158,7 @@ int main(void)
     tcase_add_test(tc, two_to_one_matches_formula);
     tcase_add_test(tc, windows_and_pirouette);
     tcase_add_test(tc, robot_drives_circle);
+    tcase_add_test(tc, robot_drives_pirouette);
     suite_add_tcase(s, tc);
     return rig_run_suite(s);
 }

@@ -101,13 +101,13 @@ static int parse_lissajous(int argc, char **argv, xb_lissajous_t *l, int circle,
     if (numbers(argc, argv, n, v, err, errlen) || check_options(argc, argv, n + 1, allowed, err, errlen))
         return -1;
     memset(l, 0, sizeof *l);
-    if (circle) { /* Abb. 3.26: equal amplitudes and periods, 90° apart (cos vs sin in Tab. 3.3) */
+    if (circle) { /* Abb. 3.26: equal amplitudes and periods, 90° apart */
         l->amp_x = l->amp_y = v[0] / 2;
         l->period_x = l->period_y = v[1];
     } else {
         l->amp_x = v[0], l->amp_y = v[1], l->period_x = v[2], l->period_y = v[3];
     }
-    l->phase = opt_or(argc, argv, n + 1, "phase", 0.0);
+    l->phase = opt_or(argc, argv, n + 1, "phase", circle ? M_PI / 2 : 0.0);
     l->periods = (int16_t)opt_or(argc, argv, n + 1, "periods", 1);
     l->rotation = opt_or(argc, argv, n + 1, "rotation", 0.0);
     l->start_x = l->start_y = 0.0;

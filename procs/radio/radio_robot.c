@@ -123,20 +123,24 @@ bool radio_robot_ack(radio_robot_t *r, uint8_t code, uint8_t param)
     return ack_slot(&r->stop, code, param) || ack_slot(&r->path, code, param) || ack_slot(&r->aux, code, param);
 }
 
+/* A first send takes fresh tags.  A retry keeps the tags and sends only the
+ * unacknowledged messages: the firmware ignores a repeat with the same tag
+ * and content, so an element whose ACK alone was lost never runs twice. */
 int radio_slot_emit(radio_slot_t *s, radio_robot_t *r, int64_t now, xb_packet_t *out, int cap)
 {
     xb_packet_t tmp[RADIO_MAX_TRACK][XB_MAX_PARTS];
     uint8_t tags[RADIO_MAX_TRACK];
     int count[RADIO_MAX_TRACK], total = 0;
+    bool retry = s->tries > 0;
     uint8_t tag = r->next_tag;
     for (int i = 0; i < s->n; i++) {
         xb_msg_t m = s->msg[i];
         m.want_ack = true;
-        tags[i] = tag;
-        count[i] = xb_encode(&m, tag, tmp[i]);
+        tags[i] = retry ? s->tag[i] : tag;
+        count[i] = retry && (s->acked & (1u << i)) ? 0 : xb_encode(&m, tags[i], tmp[i]);
         if (count[i] < 0)
             return count[i];
-        if (count[i] > 1)
+        if (!retry && count[i] > 1)
             tag = (uint8_t)((tag + 1) & 3u);
         total += count[i];
     }
@@ -144,9 +148,11 @@ int radio_slot_emit(radio_slot_t *s, radio_robot_t *r, int64_t now, xb_packet_t 
         return 0;
     for (int i = 0, k = 0; i < s->n; k += count[i], i++)
         memcpy(out + k, tmp[i], sizeof tmp[i][0] * (size_t)count[i]);
-    memcpy(s->tag, tags, sizeof tags[0] * (size_t)s->n);
-    r->next_tag = tag;
-    s->acked = 0;
+    if (!retry) {
+        memcpy(s->tag, tags, sizeof tags[0] * (size_t)s->n);
+        r->next_tag = tag;
+        s->acked = 0;
+    }
     s->tries++;
     s->sent_utime = now;
     s->state = RADIO_SLOT_WAIT;

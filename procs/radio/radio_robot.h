@@ -12,7 +12,8 @@
 enum radio_slot_state { RADIO_SLOT_IDLE = 0, RADIO_SLOT_DUE, RADIO_SLOT_WAIT };
 
 /* One-shot unit: up to RADIO_MAX_TRACK messages sent together and
- * acknowledged one by one; resent whole when an ACK is missing. */
+ * acknowledged one by one; a retry resends the unacknowledged ones with
+ * their original tags. */
 typedef struct {
     xb_msg_t msg[RADIO_MAX_TRACK];
     uint8_t tag[RADIO_MAX_TRACK];

@@ -46,6 +46,7 @@ START_TEST(parses_every_level)
     ck_assert_double_eq(c.lissajous.amp_x, 0.5);
     ck_assert_double_eq(c.lissajous.period_y, 4);
     ck_assert_double_eq(c.lissajous.rotation, 1.5);
+    ck_assert_double_eq_tol(c.lissajous.phase, M_PI / 2, 1e-12);
     ck_assert_int_eq(c.lissajous.periods, 1);
     ck_assert_int_eq(parse("lissajous 0.4 0.2 2 4 phase=1.57 periods=3", &c, &t, err), 0);
     ck_assert_double_eq(c.lissajous.period_x, 2);

@@ -147,15 +147,17 @@ START_TEST(lissajous_sent_once_resent_until_acked)
     /* The same figure again: the firmware runs it, nothing is resent. */
     send_lissajous(0.5, T0 + 20 * MS);
     ck_assert_int_eq(rt_count(cycle(T0 + 21 * MS), XB_CMD_LISSAJOUS, 0), 0);
-    /* No ACK within ack_timeout: resent whole with a fresh tag. */
+    /* No ACK within ack_timeout: resent with the SAME tag, so a firmware
+     * that ran it and only lost the ACK ignores the repeat. */
     send_lissajous(0.5, T0 + 40 * MS);
     d = cycle(T0 + 61 * MS);
     k = rt_find(d, XB_CMD_LISSAJOUS, 0);
     ck_assert_int_ge(k, 0);
     uint8_t tag2 = XB_PARAM_TAG(d->param[k]);
-    ck_assert_uint_ne(tag1, tag2);
-    /* An ACK with the stale tag does not count; the right one does. */
-    ack(0, XB_CMD_LISSAJOUS, XB_MAKE_PARAM(tag1, 3, 0), T0 + 70 * MS);
+    ck_assert_uint_eq(tag1, tag2);
+    /* An ACK of another command code does not count; the right one does. */
+    ack(0, XB_CMD_TRACK, XB_MAKE_PARAM(tag1, 1, 0), T0 + 70 * MS);
+    ck_assert_int_eq(core.robot[0].path.state, RADIO_SLOT_WAIT);
     ack(0, XB_CMD_LISSAJOUS, XB_MAKE_PARAM(tag2, 3, 0), T0 + 71 * MS);
     send_lissajous(0.5, T0 + 80 * MS);
     ck_assert_int_eq(rt_count(cycle(T0 + 200 * MS), XB_CMD_LISSAJOUS, 0), 0);

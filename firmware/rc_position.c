@@ -19,6 +19,21 @@ void rc_position_hold(rc_position_t *c, rc_pose_t target)
     c->ff[0] = c->ff[1] = c->ff[2] = 0.0f;
 }
 
+void rc_position_follow(rc_position_t *c, rc_pose_t from, rc_pose_t next, float T)
+{
+    c->target = from;
+    c->ff[0] = (next.x - from.x) / T;
+    c->ff[1] = (next.y - from.y) / T;
+    c->ff[2] = (next.phi - from.phi) / T;
+}
+
+void rc_position_advance(rc_position_t *c, float dt)
+{
+    c->target.x += c->ff[0] * dt;
+    c->target.y += c->ff[1] * dt;
+    c->target.phi += c->ff[2] * dt;
+}
+
 static void limit2(float *x, float *y, float lim)
 {
     float n = sqrtf(*x * *x + *y * *y);
@@ -45,4 +60,10 @@ void rc_position_step(const rc_position_t *c, const rc_params_t *p, rc_pose_t po
     body[0] = local.x;
     body[1] = local.y;
     body[2] = fmaxf(-p->max_omega, fminf(p->max_omega, w));
+}
+
+bool rc_position_reached(const rc_position_t *c, rc_pose_t pose)
+{
+    float ex = c->target.x - pose.x, ey = c->target.y - pose.y;
+    return ex * ex + ey * ey < RC_POS_LIN_M * RC_POS_LIN_M && fabsf(c->target.phi - pose.phi) < 0.0175f;
 }

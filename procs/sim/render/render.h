@@ -59,7 +59,7 @@ typedef struct {
     double light_gradient;     /* relative brightness fall-off to the corners (default 0.15) */
 } xb_render_options_t;
 
-/* Defaults above; shutter from the camera section of the field config if given. */
+/* The defaults above; callers take shutter from the field config's camera section (camera.shutter). */
 void xb_render_options_default(xb_render_options_t *opt);
 
 /* The default camera: width x height pixels, looking straight down from

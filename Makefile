@@ -38,7 +38,7 @@ INCLUDES := -Ilib -Itest -I$(GEN) -I$(GEN)/c -I$(GEN)/cpp
 WARN := -Wall -Wextra -Werror=implicit-function-declaration
 CFLAGS := -std=c11 -O2 -g $(WARN) -D_DEFAULT_SOURCE $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) \
           -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"'
-CXXFLAGS := -std=c++17 -O2 -g $(WARN) $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) $(OPENCV_CFLAGS) $(EIGEN_CFLAGS) \
+CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra $(SANFLAGS) $(INCLUDES) $(PKG_CFLAGS) $(OPENCV_CFLAGS) $(EIGEN_CFLAGS) \
           -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"'
 LDFLAGS := $(SANFLAGS)
 DEPFLAGS = -MMD -MP

@@ -1,0 +1,41 @@
+#include "adhesion.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+double slip_scale(const Adhesion &a, double v_r, double v_b)
+{
+    return std::max({std::fabs(v_r), std::fabs(v_b), a.v_min});
+}
+
+double slip(const Adhesion &a, double v_r, double v_b)
+{
+    return (v_r - v_b) / slip_scale(a, v_r, v_b);
+}
+
+double mu_of_slip(const Adhesion &a, double s, double *dmu_ds)
+{
+    const double sign = s < 0 ? -1 : 1, x = std::min(std::fabs(s), 1.0);
+    double mu, d;
+    if (x <= a.slip_at_max) {
+        // parabola through 0 with its vertex at the adhesion limit
+        const double t = x / a.slip_at_max;
+        mu = a.mu_max * t * (2 - t);
+        d = a.mu_max * (2 - 2 * t) / a.slip_at_max;
+    } else {
+        // smoothstep from mu_max down to the sliding value
+        const double w = 1 - a.slip_at_max, t = (x - a.slip_at_max) / w;
+        const double h = t * t * (3 - 2 * t);
+        mu = a.mu_max + (a.mu_slide - a.mu_max) * h;
+        d = (a.mu_slide - a.mu_max) * 6 * t * (1 - t) / w;
+    }
+    if (std::fabs(s) > 1)
+        d = 0;
+    if (dmu_ds)
+        *dmu_ds = d;
+    return sign * mu;
+}
+
+}  // namespace sim

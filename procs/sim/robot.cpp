@@ -1,0 +1,218 @@
+#include "robot.h"
+
+#include <cmath>
+
+extern "C" {
+#include "xb_kinematics.h"
+}
+
+namespace sim {
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+Eigen::Matrix2d rot(double phi)
+{
+    return Eigen::Rotation2Dd(phi).toRotationMatrix();
+}
+
+// z of w x q: the velocity a rotation w gives the point q.
+Vec2 cross_w(double w, const Vec2 &q) { return Vec2(-w * q.y(), w * q.x()); }
+
+double cross(const Vec2 &a, const Vec2 &b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Moment balance about S of the rigid chassis (the general form of eq. 3.32):
+// sum N = M g; sum q_y N = -h sum F_y; sum q_x N = -h sum F_x.
+void load_transfer(RobotModel &m)
+{
+    Mat3 A;
+    Mat3 B = Mat3::Zero();
+    const double h = m.p.cog_height;
+    for (int i = 0; i < 3; i++) {
+        const Vec2 q = m.pos.col(i) - m.cog;
+        A.col(i) = Vec3(1, q.y(), q.x());
+        B(1, i) = -h * m.dir(1, i);
+        B(2, i) = -h * m.dir(0, i);
+    }
+    const Eigen::PartialPivLU<Mat3> lu(A);
+    m.F = lu.solve(B);
+    m.G = lu.solve(Vec3(m.p.mass * kGravity, 0, 0));
+}
+
+}  // namespace
+
+RobotModel make_robot_model(const xb_robot_params_t &p, double wheel_mass, double roller_damping)
+{
+    RobotModel m;
+    m.p = p;
+    for (auto &w : m.wheel)
+        w = wheel_coeffs(p.motor, p.wheel_radius, wheel_mass);
+    m.adhesion = {p.adhesion.mu_max, p.adhesion.slip_at_max, p.adhesion.mu_slide, 0.02};
+    m.pos << 0, 0, -p.wheel_b,  //
+        -p.wheel_a, p.wheel_a, 0;
+    m.dir << 1, 1, 0,  //
+        0, 0, -1;
+    // thesis (s_x, s_y) -> robot frame, as xb_kin_to_robot()
+    m.cog = Vec2(p.cog_y, -p.cog_x);
+    for (int i = 0; i < 3; i++)
+        m.arm(i) = cross(m.pos.col(i) - m.cog, m.dir.col(i));
+    load_transfer(m);
+    m.v_coulomb = 0.005;
+    m.roller_damping = roller_damping;
+    return m;
+}
+
+Vec3 robot_pose(const RobotModel &m, const RobotState &s)
+{
+    const Vec2 o = s.cog_pos - rot(s.phi) * m.cog;
+    return Vec3(o.x(), o.y(), s.phi);
+}
+
+Vec3 robot_velocity(const RobotModel &m, const RobotState &s)
+{
+    const Vec2 v = s.cog_vel - cross_w(s.omega, rot(s.phi) * m.cog);
+    return Vec3(v.x(), v.y(), s.omega);
+}
+
+void robot_place(const RobotModel &m, RobotState &s, double x, double y, double phi)
+{
+    s = RobotState();
+    s.phi = phi;
+    s.cog_pos = Vec2(x, y) + rot(phi) * m.cog;
+}
+
+// Rows map (V_x, V_y, omega) of S in the field frame to each wheel's ground
+// speed along its drive direction (and, with perp, across it).
+static Mat3 ground_jacobian(const RobotModel &m, double phi, bool perp)
+{
+    const Eigen::Matrix2d Rt = rot(phi).transpose();
+    Mat3 J;
+    for (int i = 0; i < 3; i++) {
+        Vec2 d = m.dir.col(i);
+        if (perp)
+            d = Vec2(-d.y(), d.x());
+        const Vec2 q = m.pos.col(i) - m.cog;
+        J.row(i).head<2>() = (Rt.transpose() * d).transpose();
+        J(i, 2) = d.dot(Vec2(-q.y(), q.x()));
+    }
+    return J;
+}
+
+Vec3 ground_speeds(const RobotModel &m, const RobotState &s)
+{
+    return ground_jacobian(m, s.phi, false) * Vec3(s.cog_vel.x(), s.cog_vel.y(), s.omega);
+}
+
+// Eq. 3.35: f_r = (E - mu F)^-1 mu G.  A wheel whose load would go negative
+// has lifted: its load is zero and the others keep their computed share.
+void wheel_forces(const RobotModel &m, const Vec3 &mu, Vec3 *f_r, Vec3 *f_z)
+{
+    const Mat3 A = Mat3::Identity() - mu.asDiagonal() * m.F;
+    Vec3 f = A.partialPivLu().solve(mu.cwiseProduct(m.G));
+    Vec3 z = m.F * f + m.G;
+    if (z.minCoeff() < 0) {
+        z = z.cwiseMax(0.0);
+        f = mu.cwiseProduct(z);
+    }
+    *f_r = f;
+    *f_z = z;
+}
+
+namespace {
+
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// Generalised forces phi(z) on z = (v_r, V_x, V_y, omega) and their Jacobian.
+// Rim forces act on the body through the transpose of the ground-speed
+// Jacobian (virtual work), so the torque about S is eq. 3.33.
+void forces(const RobotModel &m, const Mat3 &Jb, const Mat3 &Jp, const Vec6 &z, const Vec3 &u, RobotState &s,
+            Vec6 *phi_v, Mat6 *jac)
+{
+    const Vec3 v_r = z.head<3>(), body = z.tail<3>();
+    const Vec3 v_b = Jb * body;
+    Vec3 mu, dmu_dv;  // dmu_dv: dmu/ds over the slip denominator (frozen)
+    for (int i = 0; i < 3; i++) {
+        double d;
+        s.slip(i) = slip(m.adhesion, v_r(i), v_b(i));
+        mu(i) = mu_of_slip(m.adhesion, s.slip(i), &d);
+        dmu_dv(i) = d / slip_scale(m.adhesion, v_r(i), v_b(i));
+    }
+    wheel_forces(m, mu, &s.f_r, &s.f_z);
+    // df/dz = (E - mu F)^-1 diag(f_Z) dmu/dz
+    const Mat3 A = Mat3::Identity() - mu.asDiagonal() * m.F;
+    const Mat3 dfdmu = A.partialPivLu().solve(Mat3(s.f_z.asDiagonal()));
+    Eigen::Matrix<double, 3, 6> dmu_dz;
+    dmu_dz << Mat3(dmu_dv.asDiagonal()), -(dmu_dv.asDiagonal() * Jb);
+    const Eigen::Matrix<double, 3, 6> dfdz = dfdmu * dmu_dz;
+
+    jac->setZero();
+    for (int i = 0; i < 3; i++) {
+        double dF;
+        (*phi_v)(i) = motor_force(m.wheel[i], u(i), v_r(i), m.v_coulomb, &dF) - s.f_r(i);
+        (*jac)(i, i) = dF;
+    }
+    jac->topRows<3>() -= dfdz;
+    const Mat3 Jt = Jb.transpose(), Jpt = Jp.transpose();
+    phi_v->tail<3>() = Jt * s.f_r - m.roller_damping * (Jpt * (Jp * body));
+    jac->bottomRows<3>() = Jt * dfdz;
+    jac->bottomRightCorner<3, 3>() -= m.roller_damping * Jpt * Jp;
+}
+
+}  // namespace
+
+// Backward Euler in the six velocities, solved by Newton's method: the slip
+// curve saturates, so a single linearisation would overshoot the adhesion
+// limit on a voltage step.
+void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
+{
+    const Mat3 Jb = ground_jacobian(m, s.phi, false);
+    const Mat3 Jp = ground_jacobian(m, s.phi, true);
+    Vec6 z0;
+    z0 << s.v_r, s.cog_vel, s.omega;
+    Vec6 mass;
+    mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
+    Vec6 z = z0, phi_v;
+    Mat6 jac;
+    for (int it = 0; it < 6; it++) {
+        forces(m, Jb, Jp, z, u, s, &phi_v, &jac);
+        const Vec6 g = mass.cwiseProduct(z - z0) - dt * phi_v;
+        const Vec6 dz = (Mat6(mass.asDiagonal()) - dt * jac).partialPivLu().solve(-g);
+        z += dz;
+        if (dz.cwiseAbs().maxCoeff() < 1e-9)
+            break;
+    }
+    const Vec3 body0 = z0.tail<3>(), body1 = z.tail<3>();
+    s.v_r = z.head<3>();
+    s.cog_vel = body1.head<2>();
+    s.omega = body1(2);
+    s.voltage = u;
+    // Trapezoidal positions keep the kinematic limit second-order accurate.
+    s.cog_pos += 0.5 * dt * (body0.head<2>() + body1.head<2>());
+    s.phi += 0.5 * dt * (body0(2) + body1(2));
+    s.wheel_angle += 0.5 * dt * (z0.head<3>() + s.v_r) / m.p.wheel_radius;
+}
+
+void step_kinematic(const RobotModel &m, RobotState &s, const Vec3 &w, double dt)
+{
+    const xb_wheel_geom_t g = {m.p.wheel_a, m.p.wheel_b, m.p.wheel_radius};
+    xb_vec3 wheels = {w(0), w(1), w(2)}, thesis, local;
+    xb_kin_wheels_to_local(&g, wheels, thesis);
+    xb_kin_to_robot(thesis, local);
+    const Vec2 v_local(local[0], local[1]);
+    const double omega = local[2];
+    Vec3 o = robot_pose(m, s);
+    // Midpoint rule: the heading at half step rotates the local velocity.
+    const Vec2 d = rot(s.phi + 0.5 * omega * dt) * v_local * dt;
+    const double phi1 = s.phi + omega * dt;
+    s.phi = phi1;
+    s.omega = omega;
+    s.cog_pos = Vec2(o.x() + d.x(), o.y() + d.y()) + rot(phi1) * m.cog;
+    s.cog_vel = rot(phi1) * v_local + cross_w(omega, rot(phi1) * m.cog);
+    s.v_r = w * m.p.wheel_radius;
+    s.wheel_angle += w * dt;
+    s.slip.setZero();
+}
+
+}  // namespace sim

@@ -1,0 +1,32 @@
+/* Shared by the sim unit tests: the LUKAS parameters from config/. */
+#ifndef SIM_TEST_UTIL_H
+#define SIM_TEST_UTIL_H
+#include <check.h>
+
+#include <cstdio>
+#include <string>
+
+extern "C" {
+#include "xb_params.h"
+}
+
+static inline xb_robot_params_t lukas_params()
+{
+    xb_robot_params_t p;
+    char err[256];
+    const std::string path = std::string(xb_config_dir()) + "/robot-lukas.cfg";
+    if (xb_load_robot_params(path.c_str(), &p, err, sizeof err) != 0)
+        ck_abort_msg("%s", err);
+    return p;
+}
+
+// Runs one suite; the exit status of a test binary.
+static inline int run_suite(Suite *s)
+{
+    SRunner *sr = srunner_create(s);
+    srunner_run_all(sr, CK_NORMAL);
+    const int failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? 1 : 0;
+}
+#endif

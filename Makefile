@@ -11,6 +11,9 @@
 #   make spy        lcm-spy with our types decoded
 
 BUILD ?= build
+# V=1 shows every compiler command.
+V ?= 0
+Q := $(if $(filter 1,$(V)),,@)
 SAN ?=
 CC := gcc
 CXX := g++
@@ -78,15 +81,17 @@ GEN_C_OBJS = $(patsubst $(GEN)/c/%.c,$(BUILD)/obj/gen/%.o,$(GEN_C_SRCS))
 $(GEN)/c/%.c: $(GEN_STAMP) ;
 $(BUILD)/obj/gen/%.o: $(GEN)/c/%.c $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -w -c $< -o $@
+	$(Q)$(CC) $(CFLAGS) -w -c $< -o $@
 
 # ---- generic compile rules ----
 $(BUILD)/obj/%.o: %.c | $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
+	@echo "  CC   $<"
+	$(Q)$(CC) $(CFLAGS) $(DEPFLAGS) -c $< -o $@
 $(BUILD)/obj/%.o: %.cpp | $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
+	@echo "  CXX  $<"
+	$(Q)$(CXX) $(CXXFLAGS) $(DEPFLAGS) -c $< -o $@
 
 # objs(dir): objects of every .c/.cpp directly in dir
 objs = $(patsubst %.c,$(BUILD)/obj/%.o,$(wildcard $(1)/*.c)) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard $(1)/*.cpp))
@@ -99,9 +104,10 @@ build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)
 
 # ---- tests ----
 export XB_BUILD := $(abspath $(BUILD))
+TEST_FUZZ_TIME ?= 30
 test: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
-	@scripts/run-tests --fuzz-seconds $(or $(TEST_FUZZ_TIME),30) $(UNIT_TESTS) -- $(INTEG_TESTS)
+	@$(MAKE) --no-print-directory build-all $(if $(filter-out 0,$(TEST_FUZZ_TIME)),fuzzers)
+	@scripts/run-tests --fuzz-seconds $(TEST_FUZZ_TIME) $(UNIT_TESTS) -- $(INTEG_TESTS)
 
 unit: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

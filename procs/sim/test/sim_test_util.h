@@ -1,6 +1,9 @@
 /* Shared by the sim unit tests: the LUKAS parameters from config/. */
 #ifndef SIM_TEST_UTIL_H
 #define SIM_TEST_UTIL_H
+// Check defines a macro fail(): C++ headers that declare fail() come first.
+#include <Eigen/Dense>
+#include <iostream>
 #include <check.h>
 
 #include <cstdio>

@@ -23,6 +23,17 @@ static inline xb_robot_params_t lukas_params()
     return p;
 }
 
+static inline xb_field_params_t field_2008()
+{
+    xb_field_params_t f;
+    xb_camera_params_t c;
+    char err[256];
+    const std::string path = std::string(xb_config_dir()) + "/field-ssl2008.cfg";
+    if (xb_load_field_params(path.c_str(), &f, &c, err, sizeof err) != 0)
+        ck_abort_msg("%s", err);
+    return f;
+}
+
 // Runs one suite; the exit status of a test binary.
 static inline int run_suite(Suite *s)
 {

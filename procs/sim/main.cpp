@@ -1,0 +1,215 @@
+/* sim: the physical simulator as a process (DESIGN.md §1, docs/sim.md).
+ * Subscribes PACKETS (radio bytes for the robots); publishes SIM_TRUTH,
+ * DETECTIONS, PACKETS_REPLY and, with --render, FRAME.  Simulated time runs
+ * at --speed times the wall clock (0 = as fast as possible); message times
+ * are the epoch (--epoch, default the wall clock at start) plus simulated
+ * time. */
+#include <getopt.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "runner.h"
+
+extern "C" {
+#include "xb_proc.h"
+#include "xb_radio_packet_t.h"
+}
+
+using namespace sim;
+
+namespace {
+
+struct Options {
+    std::string scenario = std::string(xb_config_dir()) + "/scenarios/default.cfg";
+    std::string lcm_url, camera_out, camera_in;
+    double speed = 1, duration = 0, truth_rate = 100;
+    uint64_t seed = 1;
+    bool have_epoch = false, render = false;
+    int64_t epoch = 0;
+};
+
+void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: sim [options]\n"
+            "Physical simulator of LUKAS robots running the RoboCon firmware (docs/sim.md).\n"
+            "  --config FILE       scenario file (default config/scenarios/default.cfg); --scenario is an alias\n"
+            "  --speed X           simulated seconds per wall second; 0 = as fast as possible (default 1)\n"
+            "  --duration S        stop after S simulated seconds (default: run until SIGINT/SIGTERM)\n"
+            "  --seed N            seed of the detection noise and the sensor noise (default 1)\n"
+            "  --epoch UTIME       message time of simulated t = 0, us (default: wall clock at start)\n"
+            "  --truth-rate HZ     SIM_TRUTH rate (default 100)\n"
+            "  --render            publish rendered FRAMEs (768x576 RGB8 by default)\n"
+            "  --camera FILE       camera calibration to render with (OpenCV YAML; default overhead)\n"
+            "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
+            "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
+            "  --help              this text\n"
+            "Publishes SIM_TRUTH, DETECTIONS, PACKETS_REPLY, FRAME (--render), PROC_STATUS; subscribes PACKETS.\n");
+}
+
+int parse(int argc, char **argv, Options *o)
+{
+    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, CAMERA, CAMERA_OUT, URL, HELP, CONFIG };
+    static const struct option opts[] = {
+        {"config", required_argument, 0, CONFIG}, {"scenario", required_argument, 0, CONFIG},
+        {"speed", required_argument, 0, SPEED},   {"duration", required_argument, 0, DURATION},
+        {"seed", required_argument, 0, SEED},     {"epoch", required_argument, 0, EPOCH},
+        {"truth-rate", required_argument, 0, TRUTH}, {"render", no_argument, 0, RENDER},
+        {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
+        {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
+    int c;
+    char *end;
+    while ((c = getopt_long(argc, argv, "", opts, nullptr)) != -1) {
+        switch (c) {
+        case CONFIG: o->scenario = optarg; break;
+        case SPEED: o->speed = strtod(optarg, &end); break;
+        case DURATION: o->duration = strtod(optarg, &end); break;
+        case SEED: o->seed = strtoull(optarg, &end, 10); break;
+        case EPOCH: o->epoch = strtoll(optarg, &end, 10); o->have_epoch = true; break;
+        case TRUTH: o->truth_rate = strtod(optarg, &end); break;
+        case RENDER: o->render = true; continue;
+        case CAMERA: o->camera_in = optarg; continue;
+        case CAMERA_OUT: o->camera_out = optarg; continue;
+        case URL: o->lcm_url = optarg; continue;
+        case HELP: usage(stdout); exit(0);
+        default: usage(stderr); return -1;
+        }
+        if (c != CONFIG && (*end || end == optarg)) {
+            const struct option *op = opts;
+            while (op->val != c)
+                op++;
+            fprintf(stderr, "sim: bad number '%s' for option --%s\n", optarg, op->name);
+            return -1;
+        }
+    }
+    if (o->speed < 0 || o->duration < 0 || o->truth_rate <= 0) {
+        fprintf(stderr, "sim: --speed and --duration must be >= 0, --truth-rate > 0\n");
+        return -1;
+    }
+    return 0;
+}
+
+// Publishes with the C harness handle and counts what goes out.
+template <typename M>
+void publish(xb_proc_t *p, const char *channel, const M &m)
+{
+    std::vector<uint8_t> buf(m.getEncodedSize());
+    m.encode(buf.data(), 0, (int)buf.size());
+    lcm_publish(p->lcm, channel, buf.data(), (unsigned)buf.size());
+    p->messages_out++;
+}
+
+struct LcmSink : Sink {
+    xb_proc_t *proc;
+    explicit LcmSink(xb_proc_t *p) : proc(p) {}
+    void truth(const xb::sim_truth_t &m) override { publish(proc, "SIM_TRUTH", m); }
+    void detections(const xb::detections_t &m) override { publish(proc, "DETECTIONS", m); }
+    void replies(const xb::radio_packet_t &m) override { publish(proc, "PACKETS_REPLY", m); }
+    void frame(const xb::frame_t &m) override { publish(proc, "FRAME", m); }
+};
+
+struct App {
+    Options opt;
+    xb_proc_t proc;
+    std::unique_ptr<Runner> runner;
+    std::unique_ptr<LcmSink> sink;
+    xb_seq_t packets_seq = {0, false};
+    std::chrono::steady_clock::time_point wall0;
+    int64_t sim0_us = 0;
+};
+
+int64_t micros_since(std::chrono::steady_clock::time_point t0)
+{
+    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void on_packets(const lcm_recv_buf_t *, const char *channel, const xb_radio_packet_t *m, void *ctx)
+{
+    App *a = static_cast<App *>(ctx);
+    xb_proc_seq(&a->proc, &a->packets_seq, m->seq);
+    if (m->num_bytes < 0 || m->num_bytes % XB_FRAME_LEN != 0) {
+        xb_proc_bad_input(&a->proc, "%s: %d bytes, not a multiple of %d (sync + 12-byte packet)", channel,
+                          m->num_bytes, XB_FRAME_LEN);
+        return;
+    }
+    a->runner->radio_input(m->bytes, (size_t)m->num_bytes);
+}
+
+// Catch-up beyond this is dropped: a stalled host must not make the
+// simulation race to recover.
+constexpr int64_t kMaxLagUs = 100000;
+constexpr int64_t kFastChunkUs = 20000;
+
+void on_tick(void *ctx, int64_t)
+{
+    App *a = static_cast<App *>(ctx);
+    int64_t target;
+    if (a->opt.speed > 0) {
+        target = a->sim0_us + (int64_t)(micros_since(a->wall0) * a->opt.speed);
+        if (target - a->runner->time_us() > kMaxLagUs) {
+            a->sim0_us += target - a->runner->time_us() - kMaxLagUs;
+            target = a->runner->time_us() + kMaxLagUs;
+        }
+    } else {
+        target = a->runner->time_us() + kFastChunkUs;
+    }
+    if (a->opt.duration > 0)
+        target = std::min(target, (int64_t)std::llround(a->opt.duration * 1e6));
+    a->runner->advance(target, *a->sink);
+    if (a->opt.duration > 0 && a->runner->time_us() >= (int64_t)std::llround(a->opt.duration * 1e6))
+        xb_proc_stop();
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    App a;
+    if (parse(argc, argv, &a.opt))
+        return 2;
+    Scenario sc;
+    std::string err;
+    if (load_scenario(a.opt.scenario, &sc, &err)) {
+        fprintf(stderr, "sim: %s\n", err.c_str());
+        return 1;
+    }
+    xb_camera_model_t cam;
+    char cerr[512];
+    if (!a.opt.camera_in.empty()) {
+        if (xb_camera_read_yaml(a.opt.camera_in.c_str(), &cam, cerr, sizeof cerr)) {
+            fprintf(stderr, "sim: %s\n", cerr);
+            return 1;
+        }
+    } else {
+        xb_camera_overhead(&cam, sc.camera.width, sc.camera.height, sc.camera.height_above_field, &sc.field);
+    }
+    if (!a.opt.camera_out.empty() && xb_camera_write_yaml(&cam, a.opt.camera_out.c_str(), cerr, sizeof cerr)) {
+        fprintf(stderr, "sim: %s\n", cerr);
+        return 1;
+    }
+    if (xb_proc_init(&a.proc, "sim", a.opt.lcm_url.empty() ? nullptr : a.opt.lcm_url.c_str()))
+        return 1;
+    RunnerOptions ro;
+    ro.seed = a.opt.seed;
+    ro.epoch_us = a.opt.have_epoch ? a.opt.epoch : xb_now_utime();
+    ro.truth_rate = a.opt.truth_rate;
+    ro.render = a.opt.render;
+    a.runner = std::make_unique<Runner>(sc, ro, cam);
+    if (!a.runner->render_error().empty()) {
+        fprintf(stderr, "sim: renderer: %s\n", a.runner->render_error().c_str());
+        xb_proc_destroy(&a.proc);
+        return 1;
+    }
+    a.sink = std::make_unique<LcmSink>(&a.proc);
+    xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
+    a.wall0 = std::chrono::steady_clock::now();
+    xb_proc_add_timer(&a.proc, a.opt.speed > 0 ? 0.001 : 1e-6, on_tick, &a);
+    fprintf(stderr, "sim: %s, %d robots, speed %g%s\n", a.opt.scenario.c_str(), a.runner->world().num_robots(),
+            a.opt.speed, a.opt.render ? ", rendering" : "");
+    const int rc = xb_proc_run(&a.proc);
+    xb_proc_destroy(&a.proc);
+    return rc ? 1 : 0;
+}

@@ -1,0 +1,71 @@
+/* Drives a World in simulated time and produces the sim's messages:
+ * SIM_TRUTH (decimated), DETECTIONS (camera model), PACKETS_REPLY (robot
+ * reply bytes, after the control cycle that sent them) and, with a
+ * renderer, FRAME (RGB8, one per camera period, time stamp = mid-exposure).
+ * Every utime is epoch + simulated time; seq counts per channel from 0.
+ * The sink receives each message as it falls due; LCM is main()'s business. */
+#ifndef SIM_RUNNER_H
+#define SIM_RUNNER_H
+#include <cstdint>
+#include <memory>
+
+#include "detections.h"
+#include "render.h"
+#include "scenario.h"
+#include "world.h"
+#include "xb/frame_t.hpp"
+#include "xb/radio_packet_t.hpp"
+#include "xb/sim_truth_t.hpp"
+
+namespace sim {
+
+class Sink {
+public:
+    virtual ~Sink() = default;
+    virtual void truth(const xb::sim_truth_t &) {}
+    virtual void detections(const xb::detections_t &) {}
+    virtual void replies(const xb::radio_packet_t &) {}
+    virtual void frame(const xb::frame_t &) {}
+};
+
+struct RunnerOptions {
+    uint64_t seed = 1;
+    int64_t epoch_us = 0;
+    double truth_rate = 100;   // Hz of SIM_TRUTH
+    bool render = false;
+};
+
+class Runner {
+public:
+    // The renderer, if options.render, uses cam; create() failures leave
+    // render_error() set and rendering off.
+    Runner(const Scenario &s, const RunnerOptions &o, const xb_camera_model_t &cam);
+    ~Runner();
+    Runner(const Runner &) = delete;
+    Runner &operator=(const Runner &) = delete;
+
+    // Steps until simulated time t_us, handing due messages to sink.
+    void advance(int64_t t_us, Sink &sink);
+    void radio_input(const uint8_t *bytes, size_t n) { world_->radio_input(bytes, n); }
+    World &world() { return *world_; }
+    int64_t time_us() const { return world_->time_us(); }
+    const std::string &render_error() const { return render_error_; }
+
+    xb::sim_truth_t make_truth() const;
+
+private:
+    void render_frame(Sink &sink);
+
+    RunnerOptions opt_;
+    std::unique_ptr<World> world_;
+    DetectionModel det_;
+    xb_renderer_t *renderer_ = nullptr;
+    xb_camera_model_t cam_;
+    std::string render_error_;
+    double shutter_;
+    int64_t truth_period_us_, next_truth_us_ = 0, frame_period_us_, next_frame_us_ = 0;
+    int64_t truth_seq_ = 0, reply_seq_ = 0, frame_seq_ = 0;
+};
+
+}  // namespace sim
+#endif

@@ -19,11 +19,14 @@ void DetectionModel::observe(const World &w)
 
 bool DetectionModel::pop_ready(int64_t t_us, xb::detections_t *out)
 {
-    if (pending_.empty() || pending_.front().frame_utime - epoch_us_ + std::llround(n_.latency * 1e6) > t_us)
+    const int64_t latency_us = std::llround(n_.latency * 1e6);
+    if (pending_.empty() || pending_.front().frame_utime - epoch_us_ + latency_us > t_us)
         return false;
     *out = pending_.front();
     pending_.pop_front();
-    out->utime = epoch_us_ + t_us;
+    // The modelled delivery time; the step that publishes it may end up to
+    // one physics step later.
+    out->utime = out->frame_utime + latency_us;
     out->seq = seq_++;
     return true;
 }

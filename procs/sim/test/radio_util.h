@@ -47,6 +47,14 @@ static inline void send_wheel_speeds(sim::World &w, int team, int id, const sim:
     w.radio_input(b.data(), b.size());
 }
 
+static inline void send_msg(sim::World &w, xb_msg_t m, int team, int id)
+{
+    m.dst = xb_robot_addr(team, id);
+    m.src = XB_ADDR_MASTER;
+    const std::vector<uint8_t> b = frame_msg(m);
+    w.radio_input(b.data(), b.size());
+}
+
 static inline void send_param(sim::World &w, int team, int id, uint8_t param, double value)
 {
     xb_msg_t m = {};

@@ -3,7 +3,11 @@
  *  - wheel-speed level (no dynamics controller), a step to 2 m/s diagonal:
  *    the wheel PI saturates and the wheels slip beyond the adhesion limit;
  *  - body-velocity level (the dynamics controller of §3.5.5), same command:
- *    the robot keeps the commanded direction within 2 degrees. */
+ *    the robot keeps the commanded direction within 2 degrees;
+ *  - one LISSAJOUS command (Abb. 3.26: circle of 1 m diameter, constant
+ *    heading) while the master only polls the status: the robot drives the
+ *    circle, the RMS distance from it is printed and bounded, and the
+ *    status replies decode. */
 #include <cmath>
 
 #include "sim_test_util.h"
@@ -37,7 +41,8 @@ static StepResult run_step(Send send)
             res.max_slip = std::fmax(res.max_slip, r.state.slip.cwiseAbs().maxCoeff());
             const Vec3 v = robot_velocity(r.model, r.state);
             if (v.head<2>().norm() > 0.2) {
-                const double err = std::remainder(std::atan2(v(1), v(0)) - kDir, 2 * M_PI);
+                // in the robot's own frame, where the body-velocity level works
+                const double err = std::remainder(std::atan2(v(1), v(0)) - r.state.phi - kDir, 2 * M_PI);
                 res.worst_dir_deg = std::fmax(res.worst_dir_deg, std::fabs(err) * 180 / M_PI);
             }
         }
@@ -75,12 +80,83 @@ START_TEST(body_velocity_keeps_direction)
 }
 END_TEST
 
+// Reply bytes -> valid STATUS packets from robot (team, id).
+static int count_status_replies(const std::vector<uint8_t> &bytes, int team, int id)
+{
+    xb_deframer_t d;
+    xb_deframer_init(&d);
+    xb_assembler_t a;
+    xb_assembler_init(&a);
+    int n = 0;
+    for (uint8_t b : bytes) {
+        xb_packet_t p;
+        xb_msg_t m;
+        if (xb_deframer_push(&d, b, &p) == 1 && xb_decode(&a, &p, &m) == 1 && m.code == XB_CMD_STATUS &&
+            m.src == xb_robot_addr(team, id))
+            n++;
+    }
+    ck_assert_int_eq(d.rejected, 0);
+    return n;
+}
+
+START_TEST(lissajous_circle)
+{
+    const double A = 0.5, T = 8.0;  // 1 m diameter, one turn in 8 s (0.39 m/s)
+    World w(WorldParams(), field_2008());
+    // The figure starts where the robot stands: x = A cos - A, y = A sin,
+    // so a robot at (A, 0) circles the field centre.
+    const int i = w.add_robot(1, 7, lukas_params(), Drive::FIRMWARE, A, 0, 0);
+    SimRobot &r = w.robot(i);
+    xb_msg_t m = {};
+    m.code = XB_CMD_LISSAJOUS;
+    const uint16_t ticks = (uint16_t)std::lround(T / XB_GENERATOR_TICK_S);
+    m.u.liss = {(float)A, (float)A, (float)(M_PI / 2), ticks, ticks, 1, 0, (uint16_t)(ticks - 1), 0,
+                (uint16_t)(ticks - 1), 0.0f};
+    send_msg(w, m, 1, 7);
+    xb_msg_t poll = {};
+    poll.code = XB_CMD_STATUS_REQUEST;
+    std::vector<uint8_t> replies;
+    double sum2 = 0, worst = 0, heading = 0, swept = 0, last_angle = 0;
+    int samples = 0;
+    const int64_t end = (int64_t)((T + 0.5) * 1e6);
+    while (w.time_us() < end) {
+        if (w.time_us() % 100000 == 0)
+            send_msg(w, poll, 1, 7);  // the master polls; it sends no path
+        w.step();
+        const std::vector<uint8_t> b = w.take_replies();
+        replies.insert(replies.end(), b.begin(), b.end());
+        if (w.time_us() % 10000 == 0) {
+            const Vec3 p = robot_pose(r.model, r.state);
+            const double e = std::hypot(p.x(), p.y()) - A;
+            sum2 += e * e;
+            worst = std::fmax(worst, std::fabs(e));
+            heading = std::fmax(heading, std::fabs(p.z()));
+            const double ang = std::atan2(p.y(), p.x());
+            swept += std::remainder(ang - last_angle, 2 * M_PI);
+            last_angle = ang;
+            samples++;
+        }
+    }
+    const double rms = std::sqrt(sum2 / samples);
+    const int status = count_status_replies(replies, 1, 7);
+    printf("Lissajous circle, 1 m diameter in %.0f s: RMS radial error %.1f mm, max %.1f mm, swept %.0f deg, "
+           "heading within %.1f deg, %d status replies\n",
+           T, rms * 1e3, worst * 1e3, swept * 180 / M_PI, heading * 180 / M_PI, status);
+    ck_assert_double_gt(swept, 1.9 * M_PI);   // went (nearly) all the way round
+    ck_assert_double_lt(swept, 2.2 * M_PI);   // and stopped after one period
+    ck_assert_double_lt(rms, 0.02);  // 13 mm measured; 4 s per turn gives 77 mm (slip the odometry cannot see)
+    ck_assert_double_lt(heading, 5 * M_PI / 180);  // constant orientation
+    ck_assert_int_ge(status, 40);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("sim_firmware");
     TCase *tc = tcase_create("core");
     tcase_add_test(tc, wheel_speed_step_slips);
     tcase_add_test(tc, body_velocity_keeps_direction);
+    tcase_add_test(tc, lissajous_circle);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

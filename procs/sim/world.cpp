@@ -96,7 +96,7 @@ void World::control_cycle()
     uint8_t buf[256];
     for (auto &rp : robots_) {
         SimRobot &r = *rp;
-        if (!r.fw)
+        if (r.drive != Drive::FIRMWARE || !r.fw)
             continue;
         FwInputs in;
         for (int i = 0; i < 3; i++)

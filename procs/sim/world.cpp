@@ -66,7 +66,8 @@ double World::kick_speed(const SimRobot &r, double pulse_ms, double volts) const
         full = k.ball_speed * std::max(volts, 0.0) / k.voltage;
     else
         full = k.ball_speed + (k.ball_speed_max - k.ball_speed) * (volts - k.voltage) / (wp_.kicker.max_voltage - k.voltage);
-    return full * std::clamp(pulse_ms / wp_.kicker.full_pulse_ms, 0.0, 1.0);
+    // The solenoid's energy grows with the pulse length: speed with its root.
+    return full * std::sqrt(std::clamp(pulse_ms / wp_.kicker.full_pulse_ms, 0.0, 1.0));
 }
 
 bool World::kick(SimRobot &r, double v)

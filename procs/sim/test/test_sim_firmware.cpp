@@ -7,7 +7,9 @@
  *  - one LISSAJOUS command (Abb. 3.26: circle of 1 m diameter, constant
  *    heading) while the master only polls the status: the robot drives the
  *    circle, the RMS distance from it is printed and bounded, and the
- *    status replies decode. */
+ *    status replies decode;
+ *  - AUX "kick now" at 1.2 m/s with the ball at the plate: the firmware's
+ *    pulse gives the ball the commanded speed. */
 #include <cmath>
 
 #include "sim_test_util.h"
@@ -150,6 +152,28 @@ START_TEST(lissajous_circle)
 }
 END_TEST
 
+START_TEST(firmware_kicks_at_commanded_speed)
+{
+    WorldParams wp;
+    World w(wp, field_2008());
+    const int i = w.add_robot(0, 9, lukas_params(), Drive::FIRMWARE, 0, 0, 0);
+    SimRobot &r = w.robot(i);
+    w.ball().pos = Vec2(wp.front + w.params().ball.radius + 0.002, 0);
+    w.run_until(20000);
+    ck_assert(r.light_barrier);
+    xb_msg_t m = {};
+    m.code = XB_CMD_AUX;
+    m.u.aux.kick_mode = XB_KICK_NOW;
+    m.u.aux.kick_speed = 1.2f;
+    send_msg(w, m, 0, 9);
+    w.run_until(60000);
+    printf("AUX kick now 1.2 m/s: ball leaves at %.3f m/s, capacitor %.1f V\n", r.last_kick_speed, r.kicker_voltage);
+    ck_assert_double_eq_tol(r.last_kick_speed, 1.2, 0.012);
+    ck_assert_double_gt(w.ball().vel.x(), 1.0);  // sliding friction since the kick
+    ck_assert_double_lt(r.kicker_voltage, 0.9 * r.model.p.kicker.voltage);  // the charge is spent
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("sim_firmware");
@@ -157,6 +181,7 @@ int main(void)
     tcase_add_test(tc, wheel_speed_step_slips);
     tcase_add_test(tc, body_velocity_keeps_direction);
     tcase_add_test(tc, lissajous_circle);
+    tcase_add_test(tc, firmware_kicks_at_commanded_speed);
     suite_add_tcase(s, tc);
     return run_suite(s);
 }

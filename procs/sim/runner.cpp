@@ -5,7 +5,7 @@
 namespace sim {
 
 Runner::Runner(const Scenario &s, const RunnerOptions &o, const xb_camera_model_t &cam)
-    : opt_(o), world_(make_world(s)), det_(s.noise, cam, o.seed, o.epoch_us), cam_(cam), shutter_(s.camera.shutter),
+    : opt_(o), world_(make_world(s)), det_(s.noise, cam, o.seed, o.epoch_us), cam_(cam),
       truth_period_us_(std::llround(1e6 / o.truth_rate)), frame_period_us_(det_.frame_period_us())
 {
     if (!o.render)

@@ -62,7 +62,6 @@ private:
     xb_renderer_t *renderer_ = nullptr;
     xb_camera_model_t cam_;
     std::string render_error_;
-    double shutter_;
     int64_t truth_period_us_, next_truth_us_ = 0, frame_period_us_, next_frame_us_ = 0;
     int64_t truth_seq_ = 0, reply_seq_ = 0, frame_seq_ = 0;
 };

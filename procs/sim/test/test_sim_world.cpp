@@ -1,0 +1,57 @@
+/* Robot contacts in World: robots driving into each other or into the wall
+ * stop there (no tunnelling, overlap bounded) and exchange momentum. */
+#include <cmath>
+
+#include "sim_test_util.h"
+#include "world.h"
+
+using namespace sim;
+
+START_TEST(robots_collide)
+{
+    World w(WorldParams(), field_2008());
+    const int a = w.add_robot(0, 0, lukas_params(), Drive::VOLTAGE, -0.5, 0, 0);
+    const int b = w.add_robot(1, 0, lukas_params(), Drive::VOLTAGE, 0.5, 0, M_PI);
+    w.robot(a).voltage = w.robot(b).voltage = Vec3(6, 6, 0);  // head on
+    double closest = 1e9;
+    for (int k = 0; k < 2500; k++) {  // 2 s
+        w.step();
+        const Vec3 pa = robot_pose(w.robot(a).model, w.robot(a).state), pb = robot_pose(w.robot(b).model, w.robot(b).state);
+        closest = std::fmin(closest, (pb - pa).head<2>().norm());
+    }
+    const double touch = 2 * w.robot(a).model.p.radius;
+    printf("head-on at full push: closest centres %.4f m (touching at %.3f)\n", closest, touch);
+    ck_assert_double_gt(closest, touch - 0.005);
+    ck_assert_double_lt(closest, touch + 0.001);
+    // pushing equally, neither wins
+    const Vec3 pa = robot_pose(w.robot(a).model, w.robot(a).state);
+    ck_assert_double_lt(std::fabs(pa.x() + w.robot(a).model.p.radius), 0.05);
+}
+END_TEST
+
+START_TEST(robot_stops_at_wall)
+{
+    const xb_field_params_t f = field_2008();
+    World w(WorldParams(), f);
+    const double X = f.length / 2 + f.boundary;
+    const int a = w.add_robot(0, 1, lukas_params(), Drive::VOLTAGE, X - 0.5, 0, 0);
+    w.robot(a).voltage = Vec3(10, 10, 0);
+    for (int k = 0; k < 2500; k++) {
+        w.step();
+        const Vec3 p = robot_pose(w.robot(a).model, w.robot(a).state);
+        ck_assert_double_le(p.x(), X - w.robot(a).model.p.radius + 0.002);
+    }
+    const Vec3 p = robot_pose(w.robot(a).model, w.robot(a).state);
+    ck_assert_double_gt(p.x(), X - w.robot(a).model.p.radius - 0.005);  // pressed against it
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("sim_world");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, robots_collide);
+    tcase_add_test(tc, robot_stops_at_wall);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}

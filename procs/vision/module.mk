@@ -1,12 +1,12 @@
 # procs/vision/: vision-capture, teach-colors, vision (§4.6).
 #   libxbvision.a   plain C core: LUT, classification + segmentation, jersey (no LCM, no OpenCV)
 #   libxbvisionpp.a C++ around it: teaching, pixel->field, frame pipeline (OpenCV)
-XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o \
+XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o $(BUILD)/obj/procs/vision/xbv_classify.o \
               $(BUILD)/obj/procs/vision/xbv_jersey.o
 XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
-$(BUILD)/obj/procs/vision/%.o $(BUILD)/obj/procs/vision/test/%.o: CFLAGS += -O3
-$(BUILD)/obj/procs/vision/%.o $(BUILD)/obj/procs/vision/test/%.o: CXXFLAGS += -O3
+$(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
+$(BUILD)/obj/procs/vision/%.o: CXXFLAGS += -O3
 
 $(BUILD)/libxbvision.a: $(XBV_C_OBJS)
 	@rm -f $@; ar rcs $@ $^
@@ -23,3 +23,33 @@ $(XBV_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/vision/test/%.o $(BUILD)/
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
 	    $(OPENCV_LIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(XBV_UNIT_TESTS)
+
+$(BUILD)/bin/teach-colors: $(BUILD)/obj/procs/vision/teach_colors_main.o $(XBV_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/bin/teach-colors
+
+$(BUILD)/bench/bench_vision: $(BUILD)/obj/procs/vision/bench/bench_vision.o $(BUILD)/obj/procs/vision/test/scenes.o \
+                             $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BENCHES += $(BUILD)/bench/bench_vision
+
+$(BUILD)/bin/vision: $(BUILD)/obj/procs/vision/vision_main.o $(XBV_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/bin/vision
+
+$(BUILD)/bin/vision-capture: $(BUILD)/obj/procs/vision/vision_capture_main.o $(BUILD)/obj/procs/vision/capture_source.o \
+                             $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS) -pthread
+BINS += $(BUILD)/bin/vision-capture
+
+# Integration test data: rendered frames, truth, labels, a bad FRAME.
+$(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_main.o \
+                                 $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/test/xbv-render-frames
+INTEG_TESTS += procs/vision/test/integ_vision.sh

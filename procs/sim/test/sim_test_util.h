@@ -43,4 +43,15 @@ static inline int run_suite(Suite *s)
     srunner_free(sr);
     return failed ? 1 : 0;
 }
+
+// The whole main() of a test binary: one suite, one case, these tests.
+template <typename... Tests>
+static inline int run_tests(const char *name, Tests... tests)
+{
+    Suite *s = suite_create(name);
+    TCase *tc = tcase_create("core");
+    (tcase_add_test(tc, tests), ...);
+    suite_add_tcase(s, tc);
+    return run_suite(s);
+}
 #endif

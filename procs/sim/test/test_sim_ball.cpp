@@ -82,13 +82,4 @@ START_TEST(dribbler_holds_ball)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("sim_ball");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, kicked_ball_rolls_predicted_distance);
-    tcase_add_test(tc, ball_bounces_off_wall_and_robot);
-    tcase_add_test(tc, dribbler_holds_ball);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
-}
+int main(void) { return run_tests("sim_ball", kicked_ball_rolls_predicted_distance, ball_bounces_off_wall_and_robot, dribbler_holds_ball); }

@@ -215,14 +215,4 @@ START_TEST(scenario_errors_name_the_setting)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("sim_detections");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, noise_dropout_misread_latency);
-    tcase_add_test(tc, same_seed_same_messages);
-    tcase_add_test(tc, simulation_is_reproducible);
-    tcase_add_test(tc, scenario_errors_name_the_setting);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
-}
+int main(void) { return run_tests("sim_detections", noise_dropout_misread_latency, same_seed_same_messages, simulation_is_reproducible, scenario_errors_name_the_setting); }

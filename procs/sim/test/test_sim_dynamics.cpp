@@ -127,14 +127,4 @@ START_TEST(coasting_robot_stops)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("sim_dynamics");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, load_transfer_is_eq_3_32);
-    tcase_add_test(tc, frontal_design_targets);
-    tcase_add_test(tc, voltage_step_slips);
-    tcase_add_test(tc, coasting_robot_stops);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
-}
+int main(void) { return run_tests("sim_dynamics", load_transfer_is_eq_3_32, frontal_design_targets, voltage_step_slips, coasting_robot_stops); }

@@ -176,12 +176,6 @@ END_TEST
 
 int main(void)
 {
-    Suite *s = suite_create("sim_firmware");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, wheel_speed_step_slips);
-    tcase_add_test(tc, body_velocity_keeps_direction);
-    tcase_add_test(tc, lissajous_circle);
-    tcase_add_test(tc, firmware_kicks_at_commanded_speed);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
+    return run_tests("sim_firmware", wheel_speed_step_slips, body_velocity_keeps_direction, lissajous_circle,
+                     firmware_kicks_at_commanded_speed);
 }

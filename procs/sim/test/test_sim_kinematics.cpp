@@ -141,12 +141,4 @@ START_TEST(abb_3_16_shapes)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("sim_kinematics");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, circle_matches_eq_3_15);
-    tcase_add_test(tc, abb_3_16_shapes);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
-}
+int main(void) { return run_tests("sim_kinematics", circle_matches_eq_3_15, abb_3_16_shapes); }

@@ -111,11 +111,4 @@ START_TEST(markers_match_truth)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("sim_render");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, markers_match_truth);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
-}
+int main(void) { return run_tests("sim_render", markers_match_truth); }

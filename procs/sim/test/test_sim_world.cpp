@@ -46,12 +46,4 @@ START_TEST(robot_stops_at_wall)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("sim_world");
-    TCase *tc = tcase_create("core");
-    tcase_add_test(tc, robots_collide);
-    tcase_add_test(tc, robot_stops_at_wall);
-    suite_add_tcase(s, tc);
-    return run_suite(s);
-}
+int main(void) { return run_tests("sim_world", robots_collide, robot_stops_at_wall); }

@@ -65,7 +65,8 @@ double World::kick_speed(const SimRobot &r, double pulse_ms, double volts) const
     if (volts <= k.voltage)
         full = k.ball_speed * std::max(volts, 0.0) / k.voltage;
     else
-        full = k.ball_speed + (k.ball_speed_max - k.ball_speed) * (volts - k.voltage) / (wp_.kicker.max_voltage - k.voltage);
+        full = k.ball_speed +
+               (k.ball_speed_max - k.ball_speed) * (volts - k.voltage) / (wp_.kicker.max_voltage - k.voltage);
     // The solenoid's energy grows with the pulse length: speed with its root.
     return full * std::sqrt(std::clamp(pulse_ms / wp_.kicker.full_pulse_ms, 0.0, 1.0));
 }
@@ -125,10 +126,7 @@ void World::control_cycle()
 // plate with the robot's surface velocity until the dribbler stops.
 void World::actuate_ball(SimRobot &r)
 {
-    if (r.dribbler <= kDribblerOn) {
-        return;
-    }
-    if (!r.light_barrier)
+    if (r.dribbler <= kDribblerOn || !r.light_barrier)
         return;
     const Vec3 o = robot_pose(r.model, r.state), v = robot_velocity(r.model, r.state);
     const Vec2 p = ball_in_robot(r, ball_);
@@ -151,9 +149,9 @@ void World::step()
     for (auto &rp : robots_) {
         SimRobot &r = *rp;
         step_dynamic(r.model, r.state, r.voltage, dt);
+        const auto &k = r.model.p.kicker;
         if (r.charging)
-            r.kicker_voltage = std::min(r.model.p.kicker.voltage,
-                                        r.kicker_voltage + r.model.p.kicker.voltage / r.model.p.kicker.recharge_time * dt);
+            r.kicker_voltage = std::min(k.voltage, r.kicker_voltage + k.voltage / k.recharge_time * dt);
         actuate_ball(r);
         holding = holding || (r.dribbler > kDribblerOn && r.light_barrier);
     }

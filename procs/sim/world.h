@@ -3,7 +3,8 @@
  *
  * Each robot is driven either by its own RoboCon firmware (FIRMWARE: fed by
  * radio bytes, see radio_input()) or by voltages the caller sets (VOLTAGE,
- * for tests without the controller).  Per control cycle the world feeds the
+ * for tests without the controller; switching a robot to VOLTAGE pauses
+ * its firmware).  Per control cycle the world feeds the
  * firmware its sensors and applies PWM x battery to the motor model, kicks
  * (pulse length -> ball speed) and dribbler hold; per step it integrates
  * the robot model, the ball, and resolves robot-robot, robot-wall,

@@ -204,12 +204,13 @@ int main(int argc, char **argv)
         return 1;
     }
     a.sink = std::make_unique<LcmSink>(&a.proc);
-    xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
+    xb_radio_packet_t_subscription_t *sub = xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
     a.wall0 = std::chrono::steady_clock::now();
     xb_proc_add_timer(&a.proc, a.opt.speed > 0 ? 0.001 : 1e-6, on_tick, &a);
     fprintf(stderr, "sim: %s, %d robots, speed %g%s\n", a.opt.scenario.c_str(), a.runner->world().num_robots(),
             a.opt.speed, a.opt.render ? ", rendering" : "");
     const int rc = xb_proc_run(&a.proc);
+    xb_radio_packet_t_unsubscribe(a.proc.lcm, sub);  // after the loop, never from a handler (DESIGN.md §7)
     xb_proc_destroy(&a.proc);
     return rc ? 1 : 0;
 }

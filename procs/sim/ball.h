@@ -16,6 +16,7 @@ struct BallParams {
     double mu_slide = 0.35;   // sliding friction on carpet: chosen
     double mu_roll = 0.035;   // rolling resistance coefficient: chosen (0.34 m/s^2)
     double restitution_wall = 0.6, restitution_robot = 0.5;  // chosen
+    double restitution_goal = 0.1;  // padded goal walls: chosen
 };
 
 struct BallState {

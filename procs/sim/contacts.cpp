@@ -1,5 +1,5 @@
 /* Contacts of World: robots are discs of the body radius with a flat front
- * (the kicker plate); walls enclose the field plus its boundary strip.
+ * (the kicker plate); the walls are those of walls.h (boundary and goals).
  * Penetration is removed along the contact normal and the approaching
  * normal velocity reflected with a restitution coefficient (impulses
  * between the two bodies' masses); tangential friction at contacts is not
@@ -68,24 +68,19 @@ Vec2 bounce(SimRobot &r, const Vec2 &n, const Vec2 &v_rel, double m_other, doubl
 
 void World::collide()
 {
-    const double X = field_.length / 2 + field_.boundary, Y = field_.width / 2 + field_.boundary;
     const double e = wp_.restitution_robot;
-    // robots against the walls
+    double depth;
+    Vec2 n;
+    // robots against the walls (discs)
     for (auto &rp : robots_) {
         SimRobot &r = *rp;
-        const double rad = r.model.p.radius;
-        for (int axis = 0; axis < 2; axis++) {
-            const double lim = axis == 0 ? X : Y;
-            for (double side : {-1.0, 1.0}) {
-                const Vec3 o = robot_pose(r.model, r.state);
-                const double depth = side * o(axis) + rad - lim;
-                if (depth <= 0)
-                    continue;
-                const Vec2 n = axis == 0 ? Vec2(side, 0) : Vec2(0, side);
-                r.state.cog_pos -= depth * n;
-                // the wall is the "other body", at rest with infinite mass
-                bounce(r, -n, -robot_velocity(r.model, r.state).head<2>(), 0, e);
-            }
+        for (const Wall &w : walls_) {
+            const Vec3 o = robot_pose(r.model, r.state);
+            if (!disc_wall_contact(o.head<2>(), r.model.p.radius, w, &depth, &n))
+                continue;
+            r.state.cog_pos += depth * n;
+            // the wall is the "other body", at rest with infinite mass
+            bounce(r, -n, -robot_velocity(r.model, r.state).head<2>(), 0, e);
         }
     }
     // robot against robot (discs)
@@ -93,11 +88,12 @@ void World::collide()
         for (size_t k = i + 1; k < robots_.size(); k++) {
             SimRobot &a = *robots_[i], &b = *robots_[k];
             const Vec3 pa = robot_pose(a.model, a.state), pb = robot_pose(b.model, b.state);
-            Vec2 d = pb.head<2>() - pa.head<2>();
-            const double dist = d.norm(), depth = a.model.p.radius + b.model.p.radius - dist;
+            const Vec2 d = pb.head<2>() - pa.head<2>();
+            const double dist = d.norm();
+            depth = a.model.p.radius + b.model.p.radius - dist;
             if (depth <= 0 || dist < 1e-9)
                 continue;
-            const Vec2 n = d / dist;
+            n = d / dist;
             const double ma = a.model.p.mass, mb = b.model.p.mass;
             a.state.cog_pos -= depth * mb / (ma + mb) * n;
             b.state.cog_pos += depth * ma / (ma + mb) * n;
@@ -113,18 +109,18 @@ void World::collide()
         if (c.depth <= 0)
             continue;
         ball_.pos += c.depth * c.normal;
-        ball_.vel += bounce(r, c.normal, ball_.vel - point_velocity(r, c.point), wp_.ball.mass, wp_.ball.restitution_robot);
+        const Vec2 v_rel = ball_.vel - point_velocity(r, c.point);
+        ball_.vel += bounce(r, c.normal, v_rel, wp_.ball.mass, wp_.ball.restitution_robot);
     }
-    // ball against the walls
-    const double br = wp_.ball.radius, ew = wp_.ball.restitution_wall;
-    for (int axis = 0; axis < 2; axis++) {
-        const double lim = (axis == 0 ? X : Y) - br;
-        if (std::fabs(ball_.pos(axis)) <= lim)
+    // ball against the walls and into the goals; the spin is kept (it slides after a bounce)
+    for (const Wall &w : walls_) {
+        if (!disc_wall_contact(ball_.pos, wp_.ball.radius, w, &depth, &n))
             continue;
-        const double side = ball_.pos(axis) > 0 ? 1 : -1;
-        ball_.pos(axis) = side * lim;
-        if (side * ball_.vel(axis) > 0)
-            ball_.vel(axis) *= -ew;
+        ball_.pos += depth * n;
+        const double vn = ball_.vel.dot(n);
+        const double e_wall = w.goal ? wp_.ball.restitution_goal : wp_.ball.restitution_wall;
+        if (vn < 0)
+            ball_.vel -= (1 + e_wall) * vn * n;
     }
 }
 

@@ -119,7 +119,8 @@ void read_options(Reader &r, const config_setting_t *sc, Scenario *out)
     const config_setting_t *bm = config_setting_get_member(sc, "ball_model");
     BallParams &b = out->world.ball;
     for (auto [key, v] : {std::pair<const char *, double *>{"mu_slide", &b.mu_slide}, {"mu_roll", &b.mu_roll},
-                          {"restitution_wall", &b.restitution_wall}, {"restitution_robot", &b.restitution_robot}})
+                          {"restitution_wall", &b.restitution_wall}, {"restitution_robot", &b.restitution_robot},
+                          {"restitution_goal", &b.restitution_goal}})
         optional(r, bm, key, v);
 }
 

@@ -22,7 +22,8 @@ Vec2 ball_in_robot(const SimRobot &r, const BallState &b)
     return rot(o(2)).transpose() * (b.pos - o.head<2>());
 }
 
-World::World(const WorldParams &wp, const xb_field_params_t &field) : wp_(wp), field_(field)
+World::World(const WorldParams &wp, const xb_field_params_t &field)
+    : wp_(wp), field_(field), walls_(field_walls(field))
 {
     wp_.ball.radius = field.ball_radius;
     wp_.ball.mass = field.ball_mass;

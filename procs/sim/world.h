@@ -19,6 +19,7 @@
 #include "ball.h"
 #include "fw_robot.h"
 #include "robot.h"
+#include "walls.h"
 
 extern "C" {
 #include "xb_params.h"
@@ -94,6 +95,7 @@ private:
 
     WorldParams wp_;
     xb_field_params_t field_;
+    std::vector<Wall> walls_;
     std::vector<std::unique_ptr<SimRobot>> robots_;
     BallState ball_;
     std::vector<uint8_t> replies_;

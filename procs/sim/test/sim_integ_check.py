@@ -62,19 +62,19 @@ def check(dump, epoch):
         events.setdefault(e["channel"], []).append(e["msg"])
     truth, dets = events.get("SIM_TRUTH", []), events.get("DETECTIONS", [])
     print("events:", {k: len(v) for k, v in sorted(events.items())})
-    if len(truth) < 300:
-        fail("only %d SIM_TRUTH messages in 4 s at 100 Hz" % len(truth))
+    if len(truth) < 400:
+        fail("only %d SIM_TRUTH messages in 5 s at 100 Hz" % len(truth))
     seqs = [m["seq"] for m in truth]
     if seqs != list(range(seqs[0], seqs[0] + len(seqs))):
         fail("SIM_TRUTH seq has gaps")
     times = [m["utime"] - epoch for m in truth]
     gaps = [b - a for a, b in zip(times, times[1:])]
-    if min(gaps) < 9000 or max(gaps) > 11000 or times[0] < 0 or times[-1] > 4000000:
+    if min(gaps) < 9000 or max(gaps) > 11000 or times[0] < 0 or times[-1] > 5000000:
         fail("SIM_TRUTH times are not 10 ms apart in simulated time from the epoch: %s .. %s" % (min(gaps), max(gaps)))
     if any(m["num_robots"] != 12 for m in truth):
         fail("SIM_TRUTH does not hold the 12 robots of the default scenario")
-    if len(dets) < 150:
-        fail("only %d DETECTIONS in 4 s at 50 Hz" % len(dets))
+    if len(dets) < 200:
+        fail("only %d DETECTIONS in 5 s at 50 Hz" % len(dets))
     frames = [m["frame_utime"] - epoch for m in dets]
     if any(b - a != 20000 for a, b in zip(frames, frames[1:])):
         fail("DETECTIONS frames are not 20 ms apart")

@@ -117,6 +117,7 @@ struct App {
     std::unique_ptr<Runner> runner;
     std::unique_ptr<LcmSink> sink;
     xb_seq_t packets_seq = {0, false};
+    uint64_t rx_dropped = 0;  // radio bytes the robots' receive rings had no room for
     std::chrono::steady_clock::time_point wall0;
     int64_t sim0_us = 0;
 };
@@ -159,6 +160,15 @@ void on_tick(void *ctx, int64_t)
     if (a->opt.duration > 0)
         target = std::min(target, (int64_t)std::llround(a->opt.duration * 1e6));
     a->runner->advance(target, *a->sink);
+    uint64_t dropped = 0;
+    World &w = a->runner->world();
+    for (int i = 0; i < w.num_robots(); i++)
+        if (w.robot(i).fw)
+            dropped += w.robot(i).fw->rx_dropped();
+    if (dropped > a->rx_dropped)
+        xb_proc_bad_input(&a->proc, "PACKETS: %llu radio bytes dropped, a robot's receive buffer was full",
+                          (unsigned long long)(dropped - a->rx_dropped));
+    a->rx_dropped = dropped;
     if (a->opt.duration > 0 && a->runner->time_us() >= (int64_t)std::llround(a->opt.duration * 1e6))
         xb_proc_stop();
 }

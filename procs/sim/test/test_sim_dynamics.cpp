@@ -2,7 +2,9 @@
  * closed form of eq. 3.32/3.33, the design targets of §3.1 (> 2 m/s and
  * > 4 m/s^2 along the frontal axis at full voltage) are met, lateral and
  * rotational limits are reported, and a voltage step beyond the adhesion
- * limit makes the wheels slip. */
+ * limit makes the wheels slip; the voltages of eq. 3.39 for a constant
+ * end velocity (a circle: the wheels must supply the centripetal force)
+ * drive the model to that velocity, up to the slip the forces need. */
 #include <cmath>
 
 #include "robot.h"
@@ -127,4 +129,42 @@ START_TEST(coasting_robot_stops)
 }
 END_TEST
 
-int main(void) { return run_tests("sim_dynamics", load_transfer_is_eq_3_32, frontal_design_targets, voltage_step_slips, coasting_robot_stops); }
+START_TEST(eq_3_39_voltages_reach_end_velocity)
+{
+    const RobotModel m = make_robot_model(lukas_params());
+    // forward 0.5 m/s while turning: a circle of 0.5 m radius, 0.5 m/s^2
+    // centripetal, well inside adhesion (at 1 m/s, 2 rad/s wheel 3 slips 7 %)
+    const double vx = 0.5, w = 1.0;
+    // Steady circular motion: the centre of gravity accelerates by w x v_S,
+    // the wheel forces supply it with no torque about S (eq. 3.33, 3.34).
+    const Vec2 v_s = Vec2(vx, 0) + w * Vec2(-m.cog.y(), m.cog.x());
+    const Vec2 acc = w * Vec2(-v_s.y(), v_s.x());
+    Mat3 A;
+    A << m.dir, m.arm.transpose();
+    const Vec3 f = A.partialPivLu().solve(Vec3(m.p.mass * acc.x(), m.p.mass * acc.y(), 0));
+    Vec3 u;
+    for (int i = 0; i < 3; i++) {
+        const Vec2 p = m.pos.col(i);
+        const double v_b = m.dir.col(i).dot(Vec2(vx, 0) + w * Vec2(-p.y(), p.x()));
+        const WheelCoeffs &c = m.wheel[i];
+        u(i) = (f(i) + c.K_Omega * v_b + c.f_C * (v_b > 0 ? 1 : -1)) / c.K_U;  // eq. 3.39, dv_r = 0
+    }
+    RobotState s;
+    robot_place(m, s, 0, 0, 0);
+    for (int k = 0; k < 4000; k++)
+        step_dynamic(m, s, u, kDt);
+    const Vec3 v = robot_velocity(m, s);
+    const double speed = v.head<2>().norm();
+    printf("eq. 3.39 voltages (%.2f, %.2f, %.2f) V for 0.5 m/s at 1 rad/s: %.3f m/s, %.3f rad/s, slip up to %.3f\n",
+           u(0), u(1), u(2), speed, v(2), s.slip.cwiseAbs().maxCoeff());
+    ck_assert_double_eq_tol(speed, vx, 0.03 * vx);
+    ck_assert_double_eq_tol(v(2), w, 0.03 * w);
+    ck_assert_double_lt(s.slip.cwiseAbs().maxCoeff(), m.p.adhesion.slip_at_max);
+}
+END_TEST
+
+int main(void)
+{
+    return run_tests("sim_dynamics", load_transfer_is_eq_3_32, frontal_design_targets, voltage_step_slips,
+                     coasting_robot_stops, eq_3_39_voltages_reach_end_velocity);
+}

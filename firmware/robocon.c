@@ -196,7 +196,16 @@ static void on_packet(robocon_t *rc, const xb_packet_t *p)
             send_status(rc, m.u.status_page);
         return;
     }
+    uint8_t tag = (uint8_t)XB_PARAM_TAG(p->param);
+    if (rc_recent_seen(&rc->recent, &m, tag, rc->now_ms)) {
+        rc->duplicates++;
+        if (m.want_ack && answer)
+            send_ack(rc, p, true);
+        return;
+    }
     bool ok = execute(rc, &m);
+    if (ok)
+        rc_recent_add(&rc->recent, &m, tag, rc->now_ms);
     if (ok) {
         rc->accepted++;
         rc->watchdog = false; /* reported until the master commands again */

@@ -12,6 +12,9 @@
  *   4. the selected control level down to the PWM duty of each motor;
  *   5. kicker, dribbler and light-barrier automatics.
  * Broadcast commands are executed but never answered (replies would collide).
+ * A multi-part command (Lissajous, track element) that repeats one of the
+ * last four with the same tag and content within 500 ms is a retransmission
+ * after a lost ACK: it is acknowledged again but not executed twice.
  * The ACK's accepted byte is 1 when the command was executed, 0 when refused. */
 #ifndef ROBOCON_H
 #define ROBOCON_H
@@ -25,6 +28,7 @@
 #include "rc_params.h"
 #include "rc_odometry.h"
 #include "rc_position.h"
+#include "rc_recent.h"
 #include "rc_track.h"
 #include "rc_wheel.h"
 #include "xb_packet.h"
@@ -60,6 +64,8 @@ typedef struct {
     uint8_t accepted;         /* commands executed, mod 256 */
     uint8_t refused;          /* decoded but refused commands, mod 256 */
     uint32_t decode_errors;   /* packets for us the decoder rejected */
+    rc_recent_t recent;       /* last executed multi-part commands */
+    uint32_t duplicates;      /* retransmissions acknowledged, not re-executed */
 } robocon_t;
 
 void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr);

@@ -3,7 +3,8 @@
 #   libxbvisionpp.a C++ around it: teaching, pixel->field, frame pipeline (OpenCV)
 XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o $(BUILD)/obj/procs/vision/xbv_classify.o \
               $(BUILD)/obj/procs/vision/xbv_jersey.o
-XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/pixel_to_field.o \
+XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/teach_load.o \
+               $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
 $(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
 $(BUILD)/obj/procs/vision/%.o: CXXFLAGS += -O3
@@ -52,4 +53,11 @@ $(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_ma
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BINS += $(BUILD)/test/xbv-render-frames
-INTEG_TESTS += procs/vision/test/integ_vision.sh
+INTEG_TESTS += procs/vision/test/integ_vision.sh procs/vision/test/integ_capture.sh
+
+$(BUILD)/fuzz/fuzz_segment: procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c procs/vision/xbv_classify.c \
+                            procs/vision/xbv_lut.c procs/vision/*.h
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c \
+	    procs/vision/xbv_classify.c procs/vision/xbv_lut.c
+FUZZERS += $(BUILD)/fuzz/fuzz_segment

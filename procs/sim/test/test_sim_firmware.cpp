@@ -1,9 +1,11 @@
 /* Firmware in the loop: the RoboCon code on the host HAL drives the robot
  * model through radio packets.
- *  - wheel-speed level (no dynamics controller), a step to 2 m/s diagonal:
+ *  - wheel-speed level (no dynamics controller), a step to 2 m/s at 80 deg:
  *    the wheel PI saturates and the wheels slip beyond the adhesion limit;
- *  - body-velocity level (the dynamics controller of §3.5.5), same command:
- *    the robot keeps the commanded direction within 2 degrees;
+ *  - body-velocity level (the dynamics controller of §3.5.5): the robot
+ *    keeps the commanded direction within 2 degrees, both for a step within
+ *    adhesion (30 deg) and for the same step as above, where the controller
+ *    must scale its forces down to the adhesion limit;
  *  - one LISSAJOUS command (Abb. 3.26: circle of 1 m diameter, constant
  *    heading) while the master only polls the status: the robot drives the
  *    circle, the RMS distance from it is printed and bounded, and the
@@ -21,30 +23,34 @@ extern "C" {
 
 using namespace sim;
 
-// Commanded direction in the robot frame and speed of the step.
-static const double kDir = 30 * M_PI / 180, kSpeed = 2.0;
+// Steps to kSpeed in the robot frame.  At 30 deg the 4 m/s^2 the controller
+// asks for are within adhesion; at 80 deg the lateral share (3.9 m/s^2) is
+// beyond what wheel 3 transmits (2.5 m/s^2, test_sim_dynamics).
+static const double kWithin = 30 * M_PI / 180, kBeyond = 80 * M_PI / 180, kSpeed = 2.0;
 
 struct StepResult {
     double max_slip, worst_dir_deg, speed_end, heading_drift_deg;
+    double min_lambda;  // the dynamics controller's force scaling, 1 = unlimited
 };
 
 // Runs 1.2 s, resending the command every 20 ms (the radio cycle).
 template <typename Send>
-static StepResult run_step(Send send)
+static StepResult run_step(double dir, Send send)
 {
     World w(WorldParams(), field_2008());
     const int i = w.add_robot(0, 4, lukas_params(), Drive::FIRMWARE, -1.5, 0, 0);
     SimRobot &r = w.robot(i);
-    StepResult res = {0, 0, 0, 0};
+    StepResult res = {0, 0, 0, 0, 1};
     for (int64_t t = 0; t < 1200000; t += 20000) {
         send(w);
         for (int64_t k = t; k < t + 20000; k += w.params().step_us) {
             w.step();
             res.max_slip = std::fmax(res.max_slip, r.state.slip.cwiseAbs().maxCoeff());
+            res.min_lambda = std::fmin(res.min_lambda, r.fw->controller().dyn.lambda);
             const Vec3 v = robot_velocity(r.model, r.state);
             if (v.head<2>().norm() > 0.2) {
                 // in the robot's own frame, where the body-velocity level works
-                const double err = std::remainder(std::atan2(v(1), v(0)) - r.state.phi - kDir, 2 * M_PI);
+                const double err = std::remainder(std::atan2(v(1), v(0)) - r.state.phi - dir, 2 * M_PI);
                 res.worst_dir_deg = std::fmax(res.worst_dir_deg, std::fabs(err) * 180 / M_PI);
             }
         }
@@ -58,27 +64,41 @@ START_TEST(wheel_speed_step_slips)
 {
     const xb_robot_params_t p = lukas_params();
     const xb_wheel_geom_t g = {p.wheel_a, p.wheel_b, p.wheel_radius};
-    xb_vec3 robot = {kSpeed * std::cos(kDir), kSpeed * std::sin(kDir), 0}, thesis, w;
+    xb_vec3 robot = {kSpeed * std::cos(kBeyond), kSpeed * std::sin(kBeyond), 0}, thesis, w;
     xb_kin_from_robot(robot, thesis);
     xb_kin_local_to_wheels(&g, thesis, w);
     const Vec3 wheels(w[0], w[1], w[2]);
-    const StepResult r = run_step([&](World &wd) { send_wheel_speeds(wd, 0, 4, wheels); });
-    printf("wheel-speed level, 2 m/s step at 30 deg: max slip %.2f, direction error up to %.1f deg, "
+    const StepResult r = run_step(kBeyond, [&](World &wd) { send_wheel_speeds(wd, 0, 4, wheels); });
+    printf("wheel-speed level, 2 m/s step at 80 deg: max slip %.2f, direction error up to %.1f deg, "
            "heading drift %.1f deg, %.2f m/s at 1.2 s\n",
            r.max_slip, r.worst_dir_deg, r.heading_drift_deg, r.speed_end);
     ck_assert_double_gt(r.max_slip, p.adhesion.slip_at_max);
 }
 END_TEST
 
-START_TEST(body_velocity_keeps_direction)
+static StepResult body_step(double dir)
 {
     const StepResult r = run_step(
-        [](World &wd) { send_body_velocity(wd, 0, 4, kSpeed * std::cos(kDir), kSpeed * std::sin(kDir), 0); });
-    printf("body-velocity level, same step: max slip %.2f, direction error up to %.2f deg, heading drift %.2f deg, "
-           "%.2f m/s at 1.2 s\n",
-           r.max_slip, r.worst_dir_deg, r.heading_drift_deg, r.speed_end);
-    ck_assert_double_lt(r.worst_dir_deg, 2.0);
+        dir, [dir](World &wd) { send_body_velocity(wd, 0, 4, kSpeed * std::cos(dir), kSpeed * std::sin(dir), 0); });
+    printf("body-velocity level, 2 m/s step at %.0f deg: force scaled down to %.2f, max slip %.2f, direction error "
+           "up to %.2f deg, heading drift %.2f deg, %.2f m/s at 1.2 s\n",
+           dir * 180 / M_PI, r.min_lambda, r.max_slip, r.worst_dir_deg, r.heading_drift_deg, r.speed_end);
     ck_assert_double_gt(r.speed_end, 0.5 * kSpeed);
+    return r;
+}
+
+START_TEST(body_velocity_keeps_direction)
+{
+    const StepResult r = body_step(kWithin);
+    ck_assert_double_lt(r.worst_dir_deg, 2.0);
+}
+END_TEST
+
+START_TEST(body_velocity_keeps_direction_beyond_adhesion)
+{
+    const StepResult r = body_step(kBeyond);
+    ck_assert_double_lt(r.min_lambda, 0.9);  // the adhesion limit scaled the forces
+    ck_assert_double_lt(r.worst_dir_deg, 2.0);
 }
 END_TEST
 
@@ -176,6 +196,7 @@ END_TEST
 
 int main(void)
 {
-    return run_tests("sim_firmware", wheel_speed_step_slips, body_velocity_keeps_direction, lissajous_circle,
+    return run_tests("sim_firmware", wheel_speed_step_slips, body_velocity_keeps_direction,
+                     body_velocity_keeps_direction_beyond_adhesion, lissajous_circle,
                      firmware_kicks_at_commanded_speed);
 }

@@ -3,6 +3,7 @@
 #include <libconfig.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstring>
 
 namespace sim {
@@ -93,6 +94,9 @@ void read_robots(Reader &r, const config_setting_t *list, Scenario *out)
         }
         if (sr.id < 0 || sr.id > 15)
             r.fail(where + ": id must be 0..15");
+        const xb_field_params_t &f = out->field;
+        if (std::fabs(sr.x) > f.length / 2 + f.boundary || std::fabs(sr.y) > f.width / 2 + f.boundary)
+            r.fail(where + ": position outside the walls");
         for (const ScenarioRobot &o : out->robots)
             if (o.team == sr.team && o.id == sr.id)
                 r.fail(where + ": duplicate team and id");

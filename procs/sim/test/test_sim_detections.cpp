@@ -202,6 +202,9 @@ START_TEST(scenario_errors_name_the_setting)
         {"scenario: { robot_config = \"robot-lukas.cfg\"; field_config = \"field-ssl2008.cfg\"; robots = ();"
          " camera = { latency = \"slow\"; }; };",
          "'latency' is not a number"},
+        {"scenario: { robot_config = \"robot-lukas.cfg\"; field_config = \"field-ssl2008.cfg\"; "
+         "robots = ( { team = \"YELLOW\"; id = 2; x = 9.0; y = 0; phi = 0; } ); };",
+         "robots[0]: position outside the walls"},
         {"scenario: { robot_config = ", "syntax error"},
     };
     for (const auto &c : cases) {

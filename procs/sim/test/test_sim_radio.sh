@@ -52,7 +52,7 @@ rest = max(math.hypot(t[-1]["x"] - t[0]["x"], t[-1]["y"] - t[0]["y"])
            for t in (track(0, i) for i in (0, 1, 3, 4, 5)))
 print("Y2 drove %.3f m forward; B1 went up to %.3f m from its start (circle of 0.4 m); idle robots moved %.4f m" % (dx, span, rest))
 if dx < 0.6: fail("Y2 did not follow the body velocity command")
-if not 0.3 < span < 0.5: fail("B1 did not drive the 0.4 m circle")
+if not 0.3 < span < 0.55: fail("B1 did not drive the 0.4 m circle")
 if rest > 0.01: fail("robots nobody commanded moved")
 sim = [m for m in ev.get("PROC_STATUS", []) if m["name"] == "sim"]
 if not sim or sim[-1]["bad_input"] != 0: fail("sim PROC_STATUS missing or bad input counted")

@@ -1,0 +1,92 @@
+/* The ball Kalman filter (see ball_filter.h). */
+#include "ball_filter.h"
+
+#include <cmath>
+
+namespace xbt {
+
+void ball_kf_init(BallKF *kf, double x, double y, double pos_var, int64_t t)
+{
+    kf->s << x, y, 0, 0;
+    kf->P.setZero();
+    kf->P(0, 0) = kf->P(1, 1) = pos_var;
+    kf->P(2, 2) = kf->P(3, 3) = 4.0;
+    kf->t = t;
+}
+
+/* Friction-decelerated motion over dt. */
+static Vec4 roll(const Vec4 &s, double dt, double decel)
+{
+    double v = std::hypot(s(2), s(3));
+    Vec4 out = s;
+    if (v <= 0)
+        return out;
+    double v1 = v - decel * dt;
+    /* Distance travelled: stops inside dt, or slows down linearly. */
+    double dist = v1 <= 0 ? v * v / (2.0 * decel) : 0.5 * (v + v1) * dt;
+    if (v1 < 0)
+        v1 = 0;
+    out(0) += s(2) / v * dist;
+    out(1) += s(3) / v * dist;
+    out(2) = s(2) / v * v1;
+    out(3) = s(3) / v * v1;
+    return out;
+}
+
+void ball_kf_predict(BallKF *kf, int64_t t, const BallConfig &c)
+{
+    double dt = (double)(t - kf->t) * 1e-6;
+    if (dt <= 0)
+        return;
+    kf->s = roll(kf->s, dt, c.friction_decel);
+    Mat4 F = Mat4::Identity();
+    F(0, 2) = F(1, 3) = dt;
+    Mat4 Q = Mat4::Zero();
+    double q = c.accel_noise;
+    for (int i = 0; i < 2; i++) {
+        Q(i, i) = q * dt * dt * dt / 3.0;
+        Q(i, i + 2) = Q(i + 2, i) = q * dt * dt / 2.0;
+        Q(i + 2, i + 2) = q * dt;
+    }
+    kf->P = F * kf->P * F.transpose() + Q;
+    kf->t = t;
+}
+
+Vec4 ball_kf_state_at(const BallKF &kf, int64_t t, const BallConfig &c)
+{
+    double dt = (double)(t - kf.t) * 1e-6;
+    return dt > 0 ? roll(kf.s, dt, c.friction_decel) : kf.s;
+}
+
+double ball_kf_chi2(const BallKF &kf, double x, double y, double pos_var)
+{
+    Eigen::Vector2d r(x - kf.s(0), y - kf.s(1));
+    Eigen::Matrix2d S = kf.P.topLeftCorner<2, 2>();
+    S.diagonal().array() += pos_var;
+    return r.dot(S.ldlt().solve(r));
+}
+
+void ball_kf_update(BallKF *kf, double x, double y, double pos_var)
+{
+    Eigen::Vector2d r(x - kf->s(0), y - kf->s(1));
+    Eigen::Matrix2d S = kf->P.topLeftCorner<2, 2>();
+    S.diagonal().array() += pos_var;
+    Eigen::Matrix<double, 4, 2> PHt = kf->P.leftCols<2>();
+    Eigen::Matrix<double, 4, 2> K = S.ldlt().solve(PHt.transpose()).transpose();
+    kf->s += K * r;
+    kf->P -= K * PHt.transpose();
+    kf->P = 0.5 * (kf->P + kf->P.transpose()).eval();
+}
+
+void ball_kf_restart(BallKF *kf, const Vec4 &prev, double dt, double x, double y, double pos_var)
+{
+    double vx = dt > 0 ? (x - prev(0)) / dt : 0.0, vy = dt > 0 ? (y - prev(1)) / dt : 0.0;
+    kf->s << x, y, vx, vy;
+    kf->P.setZero();
+    kf->P(0, 0) = kf->P(1, 1) = pos_var;
+    /* The kick happened somewhere inside the last interval: the step speed
+     * is a lower bound only. */
+    kf->P(2, 2) = kf->P(3, 3) = 9.0;
+}
+
+} // namespace xbt

@@ -1,0 +1,198 @@
+/* Ball track and its events (see ball_track.h). */
+#include "ball_track.h"
+
+#include <cmath>
+
+namespace xbt {
+
+namespace {
+
+/* Index of the candidate nearest the prediction within the gate, or of the
+ * first candidate when there is no track yet; -1 if none. */
+int choose_candidate(const BallTrack &b, const std::vector<BallCandidate> &cands, const BallConfig &c)
+{
+    if (cands.empty())
+        return -1;
+    if (!b.valid)
+        return 0;
+    int best = -1;
+    double best_d = c.gate_dist;
+    for (size_t i = 0; i < cands.size(); i++) {
+        double d = std::hypot(cands[i].x - b.kf.s(0), cands[i].y - b.kf.s(1));
+        if (d < best_d) {
+            best_d = d;
+            best = (int)i;
+        }
+    }
+    return best;
+}
+
+/* Nearest robot centre to (x, y) closer than radius, or -1. */
+int nearest_robot(const std::vector<RobotView> &robots, double x, double y, double radius)
+{
+    int best = -1;
+    double best_d = radius;
+    for (size_t i = 0; i < robots.size(); i++) {
+        double d = std::hypot(robots[i].x - x, robots[i].y - y);
+        if (d < best_d) {
+            best_d = d;
+            best = (int)i;
+        }
+    }
+    return best;
+}
+
+void start_kick_watch(BallTrack *b, const Vec4 &prev, const std::vector<RobotView> &robots,
+                      const BallConfig &c)
+{
+    if (b->kick_pending && b->kick_speed == 0)
+        return; // a second step of the same kick: keep the state before it
+    int r = nearest_robot(robots, prev(0), prev(1), c.kick_radius);
+    if (r < 0)
+        return;
+    b->kick_pending = true;
+    b->kick_speed = 0;
+    b->settle = c.kick_settle_frames;
+    b->pre_speed = std::hypot(prev(2), prev(3));
+    b->pre_x = prev(0);
+    b->pre_y = prev(1);
+    b->kick_team = robots[r].team;
+    b->kick_id = robots[r].id;
+}
+
+/* Reports the kick once the speed has risen enough, then refines its speed
+ * and time for kick_settle_frames frames. */
+void watch_kick(BallTrack *b, int64_t t, const std::vector<RobotView> &robots, const BallConfig &c)
+{
+    if (!b->kick_pending)
+        return;
+    double vx = b->kf.s(2), vy = b->kf.s(3), speed = std::hypot(vx, vy);
+    bool reported = b->kick_speed > 0;
+    if (!reported && speed - b->pre_speed >= c.kick_dv) {
+        double away = 0;
+        for (const RobotView &r : robots)
+            if (r.team == b->kick_team && r.id == b->kick_id)
+                away = vx * (b->pre_x - r.x) + vy * (b->pre_y - r.y);
+        if (away > 0) {
+            b->kicked = true;
+            b->touch_team = b->kick_team;
+            b->touch_id = b->kick_id;
+            reported = true;
+        }
+    }
+    if (reported && speed > 0) {
+        /* Back to the kick instant along the path from the start point. */
+        double dt = std::hypot(b->kf.s(0) - b->pre_x, b->kf.s(1) - b->pre_y) / speed;
+        b->kick_utime = t - (int64_t)std::llround(dt * 1e6);
+        b->kick_speed = speed + c.friction_decel * dt;
+    }
+    if (--b->settle <= 0)
+        b->kick_pending = false;
+}
+
+void watch_hold_and_touch(BallTrack *b, const std::vector<RobotView> &robots, const BallConfig &c)
+{
+    double bx = b->kf.s(0), by = b->kf.s(1);
+    int holder = -1;
+    double best = 1e9, lx_best = 0, ly_best = 0;
+    for (size_t i = 0; i < robots.size(); i++) {
+        const RobotView &r = robots[i];
+        double cs = std::cos(r.phi), sn = std::sin(r.phi);
+        double lx = cs * (bx - r.x) + sn * (by - r.y), ly = -sn * (bx - r.x) + cs * (by - r.y);
+        double rel = std::hypot(b->kf.s(2) - r.vx, b->kf.s(3) - r.vy);
+        if (lx < c.robot_radius || lx > c.robot_radius + c.hold_depth || std::fabs(ly) > c.hold_width ||
+            rel > c.hold_speed || lx >= best)
+            continue;
+        holder = (int)i;
+        best = lx;
+        lx_best = lx;
+        ly_best = ly;
+    }
+    if (holder < 0) {
+        b->hold_count = 0;
+        b->held = false;
+    } else {
+        const RobotView &r = robots[holder];
+        bool same = r.team == b->hold_team && r.id == b->hold_id;
+        b->hold_count = same ? b->hold_count + 1 : 1;
+        b->hold_team = r.team;
+        b->hold_id = r.id;
+        b->hold_lx = lx_best;
+        b->hold_ly = ly_best;
+        b->held = b->hold_count >= c.hold_frames;
+    }
+    int toucher = b->held ? holder : nearest_robot(robots, bx, by, c.touch_radius);
+    if (toucher >= 0) {
+        b->touch_team = robots[toucher].team;
+        b->touch_id = robots[toucher].id;
+    }
+}
+
+/* Unseen while held: the ball goes where the dribbler goes. */
+void carry_with_holder(BallTrack *b, int64_t t, const std::vector<RobotView> &robots)
+{
+    for (const RobotView &r : robots) {
+        if (r.team != b->hold_team || r.id != b->hold_id)
+            continue;
+        double cs = std::cos(r.phi), sn = std::sin(r.phi);
+        b->kf.s << r.x + cs * b->hold_lx - sn * b->hold_ly, r.y + sn * b->hold_lx + cs * b->hold_ly, r.vx, r.vy;
+        b->kf.t = t;
+        return;
+    }
+    b->held = false; // the holder's track is gone
+}
+
+} // namespace
+
+void ball_track_frame(BallTrack *b, int64_t t, const std::vector<BallCandidate> &in,
+                      const std::vector<RobotView> &robots, const Config &c)
+{
+    const BallConfig &bc = c.ball;
+    std::vector<BallCandidate> cands = in;
+    if (b->valid && t < b->kf.t) {
+        /* An older frame of another camera: carry its candidates forward. */
+        double back = (double)(b->kf.t - t) * 1e-6;
+        for (BallCandidate &k : cands) {
+            k.x += b->kf.s(2) * back;
+            k.y += b->kf.s(3) * back;
+            k.pos_var += 0.5 * (b->kf.P(2, 2) + b->kf.P(3, 3)) * back * back;
+        }
+        t = b->kf.t;
+    }
+    Vec4 prev = b->kf.s;
+    int64_t prev_t = b->kf.t;
+    if (b->valid)
+        ball_kf_predict(&b->kf, t, bc);
+    int k = choose_candidate(*b, cands, bc);
+    if (k < 0) {
+        b->visible = false;
+        if (!b->valid)
+            return;
+        /* Another camera may have seen it in this frame already. */
+        if (b->held && t - b->last_seen > (int64_t)std::llround(c.frame_tolerance * 1e6))
+            carry_with_holder(b, t, robots);
+        if ((double)(t - b->last_seen) * 1e-6 > bc.lost_timeout)
+            b->valid = false;
+        return;
+    }
+    const BallCandidate &z = cands[k];
+    if (!b->valid) {
+        ball_kf_init(&b->kf, z.x, z.y, z.pos_var, t);
+        b->valid = true;
+    } else if (ball_kf_chi2(b->kf, z.x, z.y, z.pos_var) > bc.maneuver_chi2) {
+        ball_kf_restart(&b->kf, prev, (double)(t - prev_t) * 1e-6, z.x, z.y, z.pos_var);
+        start_kick_watch(b, prev, robots, bc);
+    } else {
+        ball_kf_update(&b->kf, z.x, z.y, z.pos_var);
+    }
+    b->z = z.z;
+    b->visible = true;
+    b->last_seen = t;
+    watch_kick(b, t, robots, bc);
+    watch_hold_and_touch(b, robots, bc);
+    path_add(&b->path, b->kf.s(0), b->kf.s(1), t, c.path_spacing, c.path_points);
+}
+
+void ball_track_published(BallTrack *b) { b->kicked = false; }
+
+} // namespace xbt

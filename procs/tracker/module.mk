@@ -1,0 +1,30 @@
+# procs/tracker/: the tracker process (object management, Kalman filters,
+# path buffer), its pure library, tests and benchmark.
+TRACKER_LIB_OBJS := $(filter-out $(BUILD)/obj/procs/tracker/main.o,$(call objs,procs/tracker))
+$(BUILD)/libtracker.a: $(TRACKER_LIB_OBJS)
+	@rm -f $@; ar rcs $@ $^
+
+$(BUILD)/bin/tracker: $(BUILD)/obj/procs/tracker/main.o $(BUILD)/libtracker.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/libtracker.a $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/tracker
+
+# Test scenes: ground truth and noisy detections, shared by tests, log generator and bench.
+TRACKER_SCENE_OBJ := $(BUILD)/obj/procs/tracker/test/scene.o
+
+$(BUILD)/test/test_tracker: $(BUILD)/obj/procs/tracker/test/test_tracker.o $(TRACKER_SCENE_OBJ) $(BUILD)/libtracker.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(BUILD)/test/test_tracker
+
+$(BUILD)/bin/tracker-scene-log: $(BUILD)/obj/procs/tracker/test/scene_log.o $(TRACKER_SCENE_OBJ) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS)
+BINS += $(BUILD)/bin/tracker-scene-log
+
+$(BUILD)/bench/bench_tracker: $(BUILD)/obj/procs/tracker/test/bench_tracker.o $(TRACKER_SCENE_OBJ) $(BUILD)/libtracker.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS)
+BENCHES += $(BUILD)/bench/bench_tracker
+
+INTEG_TESTS += procs/tracker/test/integ_tracker_replay.sh

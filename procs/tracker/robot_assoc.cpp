@@ -1,0 +1,244 @@
+/* Association of one camera's robot detections with the robot tracks, and
+ * the track updates (the rules are in tracker_core.h). */
+#include <cmath>
+
+#include "geom.h"
+#include "tracker_core.h"
+
+namespace xbt {
+
+namespace {
+
+enum SpareKind { SPARE_UNTRUSTED, SPARE_DUPLICATE, SPARE_OUTLIER, SPARE_NEW };
+
+struct Det {
+    int team, id;
+    bool trusted;
+    double conf;
+    RobotMeas z;
+};
+
+struct Spare {
+    Det det;
+    SpareKind kind;
+};
+
+int id_bits(int markers) { return __builtin_popcount(markers & 0xF); }
+
+/* Checks one entry and turns it into a measurement; false = malformed. */
+bool make_det(const xb::robot_detection_t &r, const RobotConfig &c, Det *out, std::string *why)
+{
+    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.phi) || !std::isfinite(r.confidence) ||
+        std::fabs(r.x) > 50 || std::fabs(r.y) > 50) {
+        *why = "non-finite or out-of-range robot position";
+        return false;
+    }
+    if (r.team != 0 && r.team != 1) {
+        *why = "robot team " + std::to_string(r.team) + " is neither 0 nor 1";
+        return false;
+    }
+    bool id_ok = r.id >= 0 && r.id < kIds;
+    out->team = r.team;
+    out->id = id_ok ? r.id : -1;
+    out->trusted = id_ok && (r.markers_seen & 0xF) == 0xF && !r.reconstructed;
+    out->conf = r.confidence;
+    double w = r.confidence > 0.05 ? r.confidence : 0.05;
+    /* Three markers still give the diagonal sum (§4.6.5); fewer do not. */
+    bool phi_ok = !r.reconstructed && id_bits(r.markers_seen) >= 3;
+    out->z = {r.x, r.y, xb_wrap_angle(r.phi), phi_ok, c.pos_sigma * c.pos_sigma / w, c.phi_sigma * c.phi_sigma / w};
+    return true;
+}
+
+/* The measurement as seen at the filter's time. */
+RobotMeas meas_at(const RobotTrack &tr, const RobotMeas &z, int64_t t)
+{
+    return t < tr.kf.t ? robot_meas_forward(tr.kf, z, (double)(tr.kf.t - t) * 1e-6) : z;
+}
+
+bool in_gate(const RobotTrack &tr, const RobotMeas &z, const RobotConfig &c, double *chi2)
+{
+    *chi2 = robot_kf_pos_chi2(tr.kf, z);
+    double dist = std::hypot(z.x - tr.kf.s(0), z.y - tr.kf.s(1));
+    return *chi2 < c.gate_chi2 || dist < c.gate_min;
+}
+
+const char *team_name(int team) { return team == 0 ? "YELLOW" : "BLUE"; }
+
+} // namespace
+
+BodyCommand Tracker::command_for(int team, int id, int64_t t) const
+{
+    const TimedCommand &c = cmds_[team][id];
+    if (!c.valid || std::llabs(t - c.utime) > (int64_t)(cfg_.robot.cmd_timeout * 1e6))
+        return {false, 0, 0, 0};
+    return {true, c.vx, c.vy, c.omega};
+}
+
+void Tracker::predict_track(RobotTrack *tr, int team, int id, int64_t t)
+{
+    if (t > tr->kf.t)
+        robot_kf_predict(&tr->kf, t, command_for(team, id, t), cfg_.robot);
+}
+
+void Tracker::apply(RobotTrack *tr, const RobotMeas &zin, int64_t t, double prev_dt)
+{
+    RobotMeas z = meas_at(*tr, zin, t);
+    if (robot_kf_pos_chi2(tr->kf, z) > cfg_.robot.maneuver_chi2)
+        robot_kf_widen(&tr->kf, z, prev_dt);
+    robot_kf_update(&tr->kf, z);
+    tr->hits++;
+    tr->gate_misses = 0;
+    if (t > tr->last_seen)
+        tr->last_seen = t;
+    Eigen::Vector3d v = tr->kf.s.tail<3>();
+    if (tr->last_v_t > 0 && tr->kf.t > tr->last_v_t) {
+        double dt = (double)(tr->kf.t - tr->last_v_t) * 1e-6;
+        double k = 1.0 - std::exp(-dt / cfg_.robot.accel_tau);
+        tr->acc += k * ((v - tr->last_v) / dt - tr->acc);
+    }
+    tr->last_v = v;
+    tr->last_v_t = tr->kf.t;
+    path_add(&tr->path, tr->kf.s(0), tr->kf.s(1), tr->kf.t, cfg_.path_spacing, cfg_.path_points);
+}
+
+void Tracker::start_track(int team, int id, const RobotMeas &z, int64_t t)
+{
+    RobotTrack &tr = robots_[team][id];
+    tr = RobotTrack();
+    tr.active = true;
+    robot_kf_init(&tr.kf, z, t, cfg_.robot);
+    tr.hits = 1;
+    tr.created = tr.last_seen = t;
+    tr.last_v_t = t;
+    path_add(&tr.path, z.x, z.y, t, cfg_.path_spacing, cfg_.path_points);
+    stats_.created++;
+}
+
+void Tracker::update_robots(const xb::detections_t &d, std::vector<std::string> *problems)
+{
+    const RobotConfig &rc = cfg_.robot;
+    const int64_t t = d.frame_utime;
+    std::vector<Det> dets;
+    for (const xb::robot_detection_t &r : d.robots) {
+        Det det;
+        std::string why;
+        if (make_det(r, rc, &det, &why)) {
+            dets.push_back(det);
+        } else {
+            stats_.bad_detections++;
+            problems->push_back("camera " + std::to_string(d.camera_id) + ": " + why);
+        }
+    }
+    stats_.detections += (int64_t)dets.size();
+    double prev_dt[kTeams][kIds];
+    for (int team = 0; team < kTeams; team++)
+        for (int id = 0; id < kIds; id++) {
+            RobotTrack &tr = robots_[team][id];
+            prev_dt[team][id] = tr.active ? (double)(t - tr.kf.t) * 1e-6 : 0;
+            if (tr.active)
+                predict_track(&tr, team, id, t);
+        }
+
+    bool matched[kTeams][kIds] = {};
+    std::vector<Spare> spares;
+    std::vector<bool> done(dets.size(), false);
+    for (size_t i = 0; i < dets.size(); i++) {
+        if (done[i] || !dets[i].trusted)
+            continue;
+        /* Every trusted detection claiming this (team, id). */
+        std::vector<size_t> group;
+        for (size_t j = i; j < dets.size(); j++)
+            if (!done[j] && dets[j].trusted && dets[j].team == dets[i].team && dets[j].id == dets[i].id) {
+                group.push_back(j);
+                done[j] = true;
+            }
+        int team = dets[i].team, id = dets[i].id;
+        RobotTrack &tr = robots_[team][id];
+        size_t best = group[0];
+        bool pass = false;
+        if (tr.active) {
+            double best_chi2 = INFINITY;
+            for (size_t j : group) {
+                double chi2;
+                bool ok = in_gate(tr, meas_at(tr, dets[j].z, t), rc, &chi2);
+                if (chi2 < best_chi2) {
+                    best_chi2 = chi2;
+                    best = j;
+                    pass = ok;
+                }
+            }
+        } else {
+            for (size_t j : group)
+                if (dets[j].conf > dets[best].conf)
+                    best = j;
+        }
+        for (size_t j : group)
+            if (j != best)
+                spares.push_back({dets[j], SPARE_DUPLICATE});
+        if (!tr.active) {
+            spares.push_back({dets[best], SPARE_NEW});
+        } else if (pass) {
+            apply(&tr, dets[best].z, t, prev_dt[team][id]);
+            matched[team][id] = true;
+        } else if (++tr.gate_misses >= rc.reinit_frames) {
+            /* Seen elsewhere again and again: the robot was moved. */
+            int hits = tr.hits;
+            int64_t created = tr.created;
+            start_track(team, id, dets[best].z, t);
+            tr.hits = hits + 1;
+            tr.created = created;
+            stats_.created--;
+            stats_.reinits++;
+            matched[team][id] = true;
+        } else {
+            spares.push_back({dets[best], SPARE_OUTLIER});
+        }
+    }
+    for (const Det &det : dets)
+        if (!det.trusted)
+            spares.push_back({det, SPARE_UNTRUSTED});
+
+    for (const Spare &sp : spares) {
+        const Det &det = sp.det;
+        int found = -1;
+        double found_d = rc.spare_dist;
+        for (int id = 0; id < kIds; id++) {
+            const RobotTrack &tr = robots_[det.team][id];
+            if (!tr.active || matched[det.team][id])
+                continue;
+            double chi2;
+            RobotMeas z = meas_at(tr, det.z, t);
+            double dist = std::hypot(z.x - tr.kf.s(0), z.y - tr.kf.s(1));
+            if (dist < found_d && in_gate(tr, z, rc, &chi2)) {
+                found = id;
+                found_d = dist;
+            }
+        }
+        if (found >= 0) {
+            apply(&robots_[det.team][found], det.z, t, prev_dt[det.team][found]);
+            matched[det.team][found] = true;
+            if (sp.kind != SPARE_UNTRUSTED || det.id != found)
+                stats_.reassigned++;
+            continue;
+        }
+        switch (sp.kind) {
+        case SPARE_NEW:
+            start_track(det.team, det.id, det.z, t);
+            matched[det.team][det.id] = true;
+            break;
+        case SPARE_DUPLICATE:
+            stats_.duplicate_ids++;
+            problems->push_back("camera " + std::to_string(d.camera_id) + ": duplicate " + team_name(det.team) +
+                                " " + std::to_string(det.id) + " at (" + std::to_string(det.z.x) + ", " +
+                                std::to_string(det.z.y) + ") rejected, the track is elsewhere");
+            break;
+        case SPARE_OUTLIER:
+            stats_.gate_rejects++;
+            break;
+        case SPARE_UNTRUSTED:
+            break;
+        }
+    }
+}
+
+} // namespace xbt

@@ -1,0 +1,129 @@
+/* The robot Kalman filter (see robot_filter.h). */
+#include "robot_filter.h"
+
+#include <cmath>
+
+#include "geom.h"
+
+namespace xbt {
+
+void robot_kf_init(RobotKF *kf, const RobotMeas &z, int64_t t, const RobotConfig &c)
+{
+    kf->s << z.x, z.y, z.has_phi ? z.phi : 0.0, 0, 0, 0;
+    kf->P.setZero();
+    kf->P(0, 0) = kf->P(1, 1) = z.pos_var;
+    /* An unknown orientation: the first angle measurement takes over. */
+    kf->P(2, 2) = z.has_phi ? z.phi_var : 10.0;
+    /* A new robot may already move: velocity prior of about 2 m/s. */
+    kf->P(3, 3) = kf->P(4, 4) = 4.0;
+    kf->P(5, 5) = 25.0;
+    kf->t = t;
+    (void)c;
+}
+
+/* Process noise of white-noise acceleration with density q over dt, for the
+ * (position i, rate i+3) pair. */
+static void add_wna(Mat6 &Q, int i, double q, double dt)
+{
+    Q(i, i) += q * dt * dt * dt / 3.0;
+    Q(i, i + 3) += q * dt * dt / 2.0;
+    Q(i + 3, i) += q * dt * dt / 2.0;
+    Q(i + 3, i + 3) += q * dt;
+}
+
+void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, const RobotConfig &c)
+{
+    double dt = (double)(t - kf->t) * 1e-6;
+    if (dt <= 0)
+        return;
+    Mat6 F = Mat6::Identity();
+    Vec6 &s = kf->s;
+    if (u.valid) {
+        /* Exact integration of the first-order lag v' = (u - v) / tau. */
+        double e = std::exp(-dt / c.cmd_tau), g = c.cmd_tau * (1.0 - e);
+        double phi_mid = s(2) + s(5) * dt / 2.0;
+        double cs = std::cos(phi_mid), sn = std::sin(phi_mid);
+        Eigen::Vector3d uf(cs * u.vx - sn * u.vy, sn * u.vx + cs * u.vy, u.omega);
+        for (int i = 0; i < 3; i++) {
+            F(i, i + 3) = g;
+            F(i + 3, i + 3) = e;
+        }
+        Vec6 next = F * s;
+        next.head<3>() += (dt - g) * uf;
+        next.tail<3>() += (1.0 - e) * uf;
+        s = next;
+    } else {
+        for (int i = 0; i < 3; i++)
+            F(i, i + 3) = dt;
+        s = F * s;
+    }
+    s(2) = xb_wrap_angle(s(2));
+    Mat6 Q = Mat6::Zero();
+    add_wna(Q, 0, c.accel_noise, dt);
+    add_wna(Q, 1, c.accel_noise, dt);
+    add_wna(Q, 2, c.alpha_noise, dt);
+    kf->P = F * kf->P * F.transpose() + Q;
+    kf->t = t;
+}
+
+void robot_kf_widen(RobotKF *kf, const RobotMeas &z, double dt)
+{
+    if (dt <= 0)
+        return;
+    double ix = (z.x - kf->s(0)) / dt, iy = (z.y - kf->s(1)) / dt;
+    kf->P(3, 3) += ix * ix;
+    kf->P(4, 4) += iy * iy;
+    if (z.has_phi) {
+        double ip = xb_angle_diff(z.phi, kf->s(2)) / dt;
+        kf->P(5, 5) += ip * ip;
+    }
+}
+
+double robot_kf_pos_chi2(const RobotKF &kf, const RobotMeas &z)
+{
+    Eigen::Vector2d y(z.x - kf.s(0), z.y - kf.s(1));
+    Eigen::Matrix2d S = kf.P.topLeftCorner<2, 2>();
+    S(0, 0) += z.pos_var;
+    S(1, 1) += z.pos_var;
+    return y.dot(S.ldlt().solve(y));
+}
+
+template <int M>
+static void update_rows(RobotKF *kf, const Eigen::Matrix<double, M, 1> &y, const Eigen::Matrix<double, M, 1> &r)
+{
+    /* H selects the first M states, so H P H' and P H' are blocks of P. */
+    Eigen::Matrix<double, M, M> S = kf->P.template topLeftCorner<M, M>();
+    S.diagonal() += r;
+    Eigen::Matrix<double, 6, M> PHt = kf->P.template leftCols<M>();
+    Eigen::Matrix<double, 6, M> K = S.ldlt().solve(PHt.transpose()).transpose();
+    kf->s += K * y;
+    kf->s(2) = xb_wrap_angle(kf->s(2));
+    kf->P -= K * PHt.transpose();
+    kf->P = 0.5 * (kf->P + kf->P.transpose()).eval();
+}
+
+void robot_kf_update(RobotKF *kf, const RobotMeas &z)
+{
+    if (z.has_phi) {
+        Eigen::Vector3d y(z.x - kf->s(0), z.y - kf->s(1), xb_angle_diff(z.phi, kf->s(2)));
+        Eigen::Vector3d r(z.pos_var, z.pos_var, z.phi_var);
+        update_rows<3>(kf, y, r);
+    } else {
+        Eigen::Vector2d y(z.x - kf->s(0), z.y - kf->s(1));
+        Eigen::Vector2d r(z.pos_var, z.pos_var);
+        update_rows<2>(kf, y, r);
+    }
+}
+
+RobotMeas robot_meas_forward(const RobotKF &kf, const RobotMeas &z, double dt_back)
+{
+    RobotMeas f = z;
+    f.x += kf.s(3) * dt_back;
+    f.y += kf.s(4) * dt_back;
+    f.phi = xb_wrap_angle(z.phi + kf.s(5) * dt_back);
+    f.pos_var += 0.5 * (kf.P(3, 3) + kf.P(4, 4)) * dt_back * dt_back;
+    f.phi_var += kf.P(5, 5) * dt_back * dt_back;
+    return f;
+}
+
+} // namespace xbt

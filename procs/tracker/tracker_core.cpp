@@ -1,0 +1,135 @@
+/* Frame grouping, commands, the ball, track life cycle (tracker_core.h). */
+#include "tracker_core.h"
+
+#include <cmath>
+
+namespace xbt {
+
+Tracker::Tracker(const Config &cfg) : cfg_(cfg) {}
+
+static int64_t us(double s) { return (int64_t)std::llround(s * 1e6); }
+
+bool Tracker::pending_before(const xb::detections_t &d) const
+{
+    return !published_ && d.frame_utime > frame_t_ + us(cfg_.frame_tolerance);
+}
+
+bool Tracker::frame_complete() const { return !published_ && cams_in_frame_ >= cfg_.cameras; }
+
+void Tracker::begin_frame(int64_t frame_t, int camera)
+{
+    if (frame_t_ == 0 || frame_t > frame_t_ + us(cfg_.frame_tolerance)) {
+        frame_t_ = frame_t;
+        cam_mask_ = 0;
+        cams_in_frame_ = 0;
+        published_ = false;
+        stats_.frames++;
+    } else if (frame_t < frame_t_ - us(cfg_.frame_tolerance)) {
+        return; // a lagging camera: its measurements count, not towards this frame
+    }
+    uint32_t bit = 1u << (camera & 31);
+    if (!(cam_mask_ & bit)) {
+        cam_mask_ |= bit;
+        cams_in_frame_++;
+    }
+}
+
+void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string> *problems)
+{
+    if (d.frame_utime <= 0) {
+        stats_.bad_detections++;
+        problems->push_back("camera " + std::to_string(d.camera_id) + ": frame_utime " +
+                            std::to_string(d.frame_utime) + " is not a time");
+        return;
+    }
+    if (frame_t_ != 0 && d.frame_utime < frame_t_ - us(cfg_.max_lag)) {
+        stats_.late_frames++;
+        problems->push_back("camera " + std::to_string(d.camera_id) + ": frame " +
+                            std::to_string((frame_t_ - d.frame_utime) / 1000) + " ms older than the newest, dropped");
+        return;
+    }
+    begin_frame(d.frame_utime, d.camera_id);
+    update_robots(d, problems);
+    update_ball(d);
+    drop_stale(frame_t_);
+}
+
+std::vector<RobotView> Tracker::robot_views(int64_t t) const
+{
+    std::vector<RobotView> v;
+    for (int team = 0; team < kTeams; team++)
+        for (int id = 0; id < kIds; id++) {
+            const RobotTrack &tr = robots_[team][id];
+            if (!tr.active || t - tr.last_seen > us(cfg_.robot.drop_timeout))
+                continue;
+            const Vec6 &s = tr.kf.s;
+            v.push_back({team, id, s(0), s(1), s(2), s(3), s(4)});
+        }
+    return v;
+}
+
+void Tracker::update_ball(const xb::detections_t &d)
+{
+    std::vector<BallCandidate> cands;
+    const double var = cfg_.ball.pos_sigma * cfg_.ball.pos_sigma;
+    for (const xb::ball_detection_t &b : d.balls) {
+        if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.z) || std::fabs(b.x) > 50 ||
+            std::fabs(b.y) > 50)
+            continue;
+        double w = b.confidence > 0.05 ? b.confidence : 0.05;
+        cands.push_back({b.x, b.y, b.z, var / w});
+    }
+    /* Highest confidence first: a new track starts on the likeliest one. */
+    std::stable_sort(cands.begin(), cands.end(),
+                     [](const BallCandidate &a, const BallCandidate &b) { return a.pos_var < b.pos_var; });
+    bool was_kicked = ball_.kicked;
+    ball_track_frame(&ball_, d.frame_utime, cands, robot_views(d.frame_utime), cfg_);
+    if (ball_.kicked && !was_kicked)
+        stats_.kicks++;
+}
+
+void Tracker::drop_stale(int64_t t)
+{
+    for (int team = 0; team < kTeams; team++)
+        for (int id = 0; id < kIds; id++) {
+            RobotTrack &tr = robots_[team][id];
+            if (!tr.active)
+                continue;
+            double timeout = tr.hits >= cfg_.robot.confirm_frames ? cfg_.robot.drop_timeout
+                                                                  : cfg_.robot.new_drop_timeout;
+            if (t - tr.last_seen > us(timeout)) {
+                tr.active = false;
+                stats_.dropped++;
+            }
+        }
+}
+
+bool Tracker::add_commands(const xb::robot_cmd_t &cmd, std::string *problem)
+{
+    if (cmd.team != 0 && cmd.team != 1) {
+        *problem = "COMMANDS: team " + std::to_string(cmd.team) + " is neither 0 nor 1";
+        return false;
+    }
+    for (const xb::robot_command_t &c : cmd.commands) {
+        if (c.id < 0 || c.id >= kIds) {
+            *problem = "COMMANDS: robot id " + std::to_string(c.id) + " out of range";
+            return false;
+        }
+        TimedCommand &tc = cmds_[cmd.team][c.id];
+        if (c.level == xb::robot_command_t::LEVEL_BODY_VELOCITY) {
+            if (!std::isfinite(c.vx) || !std::isfinite(c.vy) || !std::isfinite(c.omega)) {
+                *problem = "COMMANDS: non-finite body velocity";
+                return false;
+            }
+            tc = {true, cmd.utime, c.vx, c.vy, c.omega};
+        } else if (c.level == xb::robot_command_t::LEVEL_STOP) {
+            tc = {true, cmd.utime, 0, 0, 0};
+        } else {
+            /* Other levels give no velocity the filter could use. */
+            tc.valid = false;
+        }
+    }
+    return true;
+}
+
+} // namespace xbt

@@ -89,4 +89,15 @@ void ball_kf_restart(BallKF *kf, const Vec4 &prev, double dt, double x, double y
     kf->P(2, 2) = kf->P(3, 3) = 9.0;
 }
 
+void ball_kf_restart2(BallKF *kf, double x0, double y0, double dt, double x1, double y1, double pos_var)
+{
+    kf->s << x1, y1, (x1 - x0) / dt, (y1 - y0) / dt;
+    kf->P.setZero();
+    for (int i = 0; i < 2; i++) {
+        kf->P(i, i) = pos_var;
+        kf->P(i, i + 2) = kf->P(i + 2, i) = pos_var / dt;
+        kf->P(i + 2, i + 2) = 2.0 * pos_var / (dt * dt);
+    }
+}
+
 } // namespace xbt

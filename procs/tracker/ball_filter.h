@@ -32,6 +32,8 @@ void ball_kf_update(BallKF *kf, double x, double y, double pos_var);
 /* After a manoeuvre: position from the measurement, velocity from the step
  * since the previous estimate prev (at dt before), with a wide covariance so
  * the next frames determine it. */
+/* The same from two measurements on the new path: z0 (dt before) and z1. */
+void ball_kf_restart2(BallKF *kf, double x0, double y0, double dt, double x1, double y1, double pos_var);
 void ball_kf_restart(BallKF *kf, const Vec4 &prev, double dt, double x, double y, double pos_var);
 
 } // namespace xbt

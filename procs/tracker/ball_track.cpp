@@ -142,6 +142,21 @@ void carry_with_holder(BallTrack *b, int64_t t, const std::vector<RobotView> &ro
     b->held = false; // the holder's track is gone
 }
 
+/* A manoeuvre at this frame.  If the previous measurement was already off
+ * (more than 2 sigma) in the same direction, the new motion began before it:
+ * both lie on the new path and give the velocity; else only this one does. */
+void restart(BallTrack *b, const Vec4 &prev, int64_t prev_t, int64_t t, const BallCandidate &z, double ix, double iy)
+{
+    const double onset_chi2 = 4.0;
+    double dt0 = (double)(t - b->last_zt) * 1e-6;
+    bool onset_before = b->last_zt == prev_t && dt0 > 0 && b->last_chi2 > onset_chi2 &&
+                        b->last_ix * ix + b->last_iy * iy > 0;
+    if (onset_before)
+        ball_kf_restart2(&b->kf, b->last_zx, b->last_zy, dt0, z.x, z.y, z.pos_var);
+    else
+        ball_kf_restart(&b->kf, prev, (double)(t - prev_t) * 1e-6, z.x, z.y, z.pos_var);
+}
+
 } // namespace
 
 void ball_track_frame(BallTrack *b, int64_t t, const std::vector<BallCandidate> &in,
@@ -179,12 +194,22 @@ void ball_track_frame(BallTrack *b, int64_t t, const std::vector<BallCandidate> 
     if (!b->valid) {
         ball_kf_init(&b->kf, z.x, z.y, z.pos_var, t);
         b->valid = true;
-    } else if (ball_kf_chi2(b->kf, z.x, z.y, z.pos_var) > bc.maneuver_chi2) {
-        ball_kf_restart(&b->kf, prev, (double)(t - prev_t) * 1e-6, z.x, z.y, z.pos_var);
-        start_kick_watch(b, prev, robots, bc);
     } else {
-        ball_kf_update(&b->kf, z.x, z.y, z.pos_var);
+        double chi2 = ball_kf_chi2(b->kf, z.x, z.y, z.pos_var);
+        double ix = z.x - b->kf.s(0), iy = z.y - b->kf.s(1);
+        if (chi2 > bc.maneuver_chi2) {
+            restart(b, prev, prev_t, t, z, ix, iy);
+            start_kick_watch(b, prev, robots, bc);
+        } else {
+            ball_kf_update(&b->kf, z.x, z.y, z.pos_var);
+        }
+        b->last_chi2 = chi2;
+        b->last_ix = ix;
+        b->last_iy = iy;
     }
+    b->last_zx = z.x;
+    b->last_zy = z.y;
+    b->last_zt = t;
     b->z = z.z;
     b->visible = true;
     b->last_seen = t;

@@ -45,6 +45,10 @@ struct BallTrack {
     int hold_team = -1, hold_id = -1, hold_count = 0;
     bool held = false;
     double hold_lx = 0, hold_ly = 0;
+    /* The previous measurement and how far it was off the prediction: a
+     * kick shortly before a frame shows there first, below the gate. */
+    double last_zx = 0, last_zy = 0, last_ix = 0, last_iy = 0, last_chi2 = 0;
+    int64_t last_zt = 0;
     PathBuffer path;
 };
 

@@ -39,18 +39,26 @@ void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, const RobotC
     Mat6 F = Mat6::Identity();
     Vec6 &s = kf->s;
     if (u.valid) {
-        /* Exact integration of the first-order lag v' = (u - v) / tau. */
+        /* First-order lag v' = (u - v) / tau towards the commanded body
+         * velocity, which turns with the robot: the velocity state is turned
+         * by the predicted rotation, so circles are followed exactly.  The
+         * Jacobian leaves out the small terms in phi and omega. */
         double e = std::exp(-dt / c.cmd_tau), g = c.cmd_tau * (1.0 - e);
-        double phi_mid = s(2) + s(5) * dt / 2.0;
-        double cs = std::cos(phi_mid), sn = std::sin(phi_mid);
-        Eigen::Vector3d uf(cs * u.vx - sn * u.vy, sn * u.vx + cs * u.vy, u.omega);
-        for (int i = 0; i < 3; i++) {
-            F(i, i + 3) = g;
-            F(i + 3, i + 3) = e;
-        }
+        double turn = s(5) * dt;
+        double pe = s(2) + turn, pm = s(2) + turn / 2.0;
+        Eigen::Vector2d ue(std::cos(pe) * u.vx - std::sin(pe) * u.vy, std::sin(pe) * u.vx + std::cos(pe) * u.vy);
+        Eigen::Vector2d um(std::cos(pm) * u.vx - std::sin(pm) * u.vy, std::sin(pm) * u.vx + std::cos(pm) * u.vy);
+        Eigen::Matrix2d R_end = Eigen::Rotation2Dd(turn).toRotationMatrix();
+        Eigen::Matrix2d R_mid = Eigen::Rotation2Dd(turn / 2.0).toRotationMatrix();
+        F.block<2, 2>(0, 3) = g * R_mid;
+        F.block<2, 2>(3, 3) = e * R_end;
+        F(2, 5) = g;
+        F(5, 5) = e;
         Vec6 next = F * s;
-        next.head<3>() += (dt - g) * uf;
-        next.tail<3>() += (1.0 - e) * uf;
+        next.head<2>() += (dt - g) * um;
+        next(2) += (dt - g) * u.omega;
+        next.segment<2>(3) += (1.0 - e) * ue;
+        next(5) += (1.0 - e) * u.omega;
         s = next;
     } else {
         for (int i = 0; i < 3; i++)

@@ -16,8 +16,8 @@ Config tracker_config_defaults()
     RobotConfig &r = c.robot;
     r.pos_sigma = 0.004;
     r.phi_sigma = 0.0175;
-    r.accel_noise = 0.5;
-    r.alpha_noise = 5.0;
+    r.accel_noise = 0.003;
+    r.alpha_noise = 0.02;
     r.gate_chi2 = 25.0;
     r.gate_min = 0.05;
     r.maneuver_chi2 = 16.0;
@@ -33,14 +33,14 @@ Config tracker_config_defaults()
 
     BallConfig &b = c.ball;
     b.pos_sigma = 0.002;
-    b.accel_noise = 0.05;
+    b.accel_noise = 0.01;
     b.friction_decel = 0.4;
     b.rest_speed = 0.05;
     b.gate_dist = 0.5;
     b.maneuver_chi2 = 16.0;
     b.kick_dv = 0.5;
     b.kick_radius = 0.15;
-    b.kick_settle_frames = 3;
+    b.kick_settle_frames = 10;
     b.touch_radius = 0.125;
     b.robot_radius = 0.09;
     b.hold_depth = 0.04;

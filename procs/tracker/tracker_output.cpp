@@ -31,7 +31,10 @@ static void fill_ball(const BallTrack &b, int64_t frame_t, int64_t predict_t, co
     o->z = b.z;
     o->vx = s(2);
     o->vy = s(3);
-    o->moving = std::hypot(s(2), s(3)) > c.ball.rest_speed;
+    /* Moving: faster than rest_speed and than twice its own uncertainty, so
+     * a fresh track's noisy first velocity is no motion. */
+    double speed = std::hypot(s(2), s(3)), speed_sigma = std::sqrt(0.5 * (b.kf.P(2, 2) + b.kf.P(3, 3)));
+    o->moving = speed > c.ball.rest_speed && speed > 2.0 * speed_sigma;
     o->held = b.held;
     o->last_seen_utime = b.last_seen;
 }

@@ -7,6 +7,26 @@ namespace scene {
 
 static const double kFrontOffset = 0.09 + 0.0215; // robot radius + ball radius
 
+Scene crowd(int n)
+{
+    Scene s;
+    for (int i = 0; i < n - 1; i++) {
+        int team = i % 2, id = i / 2;
+        double x = -2.5 + 0.7 * (i % 8), y = -1.5 + 1.0 * (i / 8);
+        switch (i % 3) {
+        case 0: s.robots.push_back({team, id, LINE, x, y, 0.4 * i, 0.3 + 0.05 * i, 0.5 * (i % 4), 0.2 * i}); break;
+        case 1: s.robots.push_back({team, id, CIRCLE, x, y, 0.3 * i, 0.8, 0.35, 0.0}); break;
+        default: s.robots.push_back({team, id, ACCEL, x, y, -0.2 * i, 1.5, 2.0, 0.0}); break;
+        }
+    }
+    s.robots.push_back({1, 15, LINE, 0.0, 1.8, -M_PI / 2, 0.0, 0.0, -M_PI / 2});
+    s.ball = true;
+    s.kicker_team = 1;
+    s.kicker_id = 15;
+    s.kick_t = 1.0;
+    return s;
+}
+
 int64_t frame_utime(const Scene &s, int frame) { return s.t0 + (int64_t)std::llround(frame * 1e6 / s.fps); }
 
 static double wrap(double a) { return std::remainder(a, 2 * M_PI); }

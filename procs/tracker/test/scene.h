@@ -57,6 +57,9 @@ struct Scene {
     double cmd_tau = 0.1;
 };
 
+/* n robots (1..32) on lines, circles and accelerating runs spread over the
+ * field, the last one (BLUE 15) standing with the ball, kicked at 1 s. */
+Scene crowd(int n);
 int64_t frame_utime(const Scene &s, int frame);
 Truth robot_truth(const Plan &p, double t);
 /* Ball position and velocity (x, y, vx, vy) at t seconds. */

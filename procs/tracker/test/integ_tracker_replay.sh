@@ -1,0 +1,63 @@
+# tracker replay: a generated DETECTIONS + COMMANDS log (8 robots, the ball
+# kicked at 1 s by BLUE 15) is played twice into fresh tracker processes;
+# the OBJECTS payloads of both runs must be byte-identical, and their
+# content right (one OBJECTS per frame, every robot, the kick and kicker,
+# the latency, PATHS at 10 Hz, no bad input on PROC_STATUS).
+source "$(dirname "$0")/../../../test/integ/lib.sh"
+FRAMES=150
+"$BIN/tracker-scene-log" --out "$WORK/in.lcm" --frames $FRAMES --commands
+for run in 1 2; do
+    start_logger "$WORK/out$run.lcm" --channel='OBJECTS|PATHS|PROC_STATUS'
+    "$BIN/tracker" --config "$TOP/procs/tracker/tracker.cfg" 2>"$WORK/tracker$run.err" &
+    tracker=$!
+    PIDS+=($tracker)
+    sleep 1.2 # subscribed, and one PROC_STATUS out
+    lcm-logplayer --speed=2 "$WORK/in.lcm"
+    sleep 1.2
+    kill -TERM "$tracker"
+    wait "$tracker" # a clean exit on SIGTERM: status 0
+    stop_logger
+    "$BIN/lcm-dump" "$WORK/out$run.lcm" >"$WORK/out$run.jsonl"
+done
+cat "$WORK/tracker1.err"
+python3 - "$WORK" $FRAMES <<'PY'
+import json, struct, sys
+work, frames = sys.argv[1], int(sys.argv[2])
+
+def payloads(path, channel):
+    """The raw message bytes of one channel, in log order (LCM log format)."""
+    out, data, i = [], open(path, "rb").read(), 0
+    while i < len(data):
+        sync, _num, _ts, clen, dlen = struct.unpack_from(">IqqII", data, i)
+        assert sync == 0xEDA1DA01, "bad sync in %s" % path
+        i += 28
+        chan = data[i:i + clen].decode(); i += clen
+        if chan == channel:
+            out.append(data[i:i + dlen])
+        i += dlen
+    return out
+
+a, b = (payloads("%s/out%d.lcm" % (work, r), "OBJECTS") for r in (1, 2))
+assert len(a) == frames, "run 1: %d OBJECTS for %d frames" % (len(a), frames)
+assert a == b, "OBJECTS differ between the runs"
+ev = [json.loads(l) for l in open(work + "/out1.jsonl")]
+obj = [e["msg"] for e in ev if e["channel"] == "OBJECTS"]
+paths = [e["msg"] for e in ev if e["channel"] == "PATHS"]
+status = [e["msg"] for e in ev if e["channel"] == "PROC_STATUS" and e["msg"]["name"] == "tracker"]
+assert [o["seq"] for o in obj] == list(range(frames))
+assert all(abs(o["latency"] - 0.004) < 1e-9 for o in obj)
+assert all(o["num_robots"] == 8 for o in obj[5:]), [o["num_robots"] for o in obj[:10]]
+assert all(r["track_state"] == 1 for r in obj[-1]["robots"]), "all confirmed at the end"
+kicks = [o for o in obj if o["ball"]["kicked"]]
+assert len(kicks) == 1, "%d kicks" % len(kicks)
+k = kicks[0]["ball"]
+assert (k["last_touch_team"], k["last_touch_id"]) == (1, 15), k
+speed = (obj[-1]["ball"]["vx"] ** 2 + obj[-1]["ball"]["vy"] ** 2) ** 0.5
+truth = 1.8 - 0.4 * (obj[-1]["frame_utime"] + 4000 - 1700000001000000) * 1e-6
+assert abs(speed - truth) < 0.05 * truth, (speed, truth)
+assert len(paths) == frames // 5, len(paths)
+assert paths[-1]["num_paths"] == 9
+assert status and status[-1]["bad_input"] == 0 and status[-1]["messages_in"] == 3 * frames, status[-1]
+print("RESULT %d OBJECTS identical in 2 runs (%d bytes), kick by %d/%d, ball %.3f m/s (truth %.3f), %d PATHS"
+      % (len(a), sum(map(len, a)), k["last_touch_team"], k["last_touch_id"], speed, truth, len(paths)))
+PY

@@ -16,8 +16,8 @@ Config tracker_config_defaults()
     RobotConfig &r = c.robot;
     r.pos_sigma = 0.004;
     r.phi_sigma = 0.0175;
-    r.accel_noise = 0.003;
-    r.alpha_noise = 0.02;
+    r.accel_noise = 0.001;
+    r.alpha_noise = 0.005;
     r.gate_chi2 = 25.0;
     r.gate_min = 0.05;
     r.maneuver_chi2 = 16.0;

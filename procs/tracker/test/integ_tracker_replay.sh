@@ -11,31 +11,20 @@ for run in 1 2; do
     "$BIN/tracker" --config "$TOP/procs/tracker/tracker.cfg" 2>"$WORK/tracker$run.err" &
     tracker=$!
     PIDS+=($tracker)
-    sleep 1.2 # subscribed, and one PROC_STATUS out
+    # Its first PROC_STATUS (1 s after start) shows it is subscribed.
+    python3 "$TOP/procs/tracker/test/lcmlog.py" wait "$WORK/out$run.lcm" PROC_STATUS tracker 20
     lcm-logplayer --speed=2 "$WORK/in.lcm"
-    sleep 1.2
+    sleep 1.2 # the last frames handled, one more PROC_STATUS out
     kill -TERM "$tracker"
     wait "$tracker" # a clean exit on SIGTERM: status 0
     stop_logger
     "$BIN/lcm-dump" "$WORK/out$run.lcm" >"$WORK/out$run.jsonl"
 done
 cat "$WORK/tracker1.err"
-python3 - "$WORK" $FRAMES <<'PY'
-import json, struct, sys
+PYTHONPATH="$TOP/procs/tracker/test" python3 - "$WORK" $FRAMES <<'PY'
+import json, sys
+from lcmlog import payloads
 work, frames = sys.argv[1], int(sys.argv[2])
-
-def payloads(path, channel):
-    """The raw message bytes of one channel, in log order (LCM log format)."""
-    out, data, i = [], open(path, "rb").read(), 0
-    while i < len(data):
-        sync, _num, _ts, clen, dlen = struct.unpack_from(">IqqII", data, i)
-        assert sync == 0xEDA1DA01, "bad sync in %s" % path
-        i += 28
-        chan = data[i:i + clen].decode(); i += clen
-        if chan == channel:
-            out.append(data[i:i + dlen])
-        i += dlen
-    return out
 
 a, b = (payloads("%s/out%d.lcm" % (work, r), "OBJECTS") for r in (1, 2))
 assert len(a) == frames, "run 1: %d OBJECTS for %d frames" % (len(a), frames)

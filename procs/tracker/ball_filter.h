@@ -1,7 +1,9 @@
 /* Kalman filter of the ball: state (x, y, vx, vy), field frame.  The
- * prediction applies rolling friction as a constant deceleration against the
- * direction of motion (the ball stops, it never reverses); the covariance is
- * propagated with the constant-velocity Jacobian, which the friction term
+ * prediction applies friction as a constant deceleration against the
+ * direction of motion (the ball stops, it never reverses): after a kick the
+ * ball slides (slide_decel) until its speed is down to roll_speed, 5/7 of the
+ * launch speed for a solid sphere, then rolls (roll_decel).  The covariance
+ * is propagated with the constant-velocity Jacobian, which the friction term
  * changes by less than decel*dt/speed.  A velocity change the model cannot
  * explain (kick, bounce) is handled by ball_kf_restart. */
 #ifndef BALL_FILTER_H
@@ -20,6 +22,7 @@ struct BallKF {
     Vec4 s;
     Mat4 P;
     int64_t t;
+    double roll_speed; // sliding while faster than this (0 = rolling)
 };
 
 void ball_kf_init(BallKF *kf, double x, double y, double pos_var, int64_t t);
@@ -33,7 +36,8 @@ void ball_kf_update(BallKF *kf, double x, double y, double pos_var);
  * since the previous estimate prev (at dt before), with a wide covariance so
  * the next frames determine it. */
 /* The same from two measurements on the new path: z0 (dt before) and z1. */
-void ball_kf_restart2(BallKF *kf, double x0, double y0, double dt, double x1, double y1, double pos_var);
+void ball_kf_restart2(BallKF *kf, double x0, double y0, double dt, double x1, double y1, double pos_var,
+                      const BallConfig &c);
 void ball_kf_restart(BallKF *kf, const Vec4 &prev, double dt, double x, double y, double pos_var);
 
 } // namespace xbt

@@ -42,52 +42,61 @@ int nearest_robot(const std::vector<RobotView> &robots, double x, double y, doub
     return best;
 }
 
-void start_kick_watch(BallTrack *b, const Vec4 &prev, const std::vector<RobotView> &robots,
-                      const BallConfig &c)
+void start_launch(BallTrack *b, const Vec4 &prev, const std::vector<RobotView> &robots, const BallConfig &c)
 {
-    if (b->kick_pending && b->kick_speed == 0)
-        return; // a second step of the same kick: keep the state before it
+    if (b->launch_frames > 0 && !b->kick_reported)
+        return; // a second step of the same launch: keep the state before it
     int r = nearest_robot(robots, prev(0), prev(1), c.kick_radius);
-    if (r < 0)
-        return;
-    b->kick_pending = true;
-    b->kick_speed = 0;
-    b->settle = c.kick_settle_frames;
+    b->launch_frames = c.kick_settle_frames;
+    b->kick_reported = false;
     b->pre_speed = std::hypot(prev(2), prev(3));
     b->pre_x = prev(0);
     b->pre_y = prev(1);
-    b->kick_team = robots[r].team;
-    b->kick_id = robots[r].id;
+    b->kick_team = r >= 0 ? robots[r].team : -1;
+    b->kick_id = r >= 0 ? robots[r].id : -1;
 }
 
-/* Reports the kick once the speed has risen enough, then refines its speed
- * and time for kick_settle_frames frames. */
-void watch_kick(BallTrack *b, int64_t t, const std::vector<RobotView> &robots, const BallConfig &c)
+/* Launch speed v0 and time since the launch from the distance travelled
+ * and the speed now, decelerating by a all the way. */
+void launch_back(double dist, double speed, double a, double *v0, double *since)
 {
-    if (!b->kick_pending)
+    *since = dist / speed;
+    for (int i = 0; i < 3; i++) {
+        *v0 = speed + a * *since;
+        *since = dist / (0.5 * (*v0 + speed));
+    }
+    *v0 = speed + a * *since;
+}
+
+bool moves_away_from_kicker(const BallTrack *b, const std::vector<RobotView> &robots)
+{
+    for (const RobotView &r : robots)
+        if (r.team == b->kick_team && r.id == b->kick_id)
+            return b->kf.s(2) * (b->pre_x - r.x) + b->kf.s(3) * (b->pre_y - r.y) > 0;
+    return false;
+}
+
+void watch_launch(BallTrack *b, int64_t t, const std::vector<RobotView> &robots, const BallConfig &c)
+{
+    if (b->launch_frames <= 0)
         return;
-    double vx = b->kf.s(2), vy = b->kf.s(3), speed = std::hypot(vx, vy);
-    bool reported = b->kick_speed > 0;
-    if (!reported && speed - b->pre_speed >= c.kick_dv) {
-        double away = 0;
-        for (const RobotView &r : robots)
-            if (r.team == b->kick_team && r.id == b->kick_id)
-                away = vx * (b->pre_x - r.x) + vy * (b->pre_y - r.y);
-        if (away > 0) {
-            b->kicked = true;
-            b->touch_team = b->kick_team;
-            b->touch_id = b->kick_id;
-            reported = true;
-        }
+    b->launch_frames--;
+    double speed = std::hypot(b->kf.s(2), b->kf.s(3));
+    if (speed <= 0)
+        return;
+    double dist = std::hypot(b->kf.s(0) - b->pre_x, b->kf.s(1) - b->pre_y), v0, since;
+    launch_back(dist, speed, c.slide_decel > 0 ? c.slide_decel : c.roll_decel, &v0, &since);
+    b->kf.roll_speed = c.slide_decel > 0 && speed > v0 * 5.0 / 7.0 ? v0 * 5.0 / 7.0 : 0.0;
+    if (!b->kick_reported && b->kick_team >= 0 && speed - b->pre_speed >= c.kick_dv &&
+        moves_away_from_kicker(b, robots)) {
+        b->kicked = b->kick_reported = true;
+        b->touch_team = b->kick_team;
+        b->touch_id = b->kick_id;
     }
-    if (reported && speed > 0) {
-        /* Back to the kick instant along the path from the start point. */
-        double dt = std::hypot(b->kf.s(0) - b->pre_x, b->kf.s(1) - b->pre_y) / speed;
-        b->kick_utime = t - (int64_t)std::llround(dt * 1e6);
-        b->kick_speed = speed + c.friction_decel * dt;
+    if (b->kick_reported) {
+        b->kick_speed = v0;
+        b->kick_utime = t - (int64_t)std::llround(since * 1e6);
     }
-    if (--b->settle <= 0)
-        b->kick_pending = false;
 }
 
 void watch_hold_and_touch(BallTrack *b, const std::vector<RobotView> &robots, const BallConfig &c)
@@ -145,14 +154,15 @@ void carry_with_holder(BallTrack *b, int64_t t, const std::vector<RobotView> &ro
 /* A manoeuvre at this frame.  If the previous measurement was already off
  * (more than 2 sigma) in the same direction, the new motion began before it:
  * both lie on the new path and give the velocity; else only this one does. */
-void restart(BallTrack *b, const Vec4 &prev, int64_t prev_t, int64_t t, const BallCandidate &z, double ix, double iy)
+void restart(BallTrack *b, const Vec4 &prev, int64_t prev_t, int64_t t, const BallCandidate &z, double ix, double iy,
+             const BallConfig &c)
 {
     const double onset_chi2 = 4.0;
     double dt0 = (double)(t - b->last_zt) * 1e-6;
     bool onset_before = b->last_zt == prev_t && dt0 > 0 && b->last_chi2 > onset_chi2 &&
                         b->last_ix * ix + b->last_iy * iy > 0;
     if (onset_before)
-        ball_kf_restart2(&b->kf, b->last_zx, b->last_zy, dt0, z.x, z.y, z.pos_var);
+        ball_kf_restart2(&b->kf, b->last_zx, b->last_zy, dt0, z.x, z.y, z.pos_var, c);
     else
         ball_kf_restart(&b->kf, prev, (double)(t - prev_t) * 1e-6, z.x, z.y, z.pos_var);
 }
@@ -198,8 +208,8 @@ void ball_track_frame(BallTrack *b, int64_t t, const std::vector<BallCandidate> 
         double chi2 = ball_kf_chi2(b->kf, z.x, z.y, z.pos_var);
         double ix = z.x - b->kf.s(0), iy = z.y - b->kf.s(1);
         if (chi2 > bc.maneuver_chi2) {
-            restart(b, prev, prev_t, t, z, ix, iy);
-            start_kick_watch(b, prev, robots, bc);
+            restart(b, prev, prev_t, t, z, ix, iy, bc);
+            start_launch(b, prev, robots, bc);
         } else {
             ball_kf_update(&b->kf, z.x, z.y, z.pos_var);
         }
@@ -213,7 +223,7 @@ void ball_track_frame(BallTrack *b, int64_t t, const std::vector<BallCandidate> 
     b->z = z.z;
     b->visible = true;
     b->last_seen = t;
-    watch_kick(b, t, robots, bc);
+    watch_launch(b, t, robots, bc);
     watch_hold_and_touch(b, robots, bc);
     path_add(&b->path, b->kf.s(0), b->kf.s(1), t, c.path_spacing, c.path_points);
 }

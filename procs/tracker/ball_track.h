@@ -1,8 +1,11 @@
 /* The ball track: candidate choice, the friction filter, and the events
- * derived from the robots around it.  A kick is a velocity change the filter
- * did not expect (innovation beyond maneuver_chi2) that raises the speed by
- * kick_dv or more, moving away from a robot whose centre was within
- * kick_radius of the ball before; that robot is the kicker.  Held: the ball
+ * derived from the robots around it.  A launch is a velocity change the
+ * filter did not expect (innovation beyond maneuver_chi2); for
+ * kick_settle_frames frames its speed and instant are refined, back along
+ * the path from the point where it began, and the ball slides until 5/7 of
+ * that speed.  A launch that raises the speed by kick_dv or more, away from
+ * a robot whose centre was within kick_radius of the ball before, is a kick
+ * by that robot.  Held: the ball
  * stays hold_frames in the dribbler zone in front of a robot, moving with it;
  * while held and unseen it is carried along with the robot.  Touch: a robot
  * centre within touch_radius, a kick, or holding. */
@@ -32,9 +35,10 @@ struct BallTrack {
     BallKF kf{};
     double z = 0;
     int64_t last_seen = 0;
-    /* Kick in progress: the state before the manoeuvre and its robot. */
-    int settle = 0;          // frames left in which kick_speed is refined
-    bool kick_pending = false;
+    /* After a manoeuvre (launch): the state before it, the robot near it,
+     * and frames left in which launch speed, instant and slide are refined. */
+    int launch_frames = 0;
+    bool kick_reported = false;
     double pre_speed = 0, pre_x = 0, pre_y = 0;
     int kick_team = -1, kick_id = -1;
     bool kicked = false;     // reported in this frame

@@ -34,7 +34,8 @@ Config tracker_config_defaults()
     BallConfig &b = c.ball;
     b.pos_sigma = 0.002;
     b.accel_noise = 0.01;
-    b.friction_decel = 0.4;
+    b.roll_decel = 0.34;
+    b.slide_decel = 3.4;
     b.rest_speed = 0.05;
     b.gate_dist = 0.5;
     b.maneuver_chi2 = 16.0;
@@ -91,7 +92,8 @@ std::vector<Entry> entries(Config *c)
         {"robot", "accel_tau", &r.accel_tau, nullptr},
         {"ball", "pos_sigma", &b.pos_sigma, nullptr},
         {"ball", "accel_noise", &b.accel_noise, nullptr},
-        {"ball", "friction_decel", &b.friction_decel, nullptr},
+        {"ball", "roll_decel", &b.roll_decel, nullptr},
+        {"ball", "slide_decel", &b.slide_decel, nullptr},
         {"ball", "rest_speed", &b.rest_speed, nullptr},
         {"ball", "gate_dist", &b.gate_dist, nullptr},
         {"ball", "maneuver_chi2", &b.maneuver_chi2, nullptr},

@@ -31,7 +31,8 @@ struct RobotConfig {
 struct BallConfig {
     double pos_sigma;        // m
     double accel_noise;      // m^2/s^3
-    double friction_decel;   // rolling friction deceleration, m/s^2
+    double roll_decel;       // rolling friction deceleration, m/s^2
+    double slide_decel;      // sliding friction deceleration right after a kick, m/s^2 (0 = none)
     double rest_speed;       // below: not moving, m/s
     double gate_dist;        // a candidate farther than this from the track is ignored, m
     double maneuver_chi2;    // innovation above: velocity change (kick, bounce)

@@ -42,7 +42,9 @@ assert len(kicks) == 1, "%d kicks" % len(kicks)
 k = kicks[0]["ball"]
 assert (k["last_touch_team"], k["last_touch_id"]) == (1, 15), k
 speed = (obj[-1]["ball"]["vx"] ** 2 + obj[-1]["ball"]["vy"] ** 2) ** 0.5
-truth = 1.8 - 0.4 * (obj[-1]["frame_utime"] + 4000 - 1700000001000000) * 1e-6
+since = (obj[-1]["predict_utime"] - 1700000001000000) * 1e-6  # kicked at 1 s
+t_slide = 1.8 * 2 / 7 / 3.4  # slides down to 5/7 of 1.8 m/s, then rolls (scene.h)
+truth = 1.8 * 5 / 7 - 0.34 * (since - t_slide)
 assert abs(speed - truth) < 0.05 * truth, (speed, truth)
 assert len(paths) == frames // 5, len(paths)
 assert paths[-1]["num_paths"] == 9

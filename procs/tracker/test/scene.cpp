@@ -98,9 +98,17 @@ void ball_truth(const Scene &s, double t, double out[4])
         out[2] = out[3] = 0;
         return;
     }
-    double stop = s.kick_speed / s.ball_decel, tt = std::min(dt, stop);
-    double dist = s.kick_speed * tt - 0.5 * s.ball_decel * tt * tt;
-    double v = s.kick_speed - s.ball_decel * tt;
+    /* Sliding down to the rolling speed, then rolling to a stop. */
+    double v_roll = s.kick_speed * 5.0 / 7.0, t_slide = (s.kick_speed - v_roll) / s.slide_decel;
+    double dist, v;
+    if (dt < t_slide) {
+        v = s.kick_speed - s.slide_decel * dt;
+        dist = 0.5 * (s.kick_speed + v) * dt;
+    } else {
+        double tr = std::min(dt - t_slide, v_roll / s.roll_decel);
+        v = v_roll - s.roll_decel * tr;
+        dist = 0.5 * (s.kick_speed + v_roll) * t_slide + 0.5 * (v_roll + v) * tr;
+    }
     out[0] = x0 + c * dist;
     out[1] = y0 + sn * dist;
     out[2] = c * v;

@@ -45,10 +45,11 @@ struct Scene {
     double vision_latency = 0.004;   // DETECTIONS utime - frame_utime, s
     double pos_sigma = 0.004, phi_sigma = 0.017453, ball_sigma = 0.001;
     /* Ball: lies in front of the kicker (team, id; must be a still LINE
-     * robot) and is kicked at kick_t seconds. */
+     * robot) and is kicked at kick_t seconds; it slides (slide_decel) down
+     * to 5/7 of kick_speed, then rolls (roll_decel). */
     bool ball = false;
     int kicker_team = 0, kicker_id = 0;
-    double kick_t = 1e9, kick_speed = 1.8, ball_decel = 0.4;
+    double kick_t = 1e9, kick_speed = 1.8, slide_decel = 3.4, roll_decel = 0.34;
     std::vector<Window> hidden, incomplete;
     int removed_team = -1, removed_id = -1, removed_from = 1 << 30;
     int camera_id = 0;

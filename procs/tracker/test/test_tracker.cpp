@@ -530,12 +530,12 @@ START_TEST(test_config)
     xbt::Config c = xbt::tracker_config_defaults();
     std::string err;
     std::string good = write_file("actuation_latency = 0.05;\ncameras = 2;\nrobot: { pos_sigma = 0.003; };\n"
-                                  "ball: { friction_decel = 0.5; };\n");
+                                  "ball: { roll_decel = 0.5; };\n");
     ck_assert_int_eq(xbt::tracker_config_load(good.c_str(), &c, &err), 0);
     ck_assert_double_eq(c.actuation_latency, 0.05);
     ck_assert_int_eq(c.cameras, 2);
     ck_assert_double_eq(c.robot.pos_sigma, 0.003);
-    ck_assert_double_eq(c.ball.friction_decel, 0.5);
+    ck_assert_double_eq(c.ball.roll_decel, 0.5);
     ck_assert_double_eq(c.robot.phi_sigma, xbt::tracker_config_defaults().robot.phi_sigma);
     std::string typo = write_file("robot: { pos_sigmaa = 0.003; };\n");
     ck_assert_int_eq(xbt::tracker_config_load(typo.c_str(), &c, &err), -1);

@@ -29,6 +29,10 @@ Scene crowd(int n)
 
 int64_t frame_utime(const Scene &s, int frame) { return s.t0 + (int64_t)std::llround(frame * 1e6 / s.fps); }
 
+double time_of(const Scene &s, int64_t utime) { return (double)(utime - s.epoch) * 1e-6; }
+
+double frame_time(const Scene &s, int frame) { return time_of(s, frame_utime(s, frame)); }
+
 static double wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 static void set_body(Truth *tr)
@@ -131,7 +135,7 @@ xb::detections_t detections(const Scene &s, int frame, std::mt19937_64 &rng)
     d.utime = d.frame_utime + (int64_t)std::llround(s.vision_latency * 1e6);
     d.seq = frame;
     d.camera_id = (int16_t)s.camera_id;
-    double t = frame / s.fps;
+    double t = frame_time(s, frame);
     for (const Plan &p : s.robots) {
         if (in_window(s.hidden, p.team, p.id, frame))
             continue;
@@ -156,7 +160,7 @@ xb::detections_t detections(const Scene &s, int frame, std::mt19937_64 &rng)
         d.robots.push_back(r);
     }
     d.num_robots = (int32_t)d.robots.size();
-    if (s.ball) {
+    if (s.ball && !(frame >= s.ball_hidden_from && frame < s.ball_hidden_to)) {
         double b[4];
         ball_truth(s, t, b);
         xb::ball_detection_t bd{};
@@ -178,7 +182,7 @@ xb::robot_cmd_t commands(const Scene &s, int team, int frame)
     c.seq = frame;
     c.team = (int8_t)team;
     c.source = "scene";
-    double t = frame / s.fps;
+    double t = frame_time(s, frame);
     for (const Plan &p : s.robots) {
         if (p.team != team)
             continue;

@@ -40,17 +40,19 @@ struct Window {
 
 struct Scene {
     std::vector<Plan> robots;
-    int64_t t0 = 1700000000000000LL; // frame 0 capture time, us
+    int64_t epoch = 1700000000000000LL; // utime of t = 0 of the motions
+    int64_t t0 = 1700000000000000LL;    // frame 0 capture time, us
     double fps = 50.0;
     double vision_latency = 0.004;   // DETECTIONS utime - frame_utime, s
     double pos_sigma = 0.004, phi_sigma = 0.017453, ball_sigma = 0.001;
-    /* Ball: lies in front of the kicker (team, id; must be a still LINE
-     * robot) and is kicked at kick_t seconds; it slides (slide_decel) down
+    /* Ball: lies in front of the kicker (team, id; a LINE robot, moving with
+     * it if it moves: dribbling) and is kicked at kick_t seconds; it slides (slide_decel) down
      * to 5/7 of kick_speed, then rolls (roll_decel). */
     bool ball = false;
     int kicker_team = 0, kicker_id = 0;
     double kick_t = 1e9, kick_speed = 1.8, slide_decel = 3.4, roll_decel = 0.34;
     std::vector<Window> hidden, incomplete;
+    int ball_hidden_from = -1, ball_hidden_to = -1; // frames [from, to) without the ball
     int removed_team = -1, removed_id = -1, removed_from = 1 << 30;
     int camera_id = 0;
     /* The robots follow their commands as a first-order lag with this time
@@ -62,6 +64,9 @@ struct Scene {
  * field, the last one (BLUE 15) standing with the ball, kicked at 1 s. */
 Scene crowd(int n);
 int64_t frame_utime(const Scene &s, int frame);
+/* Motion time (s since epoch) of a frame and of a utime. */
+double frame_time(const Scene &s, int frame);
+double time_of(const Scene &s, int64_t utime);
 Truth robot_truth(const Plan &p, double t);
 /* Ball position and velocity (x, y, vx, vy) at t seconds. */
 void ball_truth(const Scene &s, double t, double out[4]);

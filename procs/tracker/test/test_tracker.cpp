@@ -49,7 +49,7 @@ Run run(const scene::Scene &s, const xbt::Config &cfg, int frames, uint64_t seed
                 const scene::Plan *p = scene::find_plan(s, rd.team, rd.id);
                 if (!p)
                     continue;
-                scene::Truth t = scene::robot_truth(*p, f / s.fps);
+                scene::Truth t = scene::robot_truth(*p, scene::frame_time(s, f));
                 r.raw_pos.add(std::hypot(rd.x - t.x, rd.y - t.y));
             }
             if (tr.pending_before(d)) {
@@ -83,7 +83,7 @@ const xb::robot_state_t *find(const xb::objects_t &o, int team, int id)
 /* The truth at the time a published state refers to. */
 scene::Truth truth_at(const scene::Scene &s, const scene::Plan &p, const xb::objects_t &o)
 {
-    return scene::robot_truth(p, (double)(o.predict_utime - s.t0) * 1e-6);
+    return scene::robot_truth(p, scene::time_of(s, o.predict_utime));
 }
 
 struct Accuracy {
@@ -191,7 +191,7 @@ START_TEST(test_kick)
         Run r = run(s, xbt::tracker_config_defaults(), 100, 100 + k, false);
         int first = -1, kicks = 0;
         for (size_t f = 0; f < r.objs.size(); f++) {
-            if (first < 0 && (double)(r.objs[f].frame_utime - s.t0) * 1e-6 > s.kick_t)
+            if (first < 0 && scene::time_of(s, r.objs[f].frame_utime) > s.kick_t)
                 first = (int)f; // the first frame captured after the kick
             kicks += r.objs[f].ball.kicked;
         }
@@ -200,7 +200,7 @@ START_TEST(test_kick)
         for (int f = first + 2; f < first + 40; f++) {
             const xb::ball_state_t &b = r.objs[f].ball;
             double truth[4];
-            scene::ball_truth(s, (double)(r.objs[f].predict_utime - s.t0) * 1e-6, truth);
+            scene::ball_truth(s, scene::time_of(s, r.objs[f].predict_utime), truth);
             double err = std::hypot(b.vx, b.vy) / std::hypot(truth[2], truth[3]) - 1.0;
             if (f == first + 2) {
                 third.add(err);
@@ -223,7 +223,7 @@ START_TEST(test_kick)
         /* Refined over the next frames: speed and instant of the kick. */
         const xb::ball_state_t &b = r.objs[first + 5].ball;
         ck_assert_double_lt(std::fabs(b.kick_speed - s.kick_speed), 0.05 * s.kick_speed);
-        ck_assert_double_lt(std::fabs((double)(b.kick_utime - s.t0) * 1e-6 - s.kick_t), 0.003);
+        ck_assert_double_lt(std::fabs(scene::time_of(s, b.kick_utime) - s.kick_t), 0.003);
         /* Before the kick the ball lay at the dribbler. */
         ck_assert(r.objs[first - 2].ball.held);
         ck_assert(!r.objs[first - 2].ball.moving);
@@ -232,6 +232,62 @@ START_TEST(test_kick)
            third.rms() * 100, within3);
     ck_assert_double_lt(third.rms(), 0.03);
     ck_assert_int_ge(within3, 90);
+}
+END_TEST
+
+/* The same kick seen by a tracker that models no sliding: its speed lags the
+ * sliding ball, the modelled slide does not. */
+START_TEST(test_slide_model)
+{
+    scene::Scene s;
+    s.robots = {{0, 6, scene::LINE, -1.0, 0.2, 0.0, 0.0, 0.0, 0.5}};
+    s.ball = true;
+    s.kicker_id = 6;
+    s.kick_t = 1.005;
+    xbt::Config cfg = xbt::tracker_config_defaults();
+    Stat with, without;
+    for (int seed = 0; seed < 20; seed++) {
+        Run a = run(s, cfg, 58, 200 + seed, false);
+        xbt::Config flat = cfg;
+        flat.ball.slide_decel = 0;
+        Run b = run(s, flat, 58, 200 + seed, false);
+        double truth[4];
+        scene::ball_truth(s, scene::time_of(s, a.objs[57].predict_utime), truth);
+        double vt = std::hypot(truth[2], truth[3]);
+        with.add(std::hypot(a.objs[57].ball.vx, a.objs[57].ball.vy) / vt - 1);
+        without.add(std::hypot(b.objs[57].ball.vx, b.objs[57].ball.vy) / vt - 1);
+    }
+    printf("7 frames after the kick: speed error RMS %.1f %% with the slide model, %.1f %% without\n",
+           with.rms() * 100, without.rms() * 100);
+    ck_assert_double_lt(with.rms(), 0.02);
+    ck_assert_double_gt(without.rms(), 0.05);
+}
+END_TEST
+
+/* A robot drives at 0.5 m/s with the ball at its dribbler; the ball is
+ * unseen for 10 frames (under the robot's shadow) and is carried along. */
+START_TEST(test_dribble)
+{
+    scene::Scene s;
+    s.robots = {{1, 9, scene::LINE, -1.5, 0.0, 0.3, 0.5, 0.0, 0.3}};
+    s.ball = true;
+    s.kicker_team = 1;
+    s.kicker_id = 9;
+    s.ball_hidden_from = 60;
+    s.ball_hidden_to = 70;
+    Run r = run(s, xbt::tracker_config_defaults(), 100, 21, false);
+    for (int f = 20; f < 100; f++) {
+        const xb::ball_state_t &b = r.objs[f].ball;
+        ck_assert_msg(b.held, "frame %d: not held", f);
+        ck_assert_int_eq(b.last_touch_team, 1);
+        ck_assert_int_eq(b.last_touch_id, 9);
+        ck_assert_int_eq(b.visible, f < 60 || f >= 70);
+        double truth[4];
+        scene::ball_truth(s, scene::time_of(s, r.objs[f].predict_utime), truth);
+        ck_assert_msg(std::hypot(b.x - truth[0], b.y - truth[1]) < 0.01, "frame %d: %.1f mm off", f,
+                      std::hypot(b.x - truth[0], b.y - truth[1]) * 1e3);
+        ck_assert(!b.kicked);
+    }
 }
 END_TEST
 
@@ -364,6 +420,29 @@ START_TEST(test_two_cameras)
     ck_assert_int_eq(two.objs[10].frame_utime, scene::frame_utime(a, 10));
     /* The second camera's message completes the frame: 6 ms after capture. */
     ck_assert_double_eq_tol(two.objs[10].latency, 0.006, 1e-9);
+}
+END_TEST
+
+/* A second camera whose frames are 8 ms older than the first one's and
+ * arrive after them: its measurements are carried forward to the filter
+ * time and still improve the estimate. */
+START_TEST(test_lagging_camera)
+{
+    scene::Scene a = lines_scene(), b = lines_scene();
+    b.camera_id = 1;
+    b.t0 = a.t0 - 8000;
+    b.vision_latency = 0.016;
+    xbt::Config cfg = xbt::tracker_config_defaults();
+    Run one = run(a, cfg, 300, 16, false);
+    cfg.cameras = 2;
+    cfg.frame_tolerance = 0.010;
+    Run two = run(a, cfg, 300, 16, false, {b});
+    ck_assert_uint_eq(two.objs.size(), 300);
+    ck_assert_int_eq(two.objs[10].frame_utime, scene::frame_utime(a, 10));
+    double e1 = accuracy(a, one, 25).pos.rms(), e2 = accuracy(a, two, 25).pos.rms();
+    printf("one camera %.2f mm, with a camera 8 ms behind %.2f mm\n", e1 * 1e3, e2 * 1e3);
+    ck_assert_double_lt(e2, 0.9 * e1);
+    ck_assert_int_eq(two.stats.late_frames, 0);
 }
 END_TEST
 
@@ -568,12 +647,15 @@ Suite *tracker_suite()
     tcase_add_test(tc, test_commands_on_curves);
     tcase_add_test(tc, test_kick);
     tcase_add_test(tc, test_no_kick_without_robot);
+    tcase_add_test(tc, test_slide_model);
+    tcase_add_test(tc, test_dribble);
     tcase_add_test(tc, test_hidden_robot_keeps_track);
     tcase_add_test(tc, test_removed_robot_dropped);
     tcase_add_test(tc, test_incomplete_jersey);
     tcase_add_test(tc, test_duplicate_id);
     tcase_add_test(tc, test_two_cameras);
     tcase_add_test(tc, test_missing_camera_message);
+    tcase_add_test(tc, test_lagging_camera);
     tcase_add_test(tc, test_latency_prediction);
     tcase_add_test(tc, test_determinism);
     tcase_add_test(tc, test_bad_input);

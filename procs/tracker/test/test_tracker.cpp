@@ -109,6 +109,26 @@ Accuracy accuracy(const scene::Scene &s, const Run &r, size_t from)
     return a;
 }
 
+/* YELLOW 6 standing at (-1, 0.2) facing phi, the ball at its front, kicked at kick_t. */
+scene::Scene kick_scene(double phi, double kick_t)
+{
+    scene::Scene s;
+    s.robots = {{0, 6, scene::LINE, -1.0, 0.2, 0.0, 0.0, 0.0, phi}};
+    s.ball = true;
+    s.kicker_team = 0;
+    s.kicker_id = 6;
+    s.kick_t = kick_t;
+    return s;
+}
+
+/* Relative error of the published ball speed. */
+double speed_error(const scene::Scene &s, const xb::objects_t &o)
+{
+    double truth[4];
+    scene::ball_truth(s, scene::time_of(s, o.predict_utime), truth);
+    return std::hypot(o.ball.vx, o.ball.vy) / std::hypot(truth[2], truth[3]) - 1.0;
+}
+
 scene::Scene lines_scene()
 {
     scene::Scene s;
@@ -181,13 +201,9 @@ START_TEST(test_kick)
     Stat third;
     int within3 = 0, n = 100;
     for (int k = 0; k < n; k++) {
-        scene::Scene s;
-        s.robots = {{0, 6, scene::LINE, -1.0, 0.2, 0.0, 0.0, 0.0, -3.0 + 0.06 * k},
-                    {1, 2, scene::LINE, 1.0, -1.0, 1.0, 0.5, 0.0, 0.0}};
-        s.ball = true;
-        s.kicker_team = 0;
-        s.kicker_id = 6;
-        s.kick_t = 1.0 + 0.0002 * k; // frame 50 plus 0..19.8 ms
+        /* Kicked at frame 50 plus 0..19.8 ms, with a robot driving by. */
+        scene::Scene s = kick_scene(-3.0 + 0.06 * k, 1.0 + 0.0002 * k);
+        s.robots.push_back({1, 2, scene::LINE, 1.0, -1.0, 1.0, 0.5, 0.0, 0.0});
         Run r = run(s, xbt::tracker_config_defaults(), 100, 100 + k, false);
         int first = -1, kicks = 0;
         for (size_t f = 0; f < r.objs.size(); f++) {
@@ -199,9 +215,7 @@ START_TEST(test_kick)
         ck_assert_int_eq(r.stats.kicks, 1);
         for (int f = first + 2; f < first + 40; f++) {
             const xb::ball_state_t &b = r.objs[f].ball;
-            double truth[4];
-            scene::ball_truth(s, scene::time_of(s, r.objs[f].predict_utime), truth);
-            double err = std::hypot(b.vx, b.vy) / std::hypot(truth[2], truth[3]) - 1.0;
+            double err = speed_error(s, r.objs[f]);
             if (f == first + 2) {
                 third.add(err);
                 within3 += std::fabs(err) < 0.05;
@@ -239,11 +253,7 @@ END_TEST
  * sliding ball, the modelled slide does not. */
 START_TEST(test_slide_model)
 {
-    scene::Scene s;
-    s.robots = {{0, 6, scene::LINE, -1.0, 0.2, 0.0, 0.0, 0.0, 0.5}};
-    s.ball = true;
-    s.kicker_id = 6;
-    s.kick_t = 1.005;
+    scene::Scene s = kick_scene(0.5, 1.005);
     xbt::Config cfg = xbt::tracker_config_defaults();
     Stat with, without;
     for (int seed = 0; seed < 20; seed++) {
@@ -251,11 +261,8 @@ START_TEST(test_slide_model)
         xbt::Config flat = cfg;
         flat.ball.slide_decel = 0;
         Run b = run(s, flat, 58, 200 + seed, false);
-        double truth[4];
-        scene::ball_truth(s, scene::time_of(s, a.objs[57].predict_utime), truth);
-        double vt = std::hypot(truth[2], truth[3]);
-        with.add(std::hypot(a.objs[57].ball.vx, a.objs[57].ball.vy) / vt - 1);
-        without.add(std::hypot(b.objs[57].ball.vx, b.objs[57].ball.vy) / vt - 1);
+        with.add(speed_error(s, a.objs[57]));
+        without.add(speed_error(s, b.objs[57]));
     }
     printf("7 frames after the kick: speed error RMS %.1f %% with the slide model, %.1f %% without\n",
            with.rms() * 100, without.rms() * 100);
@@ -294,10 +301,8 @@ END_TEST
 /* A robot driving past a ball at 0.3 m is no kicker, and the ball is no kick. */
 START_TEST(test_no_kick_without_robot)
 {
-    scene::Scene s;
-    s.robots = {{0, 6, scene::LINE, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0}, {1, 4, scene::LINE, -2.0, 0.3, 0.0, 1.0, 0.0, 0.0}};
-    s.ball = true; // lies still at the front of robot 0/6
-    s.kicker_id = 6;
+    scene::Scene s = kick_scene(0.0, 1e9); // never kicked
+    s.robots.push_back({1, 4, scene::LINE, -2.0, 0.5, 0.0, 1.0, 0.0, 0.0});
     Run r = run(s, xbt::tracker_config_defaults(), 150, 3, false);
     ck_assert_int_eq(r.stats.kicks, 0);
     for (const xb::objects_t &o : r.objs)

@@ -50,7 +50,7 @@ void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string>
     }
     begin_frame(d.frame_utime, d.camera_id);
     update_robots(d, problems);
-    update_ball(d);
+    update_ball(d, problems);
     drop_stale(frame_t_);
 }
 
@@ -68,14 +68,17 @@ std::vector<RobotView> Tracker::robot_views(int64_t t) const
     return v;
 }
 
-void Tracker::update_ball(const xb::detections_t &d)
+void Tracker::update_ball(const xb::detections_t &d, std::vector<std::string> *problems)
 {
     std::vector<BallCandidate> cands;
     const double var = cfg_.ball.pos_sigma * cfg_.ball.pos_sigma;
     for (const xb::ball_detection_t &b : d.balls) {
-        if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.z) || std::fabs(b.x) > 50 ||
-            std::fabs(b.y) > 50)
+        if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.z) || !std::isfinite(b.confidence) ||
+            std::fabs(b.x) > 50 || std::fabs(b.y) > 50) {
+            stats_.bad_detections++;
+            problems->push_back("camera " + std::to_string(d.camera_id) + ": non-finite or out-of-range ball");
             continue;
+        }
         double w = b.confidence > 0.05 ? b.confidence : 0.05;
         cands.push_back({b.x, b.y, b.z, var / w});
     }

@@ -99,7 +99,7 @@ private:
 
     void begin_frame(int64_t frame_t, int camera);
     void update_robots(const xb::detections_t &d, std::vector<std::string> *problems);
-    void update_ball(const xb::detections_t &d);
+    void update_ball(const xb::detections_t &d, std::vector<std::string> *problems);
     void drop_stale(int64_t t);
     BodyCommand command_for(int team, int id, int64_t t) const;
     void predict_track(RobotTrack *tr, int team, int id, int64_t t);

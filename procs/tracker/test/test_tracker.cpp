@@ -542,9 +542,12 @@ START_TEST(test_bad_input)
     xb::detections_t d = scene::detections(s, 0, rng);
     d.robots[0].team = 5;
     d.robots[1].x = NAN;
+    d.balls.push_back(xb::ball_detection_t());
+    d.balls.back().y = INFINITY;
+    d.num_balls = 1;
     tr.add_detections(d, &problems);
-    ck_assert_int_eq(tr.stats().bad_detections, 2);
-    ck_assert_uint_eq(problems.size(), 2);
+    ck_assert_int_eq(tr.stats().bad_detections, 3);
+    ck_assert_uint_eq(problems.size(), 3);
     ck_assert_msg(problems[0].find("team 5") != std::string::npos, "%s", problems[0].c_str());
     xb::objects_t o;
     tr.objects(d.utime, &o);

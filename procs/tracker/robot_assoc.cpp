@@ -1,5 +1,6 @@
 /* Association of one camera's robot detections with the robot tracks, and
  * the track updates (the rules are in tracker_core.h). */
+#include <algorithm>
 #include <cmath>
 
 #include "geom.h"
@@ -77,14 +78,42 @@ BodyCommand Tracker::command_for(int team, int id, int64_t t) const
 void Tracker::predict_track(RobotTrack *tr, int team, int id, int64_t t)
 {
     if (t > tr->kf.t)
-        robot_kf_predict(&tr->kf, t, command_for(team, id, t), cfg_.robot);
+        robot_kf_predict(&tr->kf, t, command_for(team, id, t), tr->q_scale, tr->a_scale, cfg_.robot);
+}
+
+/* Innovations of one sign for several frames mean the model lags (a curve
+ * or an acceleration without a command, a robot not following its command):
+ * more process noise until they are zero-mean again.  The running mean of
+ * zero-mean innovations has the variance s * k / (2 - k). */
+static void adapt_one(double chi2, double limit, double max, double *scale)
+{
+    *scale = chi2 > limit ? std::min(*scale * 1.5, max) : std::max(*scale * 0.9, 1.0);
+}
+
+void Tracker::adapt(RobotTrack *tr, const Eigen::Vector2d &y, double s_var, const RobotMeas &z)
+{
+    const RobotConfig &rc = cfg_.robot;
+    const double k = 0.2, w = k / (2.0 - k);
+    tr->innov_mean += k * (y - tr->innov_mean);
+    adapt_one(tr->innov_mean.squaredNorm() / (s_var * w), rc.adapt_chi2, rc.adapt_max, &tr->q_scale);
+    if (!z.has_phi)
+        return;
+    double iphi = xb_angle_diff(z.phi, tr->kf.s(2));
+    tr->innov_phi_mean += k * (iphi - tr->innov_phi_mean);
+    double s_phi = tr->kf.P(2, 2) + z.phi_var;
+    adapt_one(tr->innov_phi_mean * tr->innov_phi_mean / (s_phi * w), rc.adapt_chi2, rc.adapt_max, &tr->a_scale);
 }
 
 void Tracker::apply(RobotTrack *tr, const RobotMeas &zin, int64_t t, double prev_dt)
 {
+    const RobotConfig &rc = cfg_.robot;
     RobotMeas z = meas_at(*tr, zin, t);
-    if (robot_kf_pos_chi2(tr->kf, z) > cfg_.robot.maneuver_chi2)
+    Eigen::Vector2d y;
+    double s_var;
+    double chi2 = robot_kf_pos_chi2(tr->kf, z, &y, &s_var);
+    if (chi2 > rc.maneuver_chi2)
         robot_kf_widen(&tr->kf, z, prev_dt);
+    adapt(tr, y, s_var, z);
     robot_kf_update(&tr->kf, z);
     tr->hits++;
     tr->gate_misses = 0;

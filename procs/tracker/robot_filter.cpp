@@ -31,7 +31,8 @@ static void add_wna(Mat6 &Q, int i, double q, double dt)
     Q(i + 3, i + 3) += q * dt;
 }
 
-void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, const RobotConfig &c)
+void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, double q_scale, double a_scale,
+                      const RobotConfig &c)
 {
     double dt = (double)(t - kf->t) * 1e-6;
     if (dt <= 0)
@@ -67,9 +68,9 @@ void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, const RobotC
     }
     s(2) = xb_wrap_angle(s(2));
     Mat6 Q = Mat6::Zero();
-    add_wna(Q, 0, c.accel_noise, dt);
-    add_wna(Q, 1, c.accel_noise, dt);
-    add_wna(Q, 2, c.alpha_noise, dt);
+    add_wna(Q, 0, c.accel_noise * q_scale, dt);
+    add_wna(Q, 1, c.accel_noise * q_scale, dt);
+    add_wna(Q, 2, c.alpha_noise * a_scale, dt);
     kf->P = F * kf->P * F.transpose() + Q;
     kf->t = t;
 }
@@ -87,12 +88,16 @@ void robot_kf_widen(RobotKF *kf, const RobotMeas &z, double dt)
     }
 }
 
-double robot_kf_pos_chi2(const RobotKF &kf, const RobotMeas &z)
+double robot_kf_pos_chi2(const RobotKF &kf, const RobotMeas &z, Eigen::Vector2d *y_out, double *s_out)
 {
     Eigen::Vector2d y(z.x - kf.s(0), z.y - kf.s(1));
     Eigen::Matrix2d S = kf.P.topLeftCorner<2, 2>();
     S(0, 0) += z.pos_var;
     S(1, 1) += z.pos_var;
+    if (y_out)
+        *y_out = y;
+    if (s_out)
+        *s_out = 0.5 * S.trace();
     return y.dot(S.ldlt().solve(y));
 }
 

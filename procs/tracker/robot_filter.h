@@ -36,13 +36,16 @@ struct RobotMeas {
 };
 
 void robot_kf_init(RobotKF *kf, const RobotMeas &z, int64_t t, const RobotConfig &c);
-/* Moves kf to time t (t >= kf->t). */
-void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, const RobotConfig &c);
+/* Moves kf to time t (t >= kf->t); q_scale / a_scale multiply the
+ * acceleration / angular acceleration noise. */
+void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, double q_scale, double a_scale,
+                      const RobotConfig &c);
 /* A manoeuvre the model did not expect: the velocity variance grows by the
  * squared innovation rate, so the next measurements set the new velocity. */
 void robot_kf_widen(RobotKF *kf, const RobotMeas &z, double dt);
-/* Squared Mahalanobis distance of the position innovation of z. */
-double robot_kf_pos_chi2(const RobotKF &kf, const RobotMeas &z);
+/* Squared Mahalanobis distance of the position innovation of z; the
+ * innovation and its mean variance per axis in *y and *s if given. */
+double robot_kf_pos_chi2(const RobotKF &kf, const RobotMeas &z, Eigen::Vector2d *y = nullptr, double *s = nullptr);
 void robot_kf_update(RobotKF *kf, const RobotMeas &z);
 /* A measurement from a frame older than the filter: carried forward along
  * the estimated velocity, its variance grown by the velocity uncertainty. */

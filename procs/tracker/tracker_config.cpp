@@ -21,6 +21,8 @@ Config tracker_config_defaults()
     r.gate_chi2 = 25.0;
     r.gate_min = 0.05;
     r.maneuver_chi2 = 16.0;
+    r.adapt_chi2 = 4.0;
+    r.adapt_max = 100.0;
     r.spare_dist = 0.09;
     r.reinit_frames = 3;
     r.confirm_frames = 3;
@@ -81,6 +83,8 @@ std::vector<Entry> entries(Config *c)
         {"robot", "gate_chi2", &r.gate_chi2, nullptr},
         {"robot", "gate_min", &r.gate_min, nullptr},
         {"robot", "maneuver_chi2", &r.maneuver_chi2, nullptr},
+        {"robot", "adapt_chi2", &r.adapt_chi2, nullptr},
+        {"robot", "adapt_max", &r.adapt_max, nullptr},
         {"robot", "spare_dist", &r.spare_dist, nullptr},
         {"robot", "reinit_frames", nullptr, &r.reinit_frames},
         {"robot", "confirm_frames", nullptr, &r.confirm_frames},

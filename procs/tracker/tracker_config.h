@@ -17,6 +17,8 @@ struct RobotConfig {
     double gate_chi2;        // Mahalanobis gate on the position innovation
     double gate_min;         // innovations below this distance always pass, m
     double maneuver_chi2;    // above: the velocity covariance is widened by the innovation
+    double adapt_chi2;       // mean innovation beyond this (chi2, 2 dof): acceleration noise grows
+    double adapt_max;        // up to this factor
     double spare_dist;       // detection without a trusted id joins a track this close, m
     int reinit_frames;       // consecutive gate misses before a track is moved
     int confirm_frames;      // hits before NEW -> CONFIRMED

@@ -37,6 +37,10 @@ struct RobotTrack {
     Eigen::Vector3d acc = Eigen::Vector3d::Zero(); // low-passed (ax, ay, alpha)
     Eigen::Vector3d last_v = Eigen::Vector3d::Zero();
     int64_t last_v_t = 0;
+    /* Adaptive process noise: running means of the position and angle
+     * innovations, and the factors on accel_noise and alpha_noise. */
+    Eigen::Vector2d innov_mean = Eigen::Vector2d::Zero();
+    double innov_phi_mean = 0, q_scale = 1.0, a_scale = 1.0;
     PathBuffer path;
 };
 
@@ -104,6 +108,7 @@ private:
     BodyCommand command_for(int team, int id, int64_t t) const;
     void predict_track(RobotTrack *tr, int team, int id, int64_t t);
     void apply(RobotTrack *tr, const RobotMeas &z, int64_t t, double prev_dt);
+    void adapt(RobotTrack *tr, const Eigen::Vector2d &y, double s_var, const RobotMeas &z);
     void start_track(int team, int id, const RobotMeas &z, int64_t t);
     std::vector<RobotView> robot_views(int64_t t) const;
 };

@@ -55,7 +55,7 @@ void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
                 continue;
             RobotKF kf = tr.kf;
             if (predict_t > kf.t)
-                robot_kf_predict(&kf, predict_t, command_for(team, id, predict_t), cfg_.robot);
+                robot_kf_predict(&kf, predict_t, command_for(team, id, predict_t), tr.q_scale, tr.a_scale, cfg_.robot);
             xb::robot_state_t r;
             r.team = (int8_t)team;
             r.id = (int8_t)id;

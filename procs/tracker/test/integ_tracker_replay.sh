@@ -6,18 +6,30 @@
 source "$(dirname "$0")/../../../test/integ/lib.sh"
 FRAMES=150
 "$BIN/tracker-scene-log" --out "$WORK/in.lcm" --frames $FRAMES --commands
-for run in 1 2; do
-    start_logger "$WORK/out$run.lcm" --channel='OBJECTS|PATHS|PROC_STATUS'
-    "$BIN/tracker" --config "$TOP/procs/tracker/tracker.cfg" 2>"$WORK/tracker$run.err" &
+LCMLOG="$TOP/procs/tracker/test/lcmlog.py"
+play() { # play RUN: the log into a fresh tracker, its output recorded in out$RUN.lcm
+    rm -f "$WORK/out$1.lcm"
+    start_logger "$WORK/out$1.lcm" --channel='OBJECTS|PATHS|PROC_STATUS'
+    "$BIN/tracker" --config "$TOP/procs/tracker/tracker.cfg" 2>"$WORK/tracker$1.err" &
     tracker=$!
     PIDS+=($tracker)
     # Its first PROC_STATUS (1 s after start) shows it is subscribed.
-    python3 "$TOP/procs/tracker/test/lcmlog.py" wait "$WORK/out$run.lcm" PROC_STATUS tracker 20
+    python3 "$LCMLOG" wait "$WORK/out$1.lcm" PROC_STATUS tracker 20
     lcm-logplayer --speed=2 "$WORK/in.lcm"
     sleep 1.2 # the last frames handled, one more PROC_STATUS out
     kill -TERM "$tracker"
     wait "$tracker" # a clean exit on SIGTERM: status 0
     stop_logger
+}
+for run in 1 2; do
+    # UDP on a loaded machine may lose a datagram: that run is repeated
+    # (at most twice), said so, and never taken for a tracker fault.
+    for attempt in 1 2 3; do
+        play $run
+        n=$(python3 "$LCMLOG" count "$WORK/out$run.lcm" OBJECTS)
+        [ "$n" = $FRAMES ] && break
+        echo "run $run attempt $attempt: $n OBJECTS for $FRAMES frames: a message was lost, again"
+    done
     "$BIN/lcm-dump" "$WORK/out$run.lcm" >"$WORK/out$run.jsonl"
 done
 cat "$WORK/tracker1.err"

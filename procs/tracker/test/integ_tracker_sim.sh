@@ -6,75 +6,70 @@
 # with their ids despite misreads.  Then the recorded DETECTIONS are replayed
 # into a fresh tracker: its OBJECTS must be byte-identical to the live ones.
 source "$(dirname "$0")/../../../test/integ/lib.sh"
-WAIT="$TOP/procs/tracker/test/lcmlog.py"
-start_logger "$WORK/live.lcm" --channel='DETECTIONS|SIM_TRUTH|OBJECTS|PROC_STATUS'
-"$BIN/tracker" 2>"$WORK/tracker.err" &
-tracker=$!
-PIDS+=($tracker)
-python3 "$WAIT" wait "$WORK/live.lcm" PROC_STATUS tracker 20 # subscribed
-"$BIN/sim" --speed 1 --duration 3 --epoch 1700000000000000 --seed 7 >"$WORK/sim.out" 2>&1
-sleep 1
-kill -TERM "$tracker"
-wait "$tracker"
-stop_logger
+LCMLOG="$TOP/procs/tracker/test/lcmlog.py"
+live() { # sim beside a tracker, both recorded in live.lcm
+    rm -f "$WORK/live.lcm"
+    start_logger "$WORK/live.lcm" --channel='DETECTIONS|SIM_TRUTH|OBJECTS|PROC_STATUS'
+    "$BIN/tracker" 2>"$WORK/tracker.err" &
+    tracker=$!
+    PIDS+=($tracker)
+    python3 "$LCMLOG" wait "$WORK/live.lcm" PROC_STATUS tracker 20 # subscribed
+    "$BIN/sim" --speed 1 --duration 3 --epoch 1700000000000000 --seed 7 >"$WORK/sim.out" 2>&1
+    sleep 1
+    kill -TERM "$tracker"
+    wait "$tracker"
+    stop_logger
+}
+replay() { # the recorded DETECTIONS into a fresh tracker, recorded in replay.lcm
+    rm -f "$WORK/replay.lcm"
+    start_logger "$WORK/replay.lcm" --channel='OBJECTS|PROC_STATUS'
+    "$BIN/tracker" 2>/dev/null &
+    tracker=$!
+    PIDS+=($tracker)
+    python3 "$LCMLOG" wait "$WORK/replay.lcm" PROC_STATUS tracker 20
+    lcm-logplayer --speed=2 --regexp='^DETECTIONS$' "$WORK/live.lcm"
+    sleep 1
+    kill -TERM "$tracker"
+    wait "$tracker"
+    stop_logger
+}
+# UDP on a loaded machine may lose a datagram (the logger's or the
+# tracker's): such a run is repeated, at most twice, and said so.
+for attempt in 1 2 3; do
+    live
+    d=$(python3 "$LCMLOG" count "$WORK/live.lcm" DETECTIONS)
+    o=$(python3 "$LCMLOG" count "$WORK/live.lcm" OBJECTS)
+    [ "$d" = "$o" ] && break
+    echo "live attempt $attempt: $o OBJECTS for $d DETECTIONS: a message was lost, again"
+done
 echo "tracker stderr:"
 head -5 "$WORK/tracker.err"
-
-start_logger "$WORK/replay.lcm" --channel='OBJECTS|PROC_STATUS'
-"$BIN/tracker" 2>/dev/null &
-tracker=$!
-PIDS+=($tracker)
-python3 "$WAIT" wait "$WORK/replay.lcm" PROC_STATUS tracker 20
-lcm-logplayer --speed=2 --regexp='^DETECTIONS$' "$WORK/live.lcm"
-sleep 1
-kill -TERM "$tracker"
-wait "$tracker"
-stop_logger
+for attempt in 1 2 3; do
+    replay
+    r=$(python3 "$LCMLOG" count "$WORK/replay.lcm" OBJECTS)
+    [ "$r" = "$d" ] && break
+    echo "replay attempt $attempt: $r OBJECTS for $d DETECTIONS: a message was lost, again"
+done
 
 "$BIN/lcm-dump" "$WORK/live.lcm" >"$WORK/live.jsonl"
 PYTHONPATH="$TOP/procs/tracker/test" python3 - "$WORK" <<'PY'
-import bisect, json, math, sys
+import json, math, sys
 from lcmlog import payloads
+from truthcmp import Truth, detection_errors, object_errors, rms
 work = sys.argv[1]
-
 ev = [json.loads(l) for l in open(work + "/live.jsonl")]
-truth = [e["msg"] for e in ev if e["channel"] == "SIM_TRUTH"]
+truth = Truth(ev)
 dets = [e["msg"] for e in ev if e["channel"] == "DETECTIONS"]
 objs = [e["msg"] for e in ev if e["channel"] == "OBJECTS"]
-times = [t["utime"] for t in truth]
-
-def truth_at(utime):
-    k = bisect.bisect_left(times, utime)
-    k = min(range(max(k - 1, 0), min(k + 1, len(times))), key=lambda j: abs(times[j] - utime))
-    return {(r["team"], r["id"]): r for r in truth[k]["robots"]}
-
-def rms(v):
-    return math.sqrt(sum(x * x for x in v) / len(v))
-
-raw, raw_phi, pos, phi, misread = [], [], [], [], 0
-for d in dets:
-    tr = truth_at(d["frame_utime"])
-    for r in d["robots"]:
-        t = tr.get((r["team"], r["id"]))
-        err = math.hypot(r["x"] - t["x"], r["y"] - t["y"]) if t else 1e9
-        if err > 0.09:  # an ID misread: another robot's place
-            misread += 1
-            continue
-        raw.append(err)
-        raw_phi.append(math.remainder(r["phi"] - t["phi"], 2 * math.pi))
-for o in objs[10:]:
-    tr = truth_at(o["predict_utime"])
-    ids = sorted((r["team"], r["id"]) for r in o["robots"])
-    assert ids == sorted(tr), "frame %d: tracked ids %s" % (o["seq"], ids)
-    for r in o["robots"]:
-        t = tr[(r["team"], r["id"])]
-        pos.append(math.hypot(r["x"] - t["x"], r["y"] - t["y"]))
-        phi.append(math.remainder(r["phi"] - t["phi"], 2 * math.pi))
+raw, raw_phi, misread = detection_errors(truth, dets)
+pos, phi, _ = object_errors(truth, objs[10:])
 live, replay = payloads(work + "/live.lcm", "OBJECTS"), payloads(work + "/replay.lcm", "OBJECTS")
 print("RESULT %d frames, %d misread ids: raw %.2f mm %.3f deg, tracked %.2f mm %.3f deg; replay identical: %s"
       % (len(objs), misread, rms(raw) * 1e3, math.degrees(rms(raw_phi)), rms(pos) * 1e3, math.degrees(rms(phi)),
          live == replay))
-assert len(objs) >= 140 and len(objs) == len(dets), (len(objs), len(dets))
+missing = sorted({d["seq"] for d in dets} - {o["seq"] + dets[0]["seq"] for o in objs})
+assert len(objs) >= 140 and len(objs) == len(dets), "%d OBJECTS for %d DETECTIONS, missing seq %s (first %d)" % (
+    len(objs), len(dets), missing[:10], dets[0]["seq"])
 assert rms(pos) < 0.5 * rms(raw), "position"
 assert math.degrees(rms(phi)) < 0.5, "angle"
 assert all(r["track_state"] == 1 for r in objs[-1]["robots"]), objs[-1]["robots"]

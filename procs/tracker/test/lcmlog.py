@@ -35,10 +35,14 @@ def wait_for(path, channel, text, timeout):
 if __name__ == "__main__":
     import sys
     # lcmlog.py wait LOG CHANNEL TEXT TIMEOUT: exit 0 once seen, 1 on timeout.
+    # lcmlog.py count LOG CHANNEL: prints how many messages the channel has.
+    if len(sys.argv) == 4 and sys.argv[1] == "count":
+        print(len(payloads(sys.argv[2], sys.argv[3])))
+        sys.exit(0)
     if len(sys.argv) == 6 and sys.argv[1] == "wait":
         ok = wait_for(sys.argv[2], sys.argv[3], sys.argv[4].encode(), float(sys.argv[5]))
         if not ok:
             print("lcmlog: no %s with '%s' in %s after %s s" % tuple(sys.argv[3:6]), file=sys.stderr)
         sys.exit(0 if ok else 1)
-    print("usage: lcmlog.py wait LOG CHANNEL TEXT TIMEOUT_S", file=sys.stderr)
+    print("usage: lcmlog.py wait LOG CHANNEL TEXT TIMEOUT_S | count LOG CHANNEL", file=sys.stderr)
     sys.exit(2)

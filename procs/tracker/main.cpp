@@ -2,7 +2,8 @@
  * The thin process around tracker_core: options, LCM wiring, reports.  By
  * default the publication time is the utime of the DETECTIONS message that
  * completes the frame (so a replayed log gives byte-identical OBJECTS);
- * --wall-clock stamps with the wall clock instead. */
+ * --wall-clock stamps with the wall clock instead.  --replay IN --out OUT
+ * runs a log file through the tracker offline, without LCM. */
 #include <getopt.h>
 
 #include <cstdio>
@@ -10,7 +11,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <string>
 
-#include "tracker_core.h"
+#include "log_replay.h"
+#include "tracker_io.h"
 #include "xb_proc.h"
 
 namespace {
@@ -22,32 +24,17 @@ struct App {
     bool wall_clock;
     xb_seq_t seq_det, seq_cmd[2];
 
-    void publish(int64_t message_utime)
-    {
-        int64_t now = wall_clock ? xb_now_utime() : message_utime;
-        xb::objects_t obj;
-        tracker->objects(now, &obj);
-        lcm->publish("OBJECTS", &obj);
-        proc.messages_out++;
-        if (tracker->paths_due()) {
-            xb::paths_t paths;
-            tracker->paths(now, &paths);
-            lcm->publish("PATHS", &paths);
-            proc.messages_out++;
-        }
-    }
-
     void on_detections(const lcm::ReceiveBuffer *, const std::string &, const xb::detections_t *d)
     {
         xb_proc_seq(&proc, &seq_det, d->seq);
-        if (tracker->pending_before(*d))
-            publish(d->utime);
         std::vector<std::string> problems;
-        tracker->add_detections(*d, &problems);
+        int64_t now = wall_clock ? xb_now_utime() : d->utime;
+        xbt::tracker_feed(tracker, *d, now, &problems, [this](const char *channel, const auto &msg) {
+            lcm->publish(channel, &msg);
+            proc.messages_out++;
+        });
         for (const std::string &p : problems)
             xb_proc_bad_input(&proc, "DETECTIONS %s", p.c_str());
-        if (tracker->frame_complete())
-            publish(d->utime);
     }
 
     void on_commands(const lcm::ReceiveBuffer *, const std::string &chan, const xb::robot_cmd_t *c)
@@ -69,6 +56,8 @@ void usage(FILE *f)
             "  --config FILE    tracker parameters (libconfig; see procs/tracker/tracker.cfg)\n"
             "  --lcm-url URL    LCM provider (default: LCM_DEFAULT_URL)\n"
             "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
+            "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
+            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM\n"
             "  --help           this text\n");
 }
 
@@ -79,15 +68,19 @@ int main(int argc, char **argv)
     static const struct option opts[] = {{"config", required_argument, nullptr, 'c'},
                                          {"lcm-url", required_argument, nullptr, 'l'},
                                          {"wall-clock", no_argument, nullptr, 'w'},
+                                         {"replay", required_argument, nullptr, 'r'},
+                                         {"out", required_argument, nullptr, 'o'},
                                          {"help", no_argument, nullptr, 'h'},
                                          {nullptr, 0, nullptr, 0}};
-    const char *config_path = nullptr, *url = nullptr;
+    const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
     for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
         switch (c) {
         case 'c': config_path = optarg; break;
         case 'l': url = optarg; break;
         case 'w': wall = true; break;
+        case 'r': replay_in = optarg; break;
+        case 'o': replay_out = optarg; break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;
         }
@@ -101,6 +94,20 @@ int main(int argc, char **argv)
     if (config_path && xbt::tracker_config_load(config_path, &cfg, &err) != 0) {
         fprintf(stderr, "tracker: %s\n", err.c_str());
         return 1;
+    }
+    if (replay_in || replay_out) {
+        if (!replay_in || !replay_out) {
+            fprintf(stderr, "tracker: --replay and --out go together\n");
+            return 2;
+        }
+        xbt::ReplayCounts n;
+        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err) != 0) {
+            fprintf(stderr, "tracker: %s\n", err.c_str());
+            return 1;
+        }
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad\n", n.detections,
+               n.commands, n.objects, n.paths, n.bad);
+        return 0;
     }
     App app{};
     if (xb_proc_init(&app.proc, "tracker", url) != 0)

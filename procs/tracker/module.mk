@@ -27,4 +27,5 @@ $(BUILD)/bench/bench_tracker: $(BUILD)/obj/procs/tracker/test/bench_tracker.o $(
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS)
 BENCHES += $(BUILD)/bench/bench_tracker
 
-INTEG_TESTS += procs/tracker/test/integ_tracker_replay.sh procs/tracker/test/integ_tracker_sim.sh
+INTEG_TESTS += procs/tracker/test/integ_tracker_replay.sh procs/tracker/test/integ_tracker_sim.sh \
+               procs/tracker/test/integ_tracker_loop.sh

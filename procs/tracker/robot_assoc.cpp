@@ -69,8 +69,9 @@ const char *team_name(int team) { return team == 0 ? "YELLOW" : "BLUE"; }
 
 BodyCommand Tracker::command_for(int team, int id, int64_t t) const
 {
+    /* Only a command sent before t can have moved the robot by then. */
     const TimedCommand &c = cmds_[team][id];
-    if (!c.valid || std::llabs(t - c.utime) > (int64_t)(cfg_.robot.cmd_timeout * 1e6))
+    if (!c.valid || t < c.utime || t - c.utime > (int64_t)(cfg_.robot.cmd_timeout * 1e6))
         return {false, 0, 0, 0};
     return {true, c.vx, c.vy, c.omega};
 }

@@ -9,24 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "../tracker_io.h"
 #include "scene.h"
 
 namespace {
-
-template <typename T>
-int write_event(lcm_eventlog_t *log, int64_t *n, const char *channel, const T &msg)
-{
-    std::vector<uint8_t> buf(msg.getEncodedSize());
-    msg.encode(buf.data(), 0, (int)buf.size());
-    lcm_eventlog_event_t ev{};
-    ev.eventnum = (*n)++;
-    ev.timestamp = msg.utime;
-    ev.channellen = (int32_t)std::string(channel).size();
-    ev.datalen = (int32_t)buf.size();
-    ev.channel = const_cast<char *>(channel);
-    ev.data = buf.data();
-    return lcm_eventlog_write_event(log, &ev);
-}
 
 void usage(FILE *f)
 {
@@ -73,16 +59,16 @@ int main(int argc, char **argv)
     scene::Scene s = scene::crowd(robots);
     std::mt19937_64 rng(seed);
     int64_t n = 0;
-    int rc = 0;
-    for (int f = 0; f < frames && rc == 0; f++) {
-        rc |= write_event(log, &n, "DETECTIONS", scene::detections(s, f, rng));
+    bool ok = true;
+    for (int f = 0; f < frames && ok; f++) {
+        ok = ok && xbt::log_write(log, &n, "DETECTIONS", scene::detections(s, f, rng));
         if (cmds) {
-            rc |= write_event(log, &n, "COMMANDS_YELLOW", scene::commands(s, 0, f));
-            rc |= write_event(log, &n, "COMMANDS_BLUE", scene::commands(s, 1, f));
+            ok = ok && xbt::log_write(log, &n, "COMMANDS_YELLOW", scene::commands(s, 0, f));
+            ok = ok && xbt::log_write(log, &n, "COMMANDS_BLUE", scene::commands(s, 1, f));
         }
     }
     lcm_eventlog_destroy(log);
-    if (rc != 0) {
+    if (!ok) {
         fprintf(stderr, "tracker-scene-log: writing %s failed\n", out);
         return 1;
     }

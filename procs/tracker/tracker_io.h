@@ -1,0 +1,60 @@
+/* The frame protocol around tracker_core, shared by the live process and the
+ * offline replay: feed one DETECTIONS message, publish every frame it
+ * completes (and the one it shows was left incomplete) through out(channel,
+ * message), OBJECTS always, PATHS when due.  Also the one way a message is
+ * written to an LCM log file. */
+#ifndef TRACKER_IO_H
+#define TRACKER_IO_H
+#include <lcm/eventlog.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "tracker_core.h"
+
+namespace xbt {
+
+template <typename Out>
+void tracker_publish(Tracker *t, int64_t utime, Out &&out)
+{
+    xb::objects_t obj;
+    t->objects(utime, &obj);
+    out("OBJECTS", obj);
+    if (t->paths_due()) {
+        xb::paths_t paths;
+        t->paths(utime, &paths);
+        out("PATHS", paths);
+    }
+}
+
+/* publish_utime is the time stamped on what this message lets out. */
+template <typename Out>
+void tracker_feed(Tracker *t, const xb::detections_t &d, int64_t publish_utime, std::vector<std::string> *problems,
+                  Out &&out)
+{
+    if (t->pending_before(d))
+        tracker_publish(t, publish_utime, out);
+    t->add_detections(d, problems);
+    if (t->frame_complete())
+        tracker_publish(t, publish_utime, out);
+}
+
+/* Appends msg to log as event *n (then incremented), stamped msg.utime. */
+template <typename T>
+bool log_write(lcm_eventlog_t *log, int64_t *n, const char *channel, const T &msg)
+{
+    std::vector<uint8_t> buf(msg.getEncodedSize());
+    msg.encode(buf.data(), 0, (int)buf.size());
+    lcm_eventlog_event_t ev{};
+    ev.eventnum = (*n)++;
+    ev.timestamp = msg.utime;
+    ev.channellen = (int32_t)strlen(channel);
+    ev.datalen = (int32_t)buf.size();
+    ev.channel = const_cast<char *>(channel);
+    ev.data = buf.data();
+    return lcm_eventlog_write_event(log, &ev) == 0;
+}
+
+} // namespace xbt
+#endif

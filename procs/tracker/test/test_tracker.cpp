@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "../log_replay.h"
 #include "../tracker_core.h"
+#include "../tracker_io.h"
 #include "scene.h"
 
 /* Last: its macros (fail, ...) clash with the C++ library headers. */
@@ -601,6 +603,57 @@ START_TEST(test_paths)
 }
 END_TEST
 
+static std::vector<char> read_all(const std::string &path)
+{
+    std::vector<char> out;
+    FILE *f = fopen(path.c_str(), "rb");
+    ck_assert_msg(f != nullptr, "%s", path.c_str());
+    char buf[65536];
+    for (size_t n; (n = fread(buf, 1, sizeof buf, f)) > 0;)
+        out.insert(out.end(), buf, buf + n);
+    fclose(f);
+    return out;
+}
+
+/* tracker --replay: a log of 8 robots + ball with commands, run offline
+ * twice, gives byte-identical output files with one OBJECTS per frame. */
+START_TEST(test_log_replay)
+{
+    char dir[] = "/tmp/tracker-replay-XXXXXX";
+    ck_assert(mkdtemp(dir) != nullptr);
+    std::string in = std::string(dir) + "/in.lcm", out1 = std::string(dir) + "/o1.lcm",
+                out2 = std::string(dir) + "/o2.lcm";
+    lcm_eventlog_t *log = lcm_eventlog_create(in.c_str(), "w");
+    ck_assert(log != nullptr);
+    scene::Scene s = scene::crowd(8);
+    std::mt19937_64 rng(17);
+    int64_t n = 0;
+    for (int f = 0; f < 100; f++) {
+        ck_assert(xbt::log_write(log, &n, "DETECTIONS", scene::detections(s, f, rng)));
+        ck_assert(xbt::log_write(log, &n, "COMMANDS_BLUE", scene::commands(s, 1, f)));
+    }
+    lcm_eventlog_destroy(log);
+    xbt::Config cfg = xbt::tracker_config_defaults();
+    xbt::ReplayCounts c1, c2;
+    std::string err;
+    ck_assert_int_eq(xbt::replay_log(in.c_str(), out1.c_str(), cfg, &c1, &err), 0);
+    ck_assert_int_eq(xbt::replay_log(in.c_str(), out2.c_str(), cfg, &c2, &err), 0);
+    ck_assert_int_eq(c1.detections, 100);
+    ck_assert_int_eq(c1.commands, 100);
+    ck_assert_int_eq(c1.objects, 100);
+    ck_assert_int_eq(c1.paths, 20);
+    ck_assert_int_eq(c1.bad, 0);
+    std::vector<char> a = read_all(out1), b = read_all(out2);
+    ck_assert_uint_gt(a.size(), 100 * 500);
+    ck_assert(a == b);
+    ck_assert_int_eq(xbt::replay_log("/nonexistent.lcm", out1.c_str(), cfg, &c1, &err), -1);
+    ck_assert_msg(err.find("/nonexistent.lcm") != std::string::npos, "%s", err.c_str());
+    for (const std::string &p : {in, out1, out2})
+        unlink(p.c_str());
+    rmdir(dir);
+}
+END_TEST
+
 static std::string write_file(const char *text)
 {
     char path[] = "/tmp/tracker-cfg-XXXXXX";
@@ -666,6 +719,7 @@ Suite *tracker_suite()
     tcase_add_test(tc, test_lagging_camera);
     tcase_add_test(tc, test_latency_prediction);
     tcase_add_test(tc, test_determinism);
+    tcase_add_test(tc, test_log_replay);
     tcase_add_test(tc, test_bad_input);
     tcase_add_test(tc, test_paths);
     tcase_add_test(tc, test_config);

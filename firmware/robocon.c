@@ -50,7 +50,8 @@ void robocon_get_status(const robocon_t *rc, xb_status_basic_t *out)
         f |= XB_STATUS_WATCHDOG;
     if (h->light_barrier(h->ctx))
         f |= XB_STATUS_BALL;
-    if (rc->level == XB_LEVEL_LOCAL_POSITION || (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running) ||
+    if ((rc->level == XB_LEVEL_LOCAL_POSITION && !rc_position_reached(&rc->position, rc->odom.pose)) ||
+        (rc->level == XB_LEVEL_LISSAJOUS && rc->liss.running) ||
         (rc->level == XB_LEVEL_TRACK && rc->track.running))
         f |= XB_STATUS_BUSY;
     if (rc->aux.ready)
@@ -195,7 +196,16 @@ static void on_packet(robocon_t *rc, const xb_packet_t *p)
             send_status(rc, m.u.status_page);
         return;
     }
+    uint8_t tag = (uint8_t)XB_PARAM_TAG(p->param);
+    if (rc_recent_seen(&rc->recent, &m, tag, rc->now_ms)) {
+        rc->duplicates++;
+        if (m.want_ack && answer)
+            send_ack(rc, p, true);
+        return;
+    }
     bool ok = execute(rc, &m);
+    if (ok)
+        rc_recent_add(&rc->recent, &m, tag, rc->now_ms);
     if (ok) {
         rc->accepted++;
         rc->watchdog = false; /* reported until the master commands again */

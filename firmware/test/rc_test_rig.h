@@ -22,7 +22,8 @@ typedef struct {
     float tau, gain;       /* s, rad/s per V */
     float w[3];            /* true wheel speeds, rad/s */
     double angle[3];       /* true wheel angles, rad */
-    uint32_t time_us;
+    uint32_t time_us;      /* rig clock, whole control cycles */
+    uint32_t want_us;      /* time asked for by rig_run so far */
     xb_deframer_t master_rx;
     xb_assembler_t master_asm;
     uint8_t tag;
@@ -33,6 +34,8 @@ void rig_init(rc_rig_t *r, uint8_t addr, int plant);
 /* One control cycle: plant over 1.6 ms, millis, robocon_step. */
 void rig_cycle(rc_rig_t *r);
 void rig_run(rc_rig_t *r, float seconds);
+/* A zeroed message with the given command code. */
+xb_msg_t rig_msg(uint8_t code);
 /* Encode m (dst/src filled in: to addr, from the master) and push its frames. */
 void rig_send(rc_rig_t *r, xb_msg_t *m, uint8_t dst);
 /* Repeat m every 20 ms (the radio's push cycle) for the given time. */

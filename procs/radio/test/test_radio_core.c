@@ -147,15 +147,17 @@ START_TEST(lissajous_sent_once_resent_until_acked)
     /* The same figure again: the firmware runs it, nothing is resent. */
     send_lissajous(0.5, T0 + 20 * MS);
     ck_assert_int_eq(rt_count(cycle(T0 + 21 * MS), XB_CMD_LISSAJOUS, 0), 0);
-    /* No ACK within ack_timeout: resent whole with a fresh tag. */
+    /* No ACK within ack_timeout: resent with the SAME tag, so a firmware
+     * that ran it and only lost the ACK ignores the repeat. */
     send_lissajous(0.5, T0 + 40 * MS);
     d = cycle(T0 + 61 * MS);
     k = rt_find(d, XB_CMD_LISSAJOUS, 0);
     ck_assert_int_ge(k, 0);
     uint8_t tag2 = XB_PARAM_TAG(d->param[k]);
-    ck_assert_uint_ne(tag1, tag2);
-    /* An ACK with the stale tag does not count; the right one does. */
-    ack(0, XB_CMD_LISSAJOUS, XB_MAKE_PARAM(tag1, 3, 0), T0 + 70 * MS);
+    ck_assert_uint_eq(tag1, tag2);
+    /* An ACK of another command code does not count; the right one does. */
+    ack(0, XB_CMD_TRACK, XB_MAKE_PARAM(tag1, 1, 0), T0 + 70 * MS);
+    ck_assert_int_eq(core.robot[0].path.state, RADIO_SLOT_WAIT);
     ack(0, XB_CMD_LISSAJOUS, XB_MAKE_PARAM(tag2, 3, 0), T0 + 71 * MS);
     send_lissajous(0.5, T0 + 80 * MS);
     ck_assert_int_eq(rt_count(cycle(T0 + 200 * MS), XB_CMD_LISSAJOUS, 0), 0);
@@ -245,6 +247,32 @@ START_TEST(status_pages_become_robot_status)
 }
 END_TEST
 
+START_TEST(watchdog_stopped_path_resent_once)
+{
+    send_lissajous(0.5, T0);
+    const rt_decoded_t *d = cycle(T0 + MS);
+    int k = rt_find(d, XB_CMD_LISSAJOUS, 0);
+    ack(0, XB_CMD_LISSAJOUS, d->param[k], T0 + 2 * MS);
+    ack(0, XB_CMD_AUX, 0, T0 + 2 * MS);
+    xb_msg_t m = rt_reply_msg(XB_CMD_STATUS, 0);
+    m.u.status.page = XB_STATUS_PAGE_BASIC;
+    m.u.status.basic.level = XB_LEVEL_LOCAL_POSITION; /* the figure ended by itself */
+    xb_robot_status_t st[2];
+    reply(&m, T0 + 10 * MS, st, 2);
+    send_lissajous(0.5, T0 + 20 * MS);
+    ck_assert_int_eq(rt_count(cycle(T0 + 21 * MS), XB_CMD_LISSAJOUS, 0), 0);
+    m.u.status.basic.level = XB_LEVEL_STOP; /* the watchdog stopped it */
+    m.u.status.basic.flags = XB_STATUS_WATCHDOG;
+    reply(&m, T0 + 30 * MS, st, 2);
+    send_lissajous(0.5, T0 + 40 * MS);
+    ck_assert_int_eq(rt_count(cycle(T0 + 41 * MS), XB_CMD_LISSAJOUS, 0), 1);
+    ck_assert_int_eq(core.st.path_restarts, 1);
+    /* Still flagged while the resend is unacknowledged: no second restart. */
+    reply(&m, T0 + 50 * MS, st, 2);
+    ck_assert_int_eq(core.st.path_restarts, 1);
+}
+END_TEST
+
 START_TEST(corrupt_replies_counted_and_resynchronised)
 {
     xb_msg_t m = rt_reply_msg(XB_CMD_STATUS, 3);
@@ -321,6 +349,7 @@ int main(void)
         one_shot_given_up_after_retries,
         timeout_sends_acknowledged_stop,
         status_pages_become_robot_status,
+        watchdog_stopped_path_resent_once,
         corrupt_replies_counted_and_resynchronised,
         aux_refresh_never_kicks_twice,
         path_robot_gets_keepalive,

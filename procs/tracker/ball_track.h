@@ -32,7 +32,7 @@ struct BallCandidate {
 
 struct BallTrack {
     bool valid = false, visible = false;
-    BallKF kf{};
+    BallKF kf{Vec4::Zero(), Mat4::Zero(), 0, 0};
     double z = 0;
     int64_t last_seen = 0;
     /* After a manoeuvre (launch): the state before it, the robot near it,

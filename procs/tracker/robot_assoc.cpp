@@ -8,8 +8,6 @@
 
 namespace xbt {
 
-namespace {
-
 enum SpareKind { SPARE_UNTRUSTED, SPARE_DUPLICATE, SPARE_OUTLIER, SPARE_NEW };
 
 struct Det {
@@ -19,10 +17,23 @@ struct Det {
     RobotMeas z;
 };
 
-struct Spare {
+/* A detection not taken by the track of its id, and why. */
+struct AssocSpare {
     Det det;
     SpareKind kind;
 };
+
+/* One camera frame being associated. */
+struct AssocFrame {
+    int64_t t;
+    int camera;
+    std::vector<Det> dets;
+    std::vector<AssocSpare> spares;
+    bool matched[kTeams][kIds] = {};
+    double prev_dt[kTeams][kIds] = {}; // s since each track's last update
+};
+
+namespace {
 
 int id_bits(int markers) { return __builtin_popcount(markers & 0xF); }
 
@@ -144,131 +155,137 @@ void Tracker::start_track(int team, int id, const RobotMeas &z, int64_t t)
     stats_.created++;
 }
 
-void Tracker::update_robots(const xb::detections_t &d, std::vector<std::string> *problems)
+/* Every trusted detection in group claims one (team, id): the one nearest
+ * the track wins if inside the gate; the others become spares. */
+void Tracker::claim_id(AssocFrame &f, const std::vector<size_t> &group)
 {
     const RobotConfig &rc = cfg_.robot;
-    const int64_t t = d.frame_utime;
-    std::vector<Det> dets;
+    const Det &first = f.dets[group[0]];
+    int team = first.team, id = first.id;
+    RobotTrack &tr = robots_[team][id];
+    size_t best = group[0];
+    bool pass = false;
+    double best_chi2 = INFINITY;
+    for (size_t j : group) {
+        double chi2;
+        bool ok = tr.active && in_gate(tr, meas_at(tr, f.dets[j].z, f.t), rc, &chi2);
+        if (tr.active ? chi2 < best_chi2 : f.dets[j].conf > f.dets[best].conf) {
+            best_chi2 = tr.active ? chi2 : best_chi2;
+            best = j;
+            pass = ok;
+        }
+    }
+    for (size_t j : group)
+        if (j != best)
+            f.spares.push_back({f.dets[j], SPARE_DUPLICATE});
+    const Det &win = f.dets[best];
+    if (!tr.active) {
+        f.spares.push_back({win, SPARE_NEW});
+    } else if (pass) {
+        apply(&tr, win.z, f.t, f.prev_dt[team][id]);
+        f.matched[team][id] = true;
+    } else if (++tr.gate_misses >= rc.reinit_frames) {
+        /* Seen elsewhere again and again: the robot was moved. */
+        int hits = tr.hits;
+        int64_t created = tr.created;
+        start_track(team, id, win.z, f.t);
+        tr.hits = hits + 1;
+        tr.created = created;
+        stats_.created--;
+        stats_.reinits++;
+        f.matched[team][id] = true;
+    } else {
+        f.spares.push_back({win, SPARE_OUTLIER});
+    }
+}
+
+/* A spare joins the nearest free track of its team within spare_dist and
+ * the gate; else it starts a track (a new id), or is counted. */
+void Tracker::place_spare(AssocFrame &f, const AssocSpare &sp, std::vector<std::string> *problems)
+{
+    const RobotConfig &rc = cfg_.robot;
+    const Det &det = sp.det;
+    int found = -1;
+    double found_d = rc.spare_dist;
+    for (int id = 0; id < kIds; id++) {
+        const RobotTrack &tr = robots_[det.team][id];
+        if (!tr.active || f.matched[det.team][id])
+            continue;
+        double chi2;
+        RobotMeas z = meas_at(tr, det.z, f.t);
+        double dist = std::hypot(z.x - tr.kf.s(0), z.y - tr.kf.s(1));
+        if (dist < found_d && in_gate(tr, z, rc, &chi2)) {
+            found = id;
+            found_d = dist;
+        }
+    }
+    if (found >= 0) {
+        apply(&robots_[det.team][found], det.z, f.t, f.prev_dt[det.team][found]);
+        f.matched[det.team][found] = true;
+        if (sp.kind != SPARE_UNTRUSTED || det.id != found)
+            stats_.reassigned++;
+        return;
+    }
+    switch (sp.kind) {
+    case SPARE_NEW:
+        start_track(det.team, det.id, det.z, f.t);
+        f.matched[det.team][det.id] = true;
+        break;
+    case SPARE_DUPLICATE:
+        stats_.duplicate_ids++;
+        problems->push_back("camera " + std::to_string(f.camera) + ": duplicate " + team_name(det.team) + " " +
+                            std::to_string(det.id) + " at (" + std::to_string(det.z.x) + ", " +
+                            std::to_string(det.z.y) + ") rejected, the track is elsewhere");
+        break;
+    case SPARE_OUTLIER:
+        stats_.gate_rejects++;
+        break;
+    case SPARE_UNTRUSTED:
+        break;
+    }
+}
+
+void Tracker::update_robots(const xb::detections_t &d, std::vector<std::string> *problems)
+{
+    AssocFrame f;
+    f.t = d.frame_utime;
+    f.camera = d.camera_id;
     for (const xb::robot_detection_t &r : d.robots) {
         Det det;
         std::string why;
-        if (make_det(r, rc, &det, &why)) {
-            dets.push_back(det);
+        if (make_det(r, cfg_.robot, &det, &why)) {
+            f.dets.push_back(det);
         } else {
             stats_.bad_detections++;
             problems->push_back("camera " + std::to_string(d.camera_id) + ": " + why);
         }
     }
-    stats_.detections += (int64_t)dets.size();
-    double prev_dt[kTeams][kIds];
+    stats_.detections += (int64_t)f.dets.size();
     for (int team = 0; team < kTeams; team++)
         for (int id = 0; id < kIds; id++) {
             RobotTrack &tr = robots_[team][id];
-            prev_dt[team][id] = tr.active ? (double)(t - tr.kf.t) * 1e-6 : 0;
-            if (tr.active)
-                predict_track(&tr, team, id, t);
+            if (!tr.active)
+                continue;
+            f.prev_dt[team][id] = (double)(f.t - tr.kf.t) * 1e-6;
+            predict_track(&tr, team, id, f.t);
         }
-
-    bool matched[kTeams][kIds] = {};
-    std::vector<Spare> spares;
-    std::vector<bool> done(dets.size(), false);
-    for (size_t i = 0; i < dets.size(); i++) {
-        if (done[i] || !dets[i].trusted)
+    std::vector<bool> done(f.dets.size(), false);
+    for (size_t i = 0; i < f.dets.size(); i++) {
+        if (done[i] || !f.dets[i].trusted)
             continue;
-        /* Every trusted detection claiming this (team, id). */
         std::vector<size_t> group;
-        for (size_t j = i; j < dets.size(); j++)
-            if (!done[j] && dets[j].trusted && dets[j].team == dets[i].team && dets[j].id == dets[i].id) {
+        for (size_t j = i; j < f.dets.size(); j++)
+            if (!done[j] && f.dets[j].trusted && f.dets[j].team == f.dets[i].team && f.dets[j].id == f.dets[i].id) {
                 group.push_back(j);
                 done[j] = true;
             }
-        int team = dets[i].team, id = dets[i].id;
-        RobotTrack &tr = robots_[team][id];
-        size_t best = group[0];
-        bool pass = false;
-        if (tr.active) {
-            double best_chi2 = INFINITY;
-            for (size_t j : group) {
-                double chi2;
-                bool ok = in_gate(tr, meas_at(tr, dets[j].z, t), rc, &chi2);
-                if (chi2 < best_chi2) {
-                    best_chi2 = chi2;
-                    best = j;
-                    pass = ok;
-                }
-            }
-        } else {
-            for (size_t j : group)
-                if (dets[j].conf > dets[best].conf)
-                    best = j;
-        }
-        for (size_t j : group)
-            if (j != best)
-                spares.push_back({dets[j], SPARE_DUPLICATE});
-        if (!tr.active) {
-            spares.push_back({dets[best], SPARE_NEW});
-        } else if (pass) {
-            apply(&tr, dets[best].z, t, prev_dt[team][id]);
-            matched[team][id] = true;
-        } else if (++tr.gate_misses >= rc.reinit_frames) {
-            /* Seen elsewhere again and again: the robot was moved. */
-            int hits = tr.hits;
-            int64_t created = tr.created;
-            start_track(team, id, dets[best].z, t);
-            tr.hits = hits + 1;
-            tr.created = created;
-            stats_.created--;
-            stats_.reinits++;
-            matched[team][id] = true;
-        } else {
-            spares.push_back({dets[best], SPARE_OUTLIER});
-        }
+        claim_id(f, group);
     }
-    for (const Det &det : dets)
+    for (const Det &det : f.dets)
         if (!det.trusted)
-            spares.push_back({det, SPARE_UNTRUSTED});
-
-    for (const Spare &sp : spares) {
-        const Det &det = sp.det;
-        int found = -1;
-        double found_d = rc.spare_dist;
-        for (int id = 0; id < kIds; id++) {
-            const RobotTrack &tr = robots_[det.team][id];
-            if (!tr.active || matched[det.team][id])
-                continue;
-            double chi2;
-            RobotMeas z = meas_at(tr, det.z, t);
-            double dist = std::hypot(z.x - tr.kf.s(0), z.y - tr.kf.s(1));
-            if (dist < found_d && in_gate(tr, z, rc, &chi2)) {
-                found = id;
-                found_d = dist;
-            }
-        }
-        if (found >= 0) {
-            apply(&robots_[det.team][found], det.z, t, prev_dt[det.team][found]);
-            matched[det.team][found] = true;
-            if (sp.kind != SPARE_UNTRUSTED || det.id != found)
-                stats_.reassigned++;
-            continue;
-        }
-        switch (sp.kind) {
-        case SPARE_NEW:
-            start_track(det.team, det.id, det.z, t);
-            matched[det.team][det.id] = true;
-            break;
-        case SPARE_DUPLICATE:
-            stats_.duplicate_ids++;
-            problems->push_back("camera " + std::to_string(d.camera_id) + ": duplicate " + team_name(det.team) +
-                                " " + std::to_string(det.id) + " at (" + std::to_string(det.z.x) + ", " +
-                                std::to_string(det.z.y) + ") rejected, the track is elsewhere");
-            break;
-        case SPARE_OUTLIER:
-            stats_.gate_rejects++;
-            break;
-        case SPARE_UNTRUSTED:
-            break;
-        }
-    }
+            f.spares.push_back({det, SPARE_UNTRUSTED});
+    for (const AssocSpare &sp : f.spares)
+        place_spare(f, sp, problems);
 }
 
 } // namespace xbt

@@ -31,7 +31,7 @@ constexpr int kTeams = 2, kIds = 16;
 
 struct RobotTrack {
     bool active = false;
-    RobotKF kf{};
+    RobotKF kf{Vec6::Zero(), Mat6::Zero(), 0};
     int hits = 0, gate_misses = 0;
     int64_t created = 0, last_seen = 0;
     Eigen::Vector3d acc = Eigen::Vector3d::Zero(); // low-passed (ax, ay, alpha)
@@ -60,6 +60,9 @@ struct TrackerStats {
     int64_t late_frames = 0;      // frames older than max_lag
     int64_t created = 0, dropped = 0, kicks = 0;
 };
+
+struct AssocFrame;
+struct AssocSpare;
 
 class Tracker {
 public:
@@ -103,6 +106,8 @@ private:
 
     void begin_frame(int64_t frame_t, int camera);
     void update_robots(const xb::detections_t &d, std::vector<std::string> *problems);
+    void claim_id(AssocFrame &f, const std::vector<size_t> &group);
+    void place_spare(AssocFrame &f, const AssocSpare &sp, std::vector<std::string> *problems);
     void update_ball(const xb::detections_t &d, std::vector<std::string> *problems);
     void drop_stale(int64_t t);
     BodyCommand command_for(int team, int id, int64_t t) const;

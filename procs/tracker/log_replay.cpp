@@ -29,8 +29,9 @@ void feed(Tracker *tr, Writer *w, const lcm_eventlog_event_t *ev, ReplayCounts *
 {
     if (strcmp(ev->channel, "DETECTIONS") == 0) {
         xb::detections_t d;
-        if (d.decode(ev->data, 0, ev->datalen) < 0)
-            return bad(c, ev, "cannot decode detections_t");
+        std::string why;
+        if (!decode_input(ev->data, ev->datalen, &d, &why))
+            return bad(c, ev, why.c_str());
         c->detections++;
         std::vector<std::string> problems;
         tracker_feed(tr, d, d.utime, &problems, [&](const char *channel, const auto &msg) {
@@ -42,8 +43,8 @@ void feed(Tracker *tr, Writer *w, const lcm_eventlog_event_t *ev, ReplayCounts *
     } else if (strcmp(ev->channel, "COMMANDS_YELLOW") == 0 || strcmp(ev->channel, "COMMANDS_BLUE") == 0) {
         xb::robot_cmd_t cmd;
         std::string problem;
-        if (cmd.decode(ev->data, 0, ev->datalen) < 0)
-            return bad(c, ev, "cannot decode robot_cmd_t");
+        if (!decode_input(ev->data, ev->datalen, &cmd, &problem))
+            return bad(c, ev, problem.c_str());
         c->commands++;
         if (!tr->add_commands(cmd, &problem))
             bad(c, ev, problem.c_str());

@@ -24,12 +24,27 @@ struct App {
     bool wall_clock;
     xb_seq_t seq_det, seq_cmd[2];
 
-    void on_detections(const lcm::ReceiveBuffer *, const std::string &, const xb::detections_t *d)
+    /* Raw handlers: the typed ones of lcm-cpp would let a decoder exception
+     * (a malformed count) end the process. */
+    template <typename T>
+    bool decode(const lcm::ReceiveBuffer *rb, const std::string &chan, T *msg)
     {
-        xb_proc_seq(&proc, &seq_det, d->seq);
+        std::string why;
+        if (xbt::decode_input(rb->data, (int)rb->data_size, msg, &why))
+            return true;
+        xb_proc_bad_input(&proc, "%s: %s", chan.c_str(), why.c_str());
+        return false;
+    }
+
+    void on_detections(const lcm::ReceiveBuffer *rb, const std::string &chan)
+    {
+        xb::detections_t d;
+        if (!decode(rb, chan, &d))
+            return;
+        xb_proc_seq(&proc, &seq_det, d.seq);
         std::vector<std::string> problems;
-        int64_t now = wall_clock ? xb_now_utime() : d->utime;
-        xbt::tracker_feed(tracker, *d, now, &problems, [this](const char *channel, const auto &msg) {
+        int64_t now = wall_clock ? xb_now_utime() : d.utime;
+        xbt::tracker_feed(tracker, d, now, &problems, [this](const char *channel, const auto &msg) {
             lcm->publish(channel, &msg);
             proc.messages_out++;
         });
@@ -37,11 +52,14 @@ struct App {
             xb_proc_bad_input(&proc, "DETECTIONS %s", p.c_str());
     }
 
-    void on_commands(const lcm::ReceiveBuffer *, const std::string &chan, const xb::robot_cmd_t *c)
+    void on_commands(const lcm::ReceiveBuffer *rb, const std::string &chan)
     {
-        xb_proc_seq(&proc, &seq_cmd[chan == "COMMANDS_BLUE"], c->seq);
+        xb::robot_cmd_t c;
         std::string problem;
-        if (!tracker->add_commands(*c, &problem))
+        if (!decode(rb, chan, &c))
+            return;
+        xb_proc_seq(&proc, &seq_cmd[chan == "COMMANDS_BLUE"], c.seq);
+        if (!tracker->add_commands(c, &problem))
             xb_proc_bad_input(&proc, "%s: %s", chan.c_str(), problem.c_str());
     }
 };

@@ -9,6 +9,9 @@ Tracker::Tracker(const Config &cfg) : cfg_(cfg) {}
 
 static int64_t us(double s) { return (int64_t)std::llround(s * 1e6); }
 
+/* Times in (0, 2^62) us (146 000 years): any difference of two fits int64. */
+static bool sane_time(int64_t t) { return t > 0 && t < (int64_t(1) << 62); }
+
 bool Tracker::pending_before(const xb::detections_t &d) const
 {
     return !published_ && d.frame_utime > frame_t_ + us(cfg_.frame_tolerance);
@@ -36,10 +39,10 @@ void Tracker::begin_frame(int64_t frame_t, int camera)
 
 void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string> *problems)
 {
-    if (d.frame_utime <= 0) {
+    if (!sane_time(d.frame_utime) || !sane_time(d.utime)) {
         stats_.bad_detections++;
         problems->push_back("camera " + std::to_string(d.camera_id) + ": frame_utime " +
-                            std::to_string(d.frame_utime) + " is not a time");
+                            std::to_string(d.frame_utime) + " / utime " + std::to_string(d.utime) + " not a time");
         return;
     }
     if (frame_t_ != 0 && d.frame_utime < frame_t_ - us(cfg_.max_lag)) {
@@ -49,9 +52,10 @@ void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string>
         return;
     }
     begin_frame(d.frame_utime, d.camera_id);
+    /* Before the update: a track unseen for longer is not predicted so far. */
+    drop_stale(frame_t_);
     update_robots(d, problems);
     update_ball(d, problems);
-    drop_stale(frame_t_);
 }
 
 std::vector<RobotView> Tracker::robot_views(int64_t t) const
@@ -111,6 +115,10 @@ bool Tracker::add_commands(const xb::robot_cmd_t &cmd, std::string *problem)
 {
     if (cmd.team != 0 && cmd.team != 1) {
         *problem = "COMMANDS: team " + std::to_string(cmd.team) + " is neither 0 nor 1";
+        return false;
+    }
+    if (!sane_time(cmd.utime)) {
+        *problem = "COMMANDS: utime " + std::to_string(cmd.utime) + " is not a time";
         return false;
     }
     for (const xb::robot_command_t &c : cmd.commands) {

@@ -2,7 +2,9 @@
 # kicked at 1 s by BLUE 15) is played twice into fresh tracker processes;
 # the OBJECTS payloads of both runs must be byte-identical, and their
 # content right (one OBJECTS per frame, every robot, the kick and kicker,
-# the latency, PATHS at 10 Hz, no bad input on PROC_STATUS).
+# the latency, PATHS at 10 Hz, no bad input on PROC_STATUS).  Then a log whose
+# first DETECTIONS has a corrupt count: counted as bad input, the tracker
+# goes on with the next 20 frames.
 source "$(dirname "$0")/../../../test/integ/lib.sh"
 FRAMES=150
 "$BIN/tracker-scene-log" --out "$WORK/in.lcm" --frames $FRAMES --commands
@@ -33,6 +35,29 @@ for run in 1 2; do
     "$BIN/lcm-dump" "$WORK/out$run.lcm" >"$WORK/out$run.jsonl"
 done
 cat "$WORK/tracker1.err"
+PYTHONPATH="$TOP/procs/tracker/test" python3 - "$WORK" <<'PY'
+import struct, sys
+from lcmlog import payloads, write_log
+work = sys.argv[1]
+good = payloads(work + "/in.lcm", "DETECTIONS")[:21]
+bad = bytearray(good[0])
+bad[34:38] = struct.pack(">i", -7)  # num_robots
+utime = lambda p: struct.unpack_from(">q", p, 8)[0]
+write_log(work + "/bad.lcm", [("DETECTIONS", utime(good[0]), bytes(bad))] + [("DETECTIONS", utime(p), p) for p in good[1:]])
+PY
+start_logger "$WORK/bad_out.lcm" --channel='OBJECTS|PROC_STATUS'
+"$BIN/tracker" 2>"$WORK/bad.err" &
+tracker=$!
+PIDS+=($tracker)
+python3 "$LCMLOG" wait "$WORK/bad_out.lcm" PROC_STATUS tracker 20
+lcm-logplayer --speed=2 "$WORK/bad.lcm"
+sleep 1.2
+kill -TERM "$tracker"
+wait "$tracker"
+stop_logger
+cat "$WORK/bad.err"
+grep -q "DETECTIONS: counts do not fit the message length" "$WORK/bad.err"
+"$BIN/lcm-dump" "$WORK/bad_out.lcm" >"$WORK/bad_out.jsonl"
 PYTHONPATH="$TOP/procs/tracker/test" python3 - "$WORK" $FRAMES <<'PY'
 import json, sys
 from lcmlog import payloads
@@ -61,6 +86,11 @@ assert abs(speed - truth) < 0.05 * truth, (speed, truth)
 assert len(paths) == frames // 5, len(paths)
 assert paths[-1]["num_paths"] == 9
 assert status and status[-1]["bad_input"] == 0 and status[-1]["messages_in"] == 3 * frames, status[-1]
+ev_bad = [json.loads(l) for l in open(work + "/bad_out.jsonl")]
+bad_obj = [e for e in ev_bad if e["channel"] == "OBJECTS"]
+bad_status = [e["msg"] for e in ev_bad if e["channel"] == "PROC_STATUS" and e["msg"]["name"] == "tracker"]
+assert len(bad_obj) >= 19, "%d OBJECTS after the corrupt message" % len(bad_obj)
+assert bad_status[-1]["bad_input"] == 1, bad_status[-1]
 print("RESULT %d OBJECTS identical in 2 runs (%d bytes), kick by %d/%d, ball %.3f m/s (truth %.3f), %d PATHS"
       % (len(a), sum(map(len, a)), k["last_touch_team"], k["last_touch_id"], speed, truth, len(paths)))
 PY

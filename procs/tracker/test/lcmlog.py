@@ -18,6 +18,14 @@ def payloads(path, channel):
     return out
 
 
+def write_log(path, events):
+    """Writes [(channel, utime, payload)] as an LCM log file."""
+    with open(path, "wb") as f:
+        for n, (channel, utime, data) in enumerate(events):
+            ch = channel.encode()
+            f.write(struct.pack(">IqqII", 0xEDA1DA01, n, utime, len(ch), len(data)) + ch + data)
+
+
 def wait_for(path, channel, text, timeout):
     """Polls a growing log until a message on channel contains text."""
     import time

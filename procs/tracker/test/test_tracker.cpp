@@ -563,6 +563,25 @@ START_TEST(test_bad_input)
     std::string why;
     ck_assert(!tr.add_commands(cmd, &why));
     ck_assert_msg(why.find("id 40") != std::string::npos, "%s", why.c_str());
+    xb::detections_t absurd = scene::detections(s, 2, rng);
+    absurd.utime = INT64_MIN;
+    tr.add_detections(absurd, &problems);
+    ck_assert_int_eq(tr.stats().bad_detections, 4);
+
+    /* A malformed count never reaches the generated decoder's allocation. */
+    xb::detections_t d2 = scene::detections(s, 3, rng);
+    std::vector<uint8_t> buf(d2.getEncodedSize());
+    d2.encode(buf.data(), 0, (int)buf.size());
+    xb::detections_t back;
+    ck_assert(xbt::decode_input(buf.data(), (int)buf.size(), &back, &why));
+    ck_assert_int_eq(back.num_robots, 4);
+    for (int32_t bad : {-1, 0x7fffffff, 5}) {
+        std::vector<uint8_t> b2 = buf;
+        for (int k = 0; k < 4; k++)
+            b2[34 + k] = (uint8_t)((uint32_t)bad >> (24 - 8 * k));
+        ck_assert_msg(!xbt::decode_input(b2.data(), (int)b2.size(), &back, &why), "count %d", bad);
+    }
+    ck_assert(!xbt::decode_input(buf.data(), 20, &back, &why));
 }
 END_TEST
 

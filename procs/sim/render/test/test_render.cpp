@@ -2,7 +2,7 @@
  * jersey marker where the projection of the true pose puts it (centroid of
  * the pixels nearest to the marker colour within 1 px), with and without
  * motion blur. */
-#include <check.h>
+#include "check_main.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -74,9 +74,10 @@ bool colour_centroid(const std::vector<uint8_t> &img, int w, int h, double u, do
     return true;
 }
 
-void check_markers(double speed, double *worst)
+void check_markers(double speed, double *worst, double k1 = 0.0)
 {
     Fixture f = load();
+    f.cam.dist[0] = k1;
     char err[256];
     xb_render_options_t opt;
     xb_render_options_default(&opt);
@@ -180,6 +181,14 @@ START_TEST(markers_blurred)
 }
 END_TEST
 
+START_TEST(markers_distorted)
+{
+    double worst = 0;
+    check_markers(1.0, &worst, -0.12);
+    printf("k1 -0.12, 1 m/s: worst marker centroid error %.3f px\n", worst);
+}
+END_TEST
+
 START_TEST(deterministic)
 {
     Fixture f = load();
@@ -216,19 +225,4 @@ START_TEST(deterministic)
 }
 END_TEST
 
-int main(void)
-{
-    Suite *s = suite_create("render");
-    TCase *tc = tcase_create("render");
-    tcase_set_timeout(tc, 60);
-    tcase_add_test(tc, yaml_round_trip);
-    tcase_add_test(tc, markers_static);
-    tcase_add_test(tc, markers_blurred);
-    tcase_add_test(tc, deterministic);
-    suite_add_tcase(s, tc);
-    SRunner *sr = srunner_create(s);
-    srunner_run_all(sr, CK_NORMAL);
-    int failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? 1 : 0;
-}
+int main(void) { return xb_check_main("render", {yaml_round_trip, markers_static, markers_blurred, markers_distorted, deterministic}); }

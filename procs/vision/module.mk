@@ -1,0 +1,63 @@
+# procs/vision/: vision-capture, teach-colors, vision (§4.6).
+#   libxbvision.a   plain C core: LUT, classification + segmentation, jersey (no LCM, no OpenCV)
+#   libxbvisionpp.a C++ around it: teaching, pixel->field, frame pipeline (OpenCV)
+XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o $(BUILD)/obj/procs/vision/xbv_classify.o \
+              $(BUILD)/obj/procs/vision/xbv_jersey.o
+XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/teach_load.o \
+               $(BUILD)/obj/procs/vision/pixel_to_field.o \
+               $(BUILD)/obj/procs/vision/pipeline.o
+$(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
+$(BUILD)/obj/procs/vision/%.o: CXXFLAGS += -O3
+
+$(BUILD)/libxbvision.a: $(XBV_C_OBJS)
+	@rm -f $@; ar rcs $@ $^
+$(BUILD)/libxbvisionpp.a: $(XBV_PP_OBJS)
+	@rm -f $@; ar rcs $@ $^
+XBV_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libxbcamera.a
+XBV_TEST_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libsimrender.a
+
+# Unit tests: procs/vision/test/test_*.cpp, each linked with the renderer.
+XBV_UNIT_TESTS := $(patsubst procs/vision/test/%.cpp,$(BUILD)/test/%,$(wildcard procs/vision/test/test_*.cpp))
+$(XBV_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/vision/test/%.o $(BUILD)/obj/procs/vision/test/scenes.o \
+                   $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
+	    $(OPENCV_LIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(XBV_UNIT_TESTS)
+
+$(BUILD)/bin/teach-colors: $(BUILD)/obj/procs/vision/teach_colors_main.o $(XBV_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/bin/teach-colors
+
+$(BUILD)/bench/bench_vision: $(BUILD)/obj/procs/vision/bench/bench_vision.o $(BUILD)/obj/procs/vision/test/scenes.o \
+                             $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BENCHES += $(BUILD)/bench/bench_vision
+
+$(BUILD)/bin/vision: $(BUILD)/obj/procs/vision/vision_main.o $(XBV_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/bin/vision
+
+$(BUILD)/bin/vision-capture: $(BUILD)/obj/procs/vision/vision_capture_main.o $(BUILD)/obj/procs/vision/capture_source.o \
+                             $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS) -pthread
+BINS += $(BUILD)/bin/vision-capture
+
+# Integration test data: rendered frames, truth, labels, a bad FRAME.
+$(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_main.o \
+                                 $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/test/xbv-render-frames
+INTEG_TESTS += procs/vision/test/integ_vision.sh procs/vision/test/integ_capture.sh
+
+$(BUILD)/fuzz/fuzz_segment: procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c procs/vision/xbv_classify.c \
+                            procs/vision/xbv_lut.c procs/vision/*.h
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c \
+	    procs/vision/xbv_classify.c procs/vision/xbv_lut.c
+FUZZERS += $(BUILD)/fuzz/fuzz_segment

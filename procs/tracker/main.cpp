@@ -1,0 +1,144 @@
+/* tracker: DETECTIONS (+ COMMANDS_YELLOW/BLUE) in, OBJECTS and PATHS out.
+ * The thin process around tracker_core: options, LCM wiring, reports.  By
+ * default the publication time is the utime of the DETECTIONS message that
+ * completes the frame (so a replayed log gives byte-identical OBJECTS);
+ * --wall-clock stamps with the wall clock instead.  --replay IN --out OUT
+ * runs a log file through the tracker offline, without LCM. */
+#include <getopt.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <lcm/lcm-cpp.hpp>
+#include <string>
+
+#include "log_replay.h"
+#include "tracker_io.h"
+#include "xb_proc.h"
+
+namespace {
+
+struct App {
+    xb_proc_t proc;
+    lcm::LCM *lcm;
+    xbt::Tracker *tracker;
+    bool wall_clock;
+    xb_seq_t seq_det, seq_cmd[2];
+
+    /* Raw handlers: the typed ones of lcm-cpp would let a decoder exception
+     * (a malformed count) end the process. */
+    template <typename T>
+    bool decode(const lcm::ReceiveBuffer *rb, const std::string &chan, T *msg)
+    {
+        std::string why;
+        if (xbt::decode_input(rb->data, (int)rb->data_size, msg, &why))
+            return true;
+        xb_proc_bad_input(&proc, "%s: %s", chan.c_str(), why.c_str());
+        return false;
+    }
+
+    void on_detections(const lcm::ReceiveBuffer *rb, const std::string &chan)
+    {
+        xb::detections_t d;
+        if (!decode(rb, chan, &d))
+            return;
+        xb_proc_seq(&proc, &seq_det, d.seq);
+        std::vector<std::string> problems;
+        int64_t now = wall_clock ? xb_now_utime() : d.utime;
+        xbt::tracker_feed(tracker, d, now, &problems, [this](const char *channel, const auto &msg) {
+            lcm->publish(channel, &msg);
+            proc.messages_out++;
+        });
+        for (const std::string &p : problems)
+            xb_proc_bad_input(&proc, "DETECTIONS %s", p.c_str());
+    }
+
+    void on_commands(const lcm::ReceiveBuffer *rb, const std::string &chan)
+    {
+        xb::robot_cmd_t c;
+        std::string problem;
+        if (!decode(rb, chan, &c))
+            return;
+        xb_proc_seq(&proc, &seq_cmd[chan == "COMMANDS_BLUE"], c.seq);
+        if (!tracker->add_commands(c, &problem))
+            xb_proc_bad_input(&proc, "%s: %s", chan.c_str(), problem.c_str());
+    }
+};
+
+void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: tracker [options]\n"
+            "  Tracks robots and the ball from DETECTIONS (one or more cameras), with the\n"
+            "  commanded velocities of COMMANDS_YELLOW / COMMANDS_BLUE as control input;\n"
+            "  publishes OBJECTS once per frame and PATHS (the path buffer).\n"
+            "  --config FILE    tracker parameters (libconfig; see procs/tracker/tracker.cfg)\n"
+            "  --lcm-url URL    LCM provider (default: LCM_DEFAULT_URL)\n"
+            "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
+            "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
+            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM\n"
+            "  --help           this text\n");
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    static const struct option opts[] = {{"config", required_argument, nullptr, 'c'},
+                                         {"lcm-url", required_argument, nullptr, 'l'},
+                                         {"wall-clock", no_argument, nullptr, 'w'},
+                                         {"replay", required_argument, nullptr, 'r'},
+                                         {"out", required_argument, nullptr, 'o'},
+                                         {"help", no_argument, nullptr, 'h'},
+                                         {nullptr, 0, nullptr, 0}};
+    const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
+    bool wall = false;
+    for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
+        switch (c) {
+        case 'c': config_path = optarg; break;
+        case 'l': url = optarg; break;
+        case 'w': wall = true; break;
+        case 'r': replay_in = optarg; break;
+        case 'o': replay_out = optarg; break;
+        case 'h': usage(stdout); return 0;
+        default: usage(stderr); return 2;
+        }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "tracker: unexpected argument '%s'\n", argv[optind]);
+        return 2;
+    }
+    xbt::Config cfg = xbt::tracker_config_defaults();
+    std::string err;
+    if (config_path && xbt::tracker_config_load(config_path, &cfg, &err) != 0) {
+        fprintf(stderr, "tracker: %s\n", err.c_str());
+        return 1;
+    }
+    if (replay_in || replay_out) {
+        if (!replay_in || !replay_out) {
+            fprintf(stderr, "tracker: --replay and --out go together\n");
+            return 2;
+        }
+        xbt::ReplayCounts n;
+        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err) != 0) {
+            fprintf(stderr, "tracker: %s\n", err.c_str());
+            return 1;
+        }
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad\n", n.detections,
+               n.commands, n.objects, n.paths, n.bad);
+        return 0;
+    }
+    App app{};
+    if (xb_proc_init(&app.proc, "tracker", url) != 0)
+        return 1;
+    lcm::LCM lcm(app.proc.lcm);
+    xbt::Tracker tracker(cfg);
+    app.lcm = &lcm;
+    app.tracker = &tracker;
+    app.wall_clock = wall;
+    lcm.subscribe("DETECTIONS", &App::on_detections, &app);
+    lcm.subscribe("COMMANDS_YELLOW", &App::on_commands, &app);
+    lcm.subscribe("COMMANDS_BLUE", &App::on_commands, &app);
+    int rc = xb_proc_run(&app.proc);
+    xb_proc_destroy(&app.proc);
+    return rc == 0 ? 0 : 1;
+}

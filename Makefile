@@ -129,6 +129,17 @@ bench: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	@scripts/run-bench $(BENCHES)
 
+# The closed loop in simulation, recorded to logs/: DURATION seconds (default
+# 60) of the demo profile; ISOLATE=0 joins the machine's LCM network; FRAMES=1
+# records the camera frames too (66 MB/s at 768x576, 50 Hz).
+DURATION ?= 60
+ISOLATE ?= 1
+FRAMES ?= 0
+run: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(DURATION) \
+	    $(if $(filter 1,$(FRAMES)),,--no-frames)
+
 spy: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	CLASSPATH=$(BUILD)/xbtypes.jar:/usr/share/java/lcm.jar lcm-spy

@@ -1,6 +1,6 @@
 /* sim: the physical simulator as a process (DESIGN.md §1, docs/sim.md).
  * Subscribes PACKETS (radio bytes for the robots); publishes SIM_TRUTH,
- * DETECTIONS, PACKETS_REPLY and, with --render, FRAME.  Simulated time runs
+ * PACKETS_REPLY, and DETECTIONS or (--render) FRAME.  Simulated time runs
  * at --speed times the wall clock (0 = as fast as possible); message times
  * are the epoch (--epoch, default the wall clock at start) plus simulated
  * time. */
@@ -27,7 +27,7 @@ struct Options {
     std::string lcm_url, camera_out, camera_in;
     double speed = 1, duration = 0, truth_rate = 100;
     uint64_t seed = 1;
-    bool have_epoch = false, render = false;
+    bool have_epoch = false, render = false, detections = false;
     int64_t epoch = 0;
 };
 
@@ -42,22 +42,24 @@ void usage(FILE *f)
             "  --seed N            seed of the detection noise and the sensor noise (default 1)\n"
             "  --epoch UTIME       message time of simulated t = 0, us (default: wall clock at start)\n"
             "  --truth-rate HZ     SIM_TRUTH rate (default 100)\n"
-            "  --render            publish rendered FRAMEs (768x576 RGB8 by default)\n"
+            "  --render            publish rendered FRAMEs (768x576 RGB8 by default) instead of DETECTIONS\n"
+            "  --detections        with --render, publish DETECTIONS as well\n"
             "  --camera FILE       camera calibration to render with (OpenCV YAML; default overhead)\n"
             "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
-            "Publishes SIM_TRUTH, DETECTIONS, PACKETS_REPLY, FRAME (--render), PROC_STATUS; subscribes PACKETS.\n");
+            "Publishes SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS; subscribes PACKETS.\n");
 }
 
 int parse(int argc, char **argv, Options *o)
 {
-    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, CAMERA, CAMERA_OUT, URL, HELP, CONFIG };
+    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG };
     static const struct option opts[] = {
         {"config", required_argument, 0, CONFIG}, {"scenario", required_argument, 0, CONFIG},
         {"speed", required_argument, 0, SPEED},   {"duration", required_argument, 0, DURATION},
         {"seed", required_argument, 0, SEED},     {"epoch", required_argument, 0, EPOCH},
         {"truth-rate", required_argument, 0, TRUTH}, {"render", no_argument, 0, RENDER},
+        {"detections", no_argument, 0, DETECTIONS},
         {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
         {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
     int c;
@@ -71,6 +73,7 @@ int parse(int argc, char **argv, Options *o)
         case EPOCH: o->epoch = strtoll(optarg, &end, 10); o->have_epoch = true; break;
         case TRUTH: o->truth_rate = strtod(optarg, &end); break;
         case RENDER: o->render = true; continue;
+        case DETECTIONS: o->detections = true; continue;
         case CAMERA: o->camera_in = optarg; continue;
         case CAMERA_OUT: o->camera_out = optarg; continue;
         case URL: o->lcm_url = optarg; continue;
@@ -102,11 +105,19 @@ void publish(xb_proc_t *p, const char *channel, const M &m)
     p->messages_out++;
 }
 
+// DESIGN.md §1: the sim feeds either rendered FRAMEs (for vision) or its
+// own DETECTIONS (for the tracker directly), so the two never both claim
+// DETECTIONS.
 struct LcmSink : Sink {
     xb_proc_t *proc;
-    explicit LcmSink(xb_proc_t *p) : proc(p) {}
+    bool detections_on;
+    LcmSink(xb_proc_t *p, bool det) : proc(p), detections_on(det) {}
     void truth(const xb::sim_truth_t &m) override { publish(proc, "SIM_TRUTH", m); }
-    void detections(const xb::detections_t &m) override { publish(proc, "DETECTIONS", m); }
+    void detections(const xb::detections_t &m) override
+    {
+        if (detections_on)
+            publish(proc, "DETECTIONS", m);
+    }
     void replies(const xb::radio_packet_t &m) override { publish(proc, "PACKETS_REPLY", m); }
     void frame(const xb::frame_t &m) override { publish(proc, "FRAME", m); }
 };
@@ -213,7 +224,7 @@ int main(int argc, char **argv)
         xb_proc_destroy(&a.proc);
         return 1;
     }
-    a.sink = std::make_unique<LcmSink>(&a.proc);
+    a.sink = std::make_unique<LcmSink>(&a.proc, !a.opt.render || a.opt.detections);
     xb_radio_packet_t_subscription_t *sub = xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
     a.wall0 = std::chrono::steady_clock::now();
     xb_proc_add_timer(&a.proc, a.opt.speed > 0 ? 0.001 : 1e-6, on_tick, &a);

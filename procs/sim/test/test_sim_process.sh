@@ -22,7 +22,8 @@ stop_logger
 "$BIN/lcm-dump" "$WORK/sim.lcm" >"$WORK/dump.jsonl"
 python3 "$CHECK" check "$WORK/dump.jsonl" $EPOCH
 
-# --render: FRAMEs (768 x 576 RGB8) at 50 Hz of simulated time, as fast as possible.
+# --render: FRAMEs (768 x 576 RGB8) at 50 Hz of simulated time, as fast as
+# possible, and no DETECTIONS (vision makes them from the frames).
 start_logger "$WORK/render.lcm"
 "$BIN/sim" --render --speed 0 --duration 0.5 --epoch $EPOCH --camera-out "$WORK/camera.yml" >"$WORK/render.out" 2>&1 \
     || { cat "$WORK/render.out"; echo "sim --render failed"; exit 1; }
@@ -30,7 +31,10 @@ stop_logger
 grep -q camera_matrix "$WORK/camera.yml" || { echo "no calibration written by --camera-out"; exit 1; }
 "$BIN/lcm-dump" "$WORK/render.lcm" | python3 -c '
 import json, sys
-frames = [e["msg"] for e in map(json.loads, sys.stdin) if e["channel"] == "FRAME"]
+events = [json.loads(line) for line in sys.stdin]
+frames = [e["msg"] for e in events if e["channel"] == "FRAME"]
+if any(e["channel"] == "DETECTIONS" for e in events):
+    print("--render published DETECTIONS too: vision owns that channel then"); sys.exit(1)
 ok = [f for f in frames if f["width"] == 768 and f["height"] == 576 and f["size"] == 768 * 576 * 3 and f["pixel_format"] == 0]
 print("FRAME: %d rendered, %d with 768x576 RGB8, seq %s..%s" % (len(frames), len(ok), frames[0]["seq"] if frames else "-", frames[-1]["seq"] if frames else "-"))
 sys.exit(0 if len(ok) >= 20 and len(ok) == len(frames) else 1)'

@@ -80,9 +80,11 @@ const char *team_name(int team) { return team == 0 ? "YELLOW" : "BLUE"; }
 
 BodyCommand Tracker::command_for(int team, int id, int64_t t) const
 {
-    /* Only a command sent before t can have moved the robot by then. */
+    /* Only a command sent before t can have moved the robot by then; its
+     * utime is on the host clock, t on the capture clock. */
     const TimedCommand &c = cmds_[team][id];
-    if (!c.valid || t < c.utime || t - c.utime > (int64_t)(cfg_.robot.cmd_timeout * 1e6))
+    int64_t sent = c.utime - clock_offset_us(clock_, cfg_.latency_bound);
+    if (!c.valid || t < sent || t - sent > (int64_t)(cfg_.robot.cmd_timeout * 1e6))
         return {false, 0, 0, 0};
     return {true, c.vx, c.vy, c.omega};
 }

@@ -1,6 +1,7 @@
 /* The robot Kalman filter (see robot_filter.h). */
 #include "robot_filter.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geom.h"
@@ -31,6 +32,42 @@ static void add_wna(Mat6 &Q, int i, double q, double dt)
     Q(i + 3, i + 3) += q * dt;
 }
 
+/* Variance var of a velocity change made in the middle of dt, for the
+ * (position i, rate i+3) pair. */
+static void add_step(Mat6 &Q, int i, double var, double dt)
+{
+    Q(i, i) += var * dt * dt / 4.0;
+    Q(i, i + 3) += var * dt / 2.0;
+    Q(i + 3, i) += var * dt / 2.0;
+    Q(i + 3, i + 3) += var;
+}
+
+/* The command is a hint with limited authority: the robot follows it only
+ * after the radio and firmware delay, within its acceleration limits, and
+ * not at all when blocked.  So the velocity moves towards the commanded one
+ * by the first-order lag but at most cmd_accel * dt (cmd_alpha * dt), and the
+ * whole change is added as its own variance: consistent detections always
+ * outweigh a command the robot does not follow, and a wrong command cannot
+ * shrink the velocity variance. */
+static void command_step(Vec6 *s, Mat6 *Q, const BodyCommand &u, double dt, const RobotConfig &c)
+{
+    Eigen::Vector2d uw = Eigen::Rotation2Dd((*s)(2)) * Eigen::Vector2d(u.vx, u.vy);
+    double k = 1.0 - std::exp(-dt / c.cmd_tau);
+    Eigen::Vector2d dv = k * (uw - s->segment<2>(3));
+    double dv_max = c.cmd_accel * dt;
+    if (dv.norm() > dv_max)
+        dv *= dv_max / dv.norm();
+    double dw = std::clamp(k * (u.omega - (*s)(5)), -c.cmd_alpha * dt, c.cmd_alpha * dt);
+    s->head<2>() += 0.5 * dt * dv;
+    s->segment<2>(3) += dv;
+    (*s)(2) += 0.5 * dt * dw;
+    (*s)(5) += dw;
+    /* The direction is as uncertain as the heading: the same on both axes. */
+    add_step(*Q, 0, dv.squaredNorm(), dt);
+    add_step(*Q, 1, dv.squaredNorm(), dt);
+    add_step(*Q, 2, dw * dw, dt);
+}
+
 void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, double q_scale, double a_scale,
                       const RobotConfig &c)
 {
@@ -38,36 +75,21 @@ void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, double q_sca
     if (dt <= 0)
         return;
     Mat6 F = Mat6::Identity();
+    for (int i = 0; i < 3; i++)
+        F(i, i + 3) = dt;
     Vec6 &s = kf->s;
     if (u.valid) {
-        /* First-order lag v' = (u - v) / tau towards the commanded body
-         * velocity, which turns with the robot: the velocity state is turned
-         * by the predicted rotation, so circles are followed exactly.  The
-         * Jacobian leaves out the small terms in phi and omega. */
-        double e = std::exp(-dt / c.cmd_tau), g = c.cmd_tau * (1.0 - e);
+        /* A body-frame command turns with the robot, and so does the
+         * velocity it produced: circles are followed without lag. */
         double turn = s(5) * dt;
-        double pe = s(2) + turn, pm = s(2) + turn / 2.0;
-        Eigen::Vector2d ue(std::cos(pe) * u.vx - std::sin(pe) * u.vy, std::sin(pe) * u.vx + std::cos(pe) * u.vy);
-        Eigen::Vector2d um(std::cos(pm) * u.vx - std::sin(pm) * u.vy, std::sin(pm) * u.vx + std::cos(pm) * u.vy);
-        Eigen::Matrix2d R_end = Eigen::Rotation2Dd(turn).toRotationMatrix();
-        Eigen::Matrix2d R_mid = Eigen::Rotation2Dd(turn / 2.0).toRotationMatrix();
-        F.block<2, 2>(0, 3) = g * R_mid;
-        F.block<2, 2>(3, 3) = e * R_end;
-        F(2, 5) = g;
-        F(5, 5) = e;
-        Vec6 next = F * s;
-        next.head<2>() += (dt - g) * um;
-        next(2) += (dt - g) * u.omega;
-        next.segment<2>(3) += (1.0 - e) * ue;
-        next(5) += (1.0 - e) * u.omega;
-        s = next;
-    } else {
-        for (int i = 0; i < 3; i++)
-            F(i, i + 3) = dt;
-        s = F * s;
+        F.block<2, 2>(0, 3) = dt * Eigen::Rotation2Dd(turn / 2.0).toRotationMatrix();
+        F.block<2, 2>(3, 3) = Eigen::Rotation2Dd(turn).toRotationMatrix();
     }
-    s(2) = xb_wrap_angle(s(2));
+    s = F * s;
     Mat6 Q = Mat6::Zero();
+    if (u.valid)
+        command_step(&s, &Q, u, dt, c);
+    s(2) = xb_wrap_angle(s(2));
     add_wna(Q, 0, c.accel_noise * q_scale, dt);
     add_wna(Q, 1, c.accel_noise * q_scale, dt);
     add_wna(Q, 2, c.alpha_noise * a_scale, dt);

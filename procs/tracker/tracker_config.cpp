@@ -31,6 +31,8 @@ Config tracker_config_defaults()
     r.new_drop_timeout = 0.1;
     r.cmd_tau = 0.1;
     r.cmd_timeout = 0.1;
+    r.cmd_accel = 3.0;
+    r.cmd_alpha = 30.0;
     r.accel_tau = 0.05;
 
     BallConfig &b = c.ball;
@@ -53,6 +55,7 @@ Config tracker_config_defaults()
     b.lost_timeout = 1.0;
 
     c.actuation_latency = 0.0;
+    c.latency_bound = 0.05;
     c.max_lag = 0.1;
     c.cameras = 1;
     c.frame_tolerance = 0.005;
@@ -93,6 +96,8 @@ std::vector<Entry> entries(Config *c)
         {"robot", "new_drop_timeout", &r.new_drop_timeout, nullptr},
         {"robot", "cmd_tau", &r.cmd_tau, nullptr},
         {"robot", "cmd_timeout", &r.cmd_timeout, nullptr},
+        {"robot", "cmd_accel", &r.cmd_accel, nullptr},
+        {"robot", "cmd_alpha", &r.cmd_alpha, nullptr},
         {"robot", "accel_tau", &r.accel_tau, nullptr},
         {"ball", "pos_sigma", &b.pos_sigma, nullptr},
         {"ball", "accel_noise", &b.accel_noise, nullptr},
@@ -113,6 +118,7 @@ std::vector<Entry> entries(Config *c)
         {"ball", "lost_timeout", &b.lost_timeout, nullptr},
         {"", "actuation_latency", &c->actuation_latency, nullptr},
         {"", "max_lag", &c->max_lag, nullptr},
+        {"", "latency_bound", &c->latency_bound, nullptr},
         {"", "cameras", nullptr, &c->cameras},
         {"", "frame_tolerance", &c->frame_tolerance, nullptr},
         {"", "paths_every", nullptr, &c->paths_every},
@@ -154,9 +160,9 @@ bool check(const Config &c, std::string *err)
 {
     if (c.cameras < 1 || c.paths_every < 1 || c.path_points < 2 || c.path_spacing <= 0 ||
         c.robot.pos_sigma <= 0 || c.robot.phi_sigma <= 0 || c.ball.pos_sigma <= 0 ||
-        c.robot.cmd_tau <= 0 || c.robot.confirm_frames < 1 || c.robot.reinit_frames < 1) {
+        c.robot.cmd_tau <= 0 || c.robot.cmd_accel <= 0 || c.robot.cmd_alpha <= 0 || c.latency_bound < 0 || c.robot.confirm_frames < 1 || c.robot.reinit_frames < 1) {
         *err = "cameras, paths_every, confirm_frames, reinit_frames must be >= 1, path_points >= 2, "
-               "sigmas, path_spacing and cmd_tau > 0";
+               "sigmas, path_spacing, cmd_tau, cmd_accel, cmd_alpha > 0, latency_bound >= 0";
         return false;
     }
     return true;

@@ -27,6 +27,8 @@ struct RobotConfig {
     double new_drop_timeout; // same for a track still NEW
     double cmd_tau;          // time constant of the velocity following the command, s
     double cmd_timeout;      // a command older than this is not used, s
+    double cmd_accel;        // the command changes the predicted velocity at most this fast, m/s^2
+    double cmd_alpha;        // ... and the angular velocity, rad/s^2
     double accel_tau;        // low-pass of the published acceleration, s
 };
 
@@ -55,6 +57,7 @@ struct Config {
     BallConfig ball;
     double actuation_latency; // s added to the publication time for the prediction
     double max_lag;           // a frame older than the track by more is dropped, s
+    double latency_bound;     // (utime - frame_utime) beyond this for every recent frame is a clock offset, s
     int cameras;              // DETECTIONS messages (cameras) that make one frame
     double frame_tolerance;   // frame times closer than this are the same frame, s
     int paths_every;          // publish PATHS every n-th frame

@@ -51,6 +51,7 @@ void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string>
                             std::to_string((frame_t_ - d.frame_utime) / 1000) + " ms older than the newest, dropped");
         return;
     }
+    clock_offset_add(&clock_, d.utime, d.frame_utime);
     begin_frame(d.frame_utime, d.camera_id);
     /* Before the update: a track unseen for longer is not predicted so far. */
     drop_stale(frame_t_);

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ball_track.h"
+#include "clock_offset.h"
 #include "path_buffer.h"
 #include "robot_filter.h"
 #include "tracker_config.h"
@@ -94,6 +95,7 @@ private:
     Config cfg_;
     RobotTrack robots_[kTeams][kIds];
     TimedCommand cmds_[kTeams][kIds];
+    ClockOffset clock_;          // capture clock -> host clock (COMMANDS, publication)
     BallTrack ball_;
     TrackerStats stats_;
     int64_t frame_t_ = 0;        // capture time of the current frame group

@@ -42,6 +42,8 @@ static void fill_ball(const BallTrack &b, int64_t frame_t, int64_t predict_t, co
 void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
 {
     const int64_t predict_t = publish_utime + (int64_t)std::llround(cfg_.actuation_latency * 1e6);
+    /* The tracks live on the capture clock. */
+    const int64_t predict_cap = predict_t - clock_offset_us(clock_, cfg_.latency_bound);
     out->utime = publish_utime;
     out->seq = seq_objects_++;
     out->frame_utime = frame_t_;
@@ -54,8 +56,9 @@ void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
             if (!tr.active)
                 continue;
             RobotKF kf = tr.kf;
-            if (predict_t > kf.t)
-                robot_kf_predict(&kf, predict_t, command_for(team, id, predict_t), tr.q_scale, tr.a_scale, cfg_.robot);
+            if (predict_cap > kf.t)
+                robot_kf_predict(&kf, predict_cap, command_for(team, id, predict_cap), tr.q_scale, tr.a_scale,
+                                 cfg_.robot);
             xb::robot_state_t r;
             r.team = (int8_t)team;
             r.id = (int8_t)id;
@@ -76,7 +79,7 @@ void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
             out->robots.push_back(r);
         }
     out->num_robots = (int32_t)out->robots.size();
-    fill_ball(ball_, frame_t_, predict_t, cfg_, &out->ball);
+    fill_ball(ball_, frame_t_, predict_cap, cfg_, &out->ball);
     ball_track_published(&ball_);
     published_ = true;
     published_frames_++;

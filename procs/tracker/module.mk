@@ -17,6 +17,11 @@ $(BUILD)/test/test_tracker: $(BUILD)/obj/procs/tracker/test/test_tracker.o $(TRA
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(BUILD)/test/test_tracker
 
+$(BUILD)/test/test_tracker_cmds: $(BUILD)/obj/procs/tracker/test/test_tracker_cmds.o $(BUILD)/libtracker.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(BUILD)/test/test_tracker_cmds
+
 $(BUILD)/bin/tracker-scene-log: $(BUILD)/obj/procs/tracker/test/scene_log.o $(TRACKER_SCENE_OBJ) $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS)

@@ -5,15 +5,26 @@
  * The detections (1 mm noise) must win throughout: the published estimate
  * stays within 15 mm of the truth and never oscillates from frame to frame,
  * with the host clock of COMMANDS and DETECTIONS utime equal to the capture
- * clock and 430 ms ahead of it (a simulator running behind). */
+ * clock and 430 ms ahead of it (a simulator running behind).  And an
+ * excerpt of the whole-chain demo log where the estimate of yellow 0 jumped
+ * by 0.5 m and oscillated (test/data/demo-pose-jump-excerpt.lcm: DETECTIONS,
+ * COMMANDS_YELLOW, every 4th SIM_TRUTH of frames 125..265). */
+#include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <lcm/eventlog.h>
+#include <unistd.h>
+
+#include "../log_replay.h"
 #include "../tracker_core.h"
+#include "xb/sim_truth_t.hpp"
 
 /* Last: its macros (fail, ...) clash with the C++ library headers. */
 #include <check.h>
@@ -185,6 +196,41 @@ void check_run(double offset_s)
     }
 }
 
+/* The decoded events of one channel of an LCM log. */
+template <typename T>
+std::vector<T> read_channel(const std::string &path, const char *channel)
+{
+    std::vector<T> out;
+    lcm_eventlog_t *log = lcm_eventlog_create(path.c_str(), "r");
+    ck_assert_msg(log != nullptr, "cannot open %s", path.c_str());
+    while (lcm_eventlog_event_t *ev = lcm_eventlog_read_next_event(log)) {
+        if (std::string(ev->channel) == channel) {
+            out.emplace_back();
+            ck_assert_int_ge(out.back().decode(ev->data, 0, ev->datalen), 0);
+        }
+        lcm_eventlog_free_event(ev);
+    }
+    lcm_eventlog_destroy(log);
+    return out;
+}
+
+/* Yellow 0 of the truth sample nearest t (capture clock), carried to t. */
+void truth_at(const std::vector<xb::sim_truth_t> &truth, int64_t t, double *x, double *y)
+{
+    const xb::sim_truth_t *best = &truth[0];
+    for (const xb::sim_truth_t &m : truth)
+        if (std::llabs(m.utime - t) < std::llabs(best->utime - t))
+            best = &m;
+    for (const xb::sim_robot_t &r : best->robots)
+        if (r.team == 0 && r.id == 0) {
+            double dt = (double)(t - best->utime) * 1e-6;
+            *x = r.x + r.vx * dt;
+            *y = r.y + r.vy * dt;
+            return;
+        }
+    ck_abort_msg("no yellow 0 in SIM_TRUTH");
+}
+
 } // namespace
 
 START_TEST(test_command_not_followed_same_clock) { check_run(0.0); }
@@ -193,12 +239,54 @@ END_TEST
 START_TEST(test_command_not_followed_clock_offset) { check_run(0.43); }
 END_TEST
 
+/* The demo's robot starts under commands the robot follows late; the sim's
+ * clock runs 515 ms behind the host's.  Before the fix the estimate jumped
+ * 0.45 m and oscillated by up to 0.76 m from frame to frame. */
+START_TEST(test_demo_pose_jump_excerpt)
+{
+    const std::string in = XB_SOURCE_CONFIG_DIR "/../procs/tracker/test/data/demo-pose-jump-excerpt.lcm";
+    char dir[] = "/tmp/tracker-demo-XXXXXX";
+    ck_assert(mkdtemp(dir) != nullptr);
+    std::string out = std::string(dir) + "/out.lcm", err;
+    xbt::ReplayCounts counts;
+    ck_assert_msg(xbt::replay_log(in.c_str(), out.c_str(), xbt::tracker_config_defaults(), &counts, &err) == 0, "%s",
+                  err.c_str());
+    ck_assert_int_eq(counts.detections, 140);
+    ck_assert_int_eq(counts.bad, 0);
+    std::vector<xb::detections_t> dets = read_channel<xb::detections_t>(in, "DETECTIONS");
+    std::vector<xb::sim_truth_t> truth = read_channel<xb::sim_truth_t>(in, "SIM_TRUTH");
+    std::vector<xb::objects_t> objs = read_channel<xb::objects_t>(out, "OBJECTS");
+    ck_assert_int_eq(objs.size(), 140);
+    /* The sim publishes at once: the shortest delay is the clock offset. */
+    int64_t offset = INT64_MAX;
+    for (const xb::detections_t &d : dets)
+        offset = std::min(offset, d.utime - d.frame_utime);
+    ck_assert_int_gt(offset, 500000);
+    double max_err = 0, sum = 0;
+    for (size_t f = 5; f < objs.size(); f++)
+        for (const xb::robot_state_t &r : objs[f].robots)
+            if (r.team == 0 && r.id == 0) {
+                double x, y;
+                truth_at(truth, objs[f].predict_utime - offset, &x, &y);
+                double e = std::hypot(r.x - x, r.y - y);
+                max_err = std::max(max_err, e);
+                sum += e * e;
+            }
+    printf("demo excerpt: yellow 0 position error RMS %.2f mm, max %.2f mm\n",
+           std::sqrt(sum / (double)(objs.size() - 5)) * 1e3, max_err * 1e3);
+    ck_assert_double_lt(max_err, 0.03);
+    unlink(out.c_str());
+    rmdir(dir);
+}
+END_TEST
+
 static Suite *cmds_suite()
 {
     Suite *s = suite_create("tracker_cmds");
     TCase *tc = tcase_create("commands");
     tcase_add_test(tc, test_command_not_followed_same_clock);
     tcase_add_test(tc, test_command_not_followed_clock_offset);
+    tcase_add_test(tc, test_demo_pose_jump_excerpt);
     suite_add_tcase(s, tc);
     return s;
 }

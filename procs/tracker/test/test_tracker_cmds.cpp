@@ -239,6 +239,54 @@ END_TEST
 START_TEST(test_command_not_followed_clock_offset) { check_run(0.43); }
 END_TEST
 
+/* A robot carried by hand 0.5 m away while its command says drive 1 m/s
+ * the other way: the new detections are consistent with each other, so the
+ * track re-anchors on them after reinit_frames gate misses, and stays. */
+START_TEST(test_reanchor_against_command)
+{
+    xbt::Config cfg = xbt::tracker_config_defaults();
+    xbt::Tracker tr(cfg);
+    std::vector<std::string> problems;
+    int anchored_at = -1;
+    for (int f = 0; f < 100; f++) {
+        double x = f < 50 ? 0.0 : 0.5, y = f < 50 ? 0.0 : 0.2;
+        xb::detections_t d;
+        d.frame_utime = kT0 + f * 20000;
+        d.utime = d.frame_utime + 8000;
+        xb::robot_detection_t rd{};
+        rd.x = x;
+        rd.y = y;
+        rd.confidence = 1.0;
+        rd.markers_seen = 0x1F;
+        d.robots.push_back(rd);
+        d.num_robots = 1;
+        tr.add_detections(d, &problems);
+        xb::objects_t o;
+        tr.objects(d.utime, &o);
+        ck_assert_int_eq(o.robots.size(), 1);
+        double e = std::hypot(o.robots[0].x - x, o.robots[0].y - y);
+        if (f >= 50 && anchored_at < 0 && e < 0.015)
+            anchored_at = f;
+        if (anchored_at >= 0 || f < 50)
+            ck_assert_msg(e < 0.015, "frame %d: %.1f mm off the detections", f, e * 1e3);
+        xb::robot_cmd_t m;
+        m.utime = d.utime + 2000;
+        m.team = 0;
+        xb::robot_command_t rc{};
+        rc.level = xb::robot_command_t::LEVEL_BODY_VELOCITY;
+        rc.vx = f < 50 ? 0.0 : -1.0;
+        m.commands.push_back(rc);
+        m.num_commands = 1;
+        std::string why;
+        ck_assert(tr.add_commands(m, &why));
+    }
+    printf("carried 0.54 m against the command: re-anchored after %d frames\n", anchored_at - 50 + 1);
+    ck_assert_int_ge(anchored_at, 50);
+    ck_assert_int_le(anchored_at, 50 + cfg.robot.reinit_frames);
+    ck_assert_int_eq(tr.stats().reinits, 1);
+}
+END_TEST
+
 /* The demo's robot starts under commands the robot follows late; the sim's
  * clock runs 515 ms behind the host's.  Before the fix the estimate jumped
  * 0.45 m and oscillated by up to 0.76 m from frame to frame. */
@@ -286,6 +334,7 @@ static Suite *cmds_suite()
     TCase *tc = tcase_create("commands");
     tcase_add_test(tc, test_command_not_followed_same_clock);
     tcase_add_test(tc, test_command_not_followed_clock_offset);
+    tcase_add_test(tc, test_reanchor_against_command);
     tcase_add_test(tc, test_demo_pose_jump_excerpt);
     suite_add_tcase(s, tc);
     return s;

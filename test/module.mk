@@ -15,3 +15,6 @@ $(BUILD)/fuzz/fuzz_deframer: test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) lib/*.h
 FUZZERS += $(BUILD)/fuzz/fuzz_deframer
 .PHONY: fuzzers
 fuzzers: $(FUZZERS)
+
+# Whole-chain benchmarks (scripts, run inside scripts/netns-run by run-bench).
+BENCHES += test/bench/bench_chain_latency.sh

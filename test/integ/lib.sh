@@ -1,4 +1,5 @@
 # Helpers for integration tests (sourced). Tests run inside scripts/netns-run.
+# KEEP_WORK=1 keeps the scratch directory (logs, dumps) for a look afterwards.
 set -euo pipefail
 : "${XB_BUILD:?XB_BUILD must point at the build directory}"
 BIN=$XB_BUILD/bin
@@ -8,7 +9,7 @@ PIDS=()
 cleanup() {
     for p in "${PIDS[@]}"; do kill -TERM "$p" 2>/dev/null || true; done
     wait 2>/dev/null || true
-    rm -rf "$WORK"
+    if [ -n "${KEEP_WORK:-}" ]; then echo "kept $WORK" >&2; else rm -rf "$WORK"; fi
 }
 trap cleanup EXIT
 [ -n "${XB_IN_NETNS:-}" ] || { echo "integration tests must run inside scripts/netns-run" >&2; exit 1; }

@@ -12,6 +12,15 @@
 /* Estimator weights of the odometry per cycle, rolling and slipping (chosen). */
 #define RC_EST_W_ROLL 0.3f
 #define RC_EST_W_SLIP 0.02f
+/* Rim speed below which slip is judged as an absolute difference (chosen). */
+#define RC_EST_V_FLOOR 0.1f
+/* Low-pass (per cycle) of the slip the forces imply: slower than the real
+ * slip and the 4 ms wheel speed filter, so that the correction cannot lead
+ * them and feed a force change back on itself (chosen, ~20 ms). */
+#define RC_EST_SLIP_LP 0.08f
+/* Share of the force limits the set-point ramp may use; the rest is the
+ * feedback's (chosen). */
+#define RC_RAMP_MARGIN 0.85f
 
 static float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 static xb_wheel_geom_t geom(const rc_params_t *p) { return (xb_wheel_geom_t){p->a, p->b, p->wheel_r}; }
@@ -106,13 +115,33 @@ void rc_dyn_reset(rc_dyn_t *d, const float wheel_speed[3], const rc_params_t *p)
     memset(d, 0, sizeof *d);
     xb_wheel_geom_t g = geom(p);
     xb_kin_wheels_to_local(&g, wheel_speed, d->v_est);
-    d->lambda = 1.0f;
+    memcpy(d->v_sp, d->v_est, sizeof d->v_sp);
+    d->lambda = d->ramp_lambda = 1.0f;
 }
 
-/* Propagate the ground velocity with the model, pull it toward odometry. */
-static void estimate(rc_dyn_t *d, const rc_params_t *p, const float v_r[3], const float v_odo[3])
+float rc_dyn_expected_slip(const rc_params_t *p, float f, float f_z)
 {
-    float acc[3], v_b[3];
+    /* mu(s) of Abb. 3.20 up to its peak as a parabola through 0 with the
+     * vertex at (slip_peak, mu_peak): mu = mu_peak t (2 - t), t = s / slip_peak. */
+    float m = f_z > 0.0f ? clampf(fabsf(f) / (p->mu_peak * f_z), 0.0f, 1.0f) : 1.0f;
+    return copysignf(p->slip_peak * (1.0f - sqrtf(1.0f - m)), f);
+}
+
+/* Ground speed under a rim moving at v_r with slip s (eq. 3.30 solved for
+ * v_b): drive slip leaves |v_b| < |v_r|, brake slip |v_b| > |v_r|. */
+static float ground_speed(float v_r, float s)
+{
+    return s * v_r >= 0.0f ? v_r * (1.0f - fabsf(s)) : v_r / (1.0f - fabsf(s));
+}
+
+/* Propagate the ground velocity with the model, pull it toward the wheel
+ * odometry corrected by the slip the applied forces imply; a wheel slipping
+ * more than that (beyond the peak) makes the odometry weight drop. */
+void rc_dyn_estimate(rc_dyn_t *d, const rc_params_t *p, const float wheel_speed[3])
+{
+    float v_r[3], acc[3], v_b[3], fz[3], w_b[3], v_odo[3];
+    for (int i = 0; i < 3; i++)
+        v_r[i] = p->wheel_r * wheel_speed[i];
     rc_dyn_forward(p, d->force, acc);
     float *v = d->v_est;
     float dvx = acc[0] + v[2] * v[1], dvy = acc[1] - v[2] * v[0];
@@ -123,34 +152,66 @@ static void estimate(rc_dyn_t *d, const rc_params_t *p, const float v_r[3], cons
     xb_wheel_geom_t g = geom(p);
     xb_kin_C_inv(&g, ci);
     xb_mat3_apply(ci, v, v_b); /* ground speed along each wheel's drive direction */
+    rc_dyn_normal(p, d->force, fz);
     float worst = 0.0f;
     for (int i = 0; i < 3; i++) {
+        d->slip_exp[i] += RC_EST_SLIP_LP * (rc_dyn_expected_slip(p, d->force[i], fz[i]) - d->slip_exp[i]);
+        float s = d->slip_exp[i];
+        w_b[i] = ground_speed(v_r[i], s) / p->wheel_r;
+        /* Relative slip means nothing for a wheel near rest (encoder
+         * quantisation, a wheel reversing): compare at RC_EST_V_FLOOR at least. */
+        float n = fmaxf(fmaxf(fabsf(v_r[i]), fabsf(v_b[i])), RC_EST_V_FLOOR);
         d->slip[i] = rc_slip(v_r[i], v_b[i]);
-        worst = fmaxf(worst, fabsf(d->slip[i]));
+        worst = fmaxf(worst, fabsf((v_r[i] - v_b[i]) / n - s));
     }
+    xb_kin_wheels_to_local(&g, w_b, v_odo);
     float w = worst < p->slip_peak ? RC_EST_W_ROLL : RC_EST_W_SLIP;
     for (int i = 0; i < 3; i++)
         v[i] += w * (v_odo[i] - v[i]);
+}
+
+/* Moves the velocity set-point v_sp toward ref on a straight line in
+ * velocity space, at the acceleration the limits allow with RC_RAMP_MARGIN
+ * left for the feedback; a_ff is that acceleration.  Beyond the adhesion
+ * limit the PI then corrects a small tracking error in every direction
+ * instead of the whole step (whose direction hardly turns when the forces
+ * come out wrong), so the velocity keeps the commanded direction. */
+static void ramp(rc_dyn_t *d, const rc_params_t *p, const float ref[3], const float v_r[3], float u_bat,
+                 float a_ff[3])
+{
+    float dx = ref[0] - d->v_sp[0], dy = ref[1] - d->v_sp[1], n = sqrtf(dx * dx + dy * dy);
+    float a = n > 0.0f ? fminf(p->max_accel, n / p->dt) / n : 0.0f;
+    float acc[3] = {a * dx, a * dy, clampf((ref[2] - d->v_sp[2]) / p->dt, -p->max_alpha, p->max_alpha)}, f[3];
+    rc_dyn_inverse(p, acc, d->v_est, f);
+    d->ramp_lambda = rc_dyn_limit(p, f, v_r, u_bat);
+    for (int i = 0; i < 3; i++)
+        f[i] /= RC_RAMP_MARGIN;
+    float s = rc_dyn_limit(p, f, v_r, u_bat);
+    for (int i = 0; i < 3; i++) {
+        a_ff[i] = s * acc[i];
+        d->v_sp[i] += a_ff[i] * p->dt;
+    }
 }
 
 void rc_dyn_step(rc_dyn_t *d, const rc_params_t *p, const float ref_body[3], const float wheel_speed[3], float u_bat,
                  float volts[3])
 {
     xb_wheel_geom_t g = geom(p);
-    float v_r[3], v_odo[3], ref[3];
+    float v_r[3], ref[3], a_ff[3];
     for (int i = 0; i < 3; i++)
         v_r[i] = p->wheel_r * wheel_speed[i];
-    xb_kin_wheels_to_local(&g, wheel_speed, v_odo);
-    estimate(d, p, v_r, v_odo);
+    rc_dyn_estimate(d, p, wheel_speed);
     xb_kin_from_robot(ref_body, ref);
+    ramp(d, p, ref, v_r, u_bat, a_ff);
 
-    /* PI on each local axis.  The translation is limited as a vector (a
-     * per-axis clamp would turn the direction); the integrators hold while
-     * any limit, or last cycle's force scaling, is active (anti-windup). */
+    /* PI per local axis on the ramped set-point, plus its acceleration.  The
+     * translation is limited as a vector (a per-axis clamp would turn the
+     * direction); the integrators hold while any limit, or last cycle's
+     * force scaling, is active (anti-windup). */
     float acc[3], e[3];
     for (int i = 0; i < 3; i++) {
-        e[i] = ref[i] - d->v_est[i];
-        acc[i] = p->body_kp * e[i] + d->integ[i];
+        e[i] = d->v_sp[i] - d->v_est[i];
+        acc[i] = a_ff[i] + p->body_kp * e[i] + d->integ[i];
     }
     float n = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
     float s = n > p->max_accel ? p->max_accel / n : 1.0f;

@@ -43,6 +43,7 @@ void rc_params_default(rc_params_t *p)
     p->body_kp = 50.0f;
     p->body_ki = 400.0f;
     p->mu = XB_ROBOT_MU_MAX;
+    p->mu_peak = XB_ROBOT_MU_MAX;
     p->slip_peak = XB_ROBOT_SLIP_AT_MAX;
     p->watchdog_ms = XB_ROBOT_WATCHDOG_MS;
     p->kicker_voltage = XB_ROBOT_KICKER_VOLTAGE;

@@ -29,6 +29,7 @@ typedef struct {
     float max_omega, max_alpha; /* rad/s, rad/s^2 */
     float body_kp, body_ki;   /* 1/s, 1/s^2: body velocity PI of the dynamics controller */
     float mu;                 /* adhesion limit used by the dynamics controller */
+    float mu_peak;            /* peak of mu(s) (Abb. 3.20), for the slip the forces imply */
     float slip_peak;          /* slip of the mu(s) maximum */
     uint32_t watchdog_ms;     /* 0 disables */
     /* kicker (§3.2.2) */

@@ -11,6 +11,9 @@ void rig_init(rc_rig_t *r, uint8_t addr, int plant)
     r->plant = plant;
     rc_host_init(&r->host, &r->hal);
     robocon_init(&r->rc, &r->hal, addr);
+    /* The plants roll without slip: tell the controller to expect none
+     * (test_sim_firmware drives it against a slipping model). */
+    r->rc.prm.mu_peak = 1e6f;
     /* Drive of one wheel carrying a third of the robot: tau = m_eff / K_Omega,
      * static gain K_U / (K_Omega r) (eq. 3.21 with the derived coefficients). */
     const rc_params_t *p = &r->rc.prm;

@@ -29,7 +29,8 @@ typedef struct {
     uint8_t tag;
 } rc_rig_t;
 
-/* Robot `addr` with the drive model of the default parameters. */
+/* Robot `addr` with the drive model of the default parameters; its mu(s)
+ * is made infinitely stiff (mu_peak), as the plants do not slip. */
 void rig_init(rc_rig_t *r, uint8_t addr, int plant);
 /* One control cycle: plant over 1.6 ms, millis, robocon_step. */
 void rig_cycle(rc_rig_t *r);

@@ -4,8 +4,10 @@
  * and the slip-weighted velocity estimator. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "rc_test_rig.h"
+#include "xb_kinematics.h"
 
 static rc_params_t P;
 static void setup(void) { rc_params_default(&P); }
@@ -114,32 +116,84 @@ START_TEST(estimator_distrusts_spinning_wheels)
 }
 END_TEST
 
+START_TEST(expected_slip_inverts_mu)
+{
+    /* mu(s) = mu_peak t (2 - t), t = s / slip_peak: odd, 0 without force,
+     * the peak slip at the adhesion limit and beyond. */
+    const float fz = 5.0f, lim = P.mu_peak * fz;
+    ck_assert_float_eq(rc_dyn_expected_slip(&P, 0.0f, fz), 0.0f);
+    ck_assert_float_eq_tol(rc_dyn_expected_slip(&P, lim, fz), P.slip_peak, 1e-6f);
+    ck_assert_float_eq_tol(rc_dyn_expected_slip(&P, 2.0f * lim, fz), P.slip_peak, 1e-6f);
+    ck_assert_float_eq_tol(rc_dyn_expected_slip(&P, -lim, fz), -P.slip_peak, 1e-6f);
+    ck_assert_float_eq_tol(rc_dyn_expected_slip(&P, 0.75f * lim, fz), 0.5f * P.slip_peak, 1e-6f);
+    ck_assert_float_eq_tol(rc_dyn_expected_slip(&P, 1.0f, 0.0f), P.slip_peak, 1e-6f); /* lifted wheel */
+}
+END_TEST
+
+START_TEST(estimator_subtracts_expected_slip)
+{
+    /* Accelerating forward (thesis y) under 2 N on wheels 1 and 2, whose
+     * rims turn faster than the ground by the slip those forces imply: the
+     * estimate follows the ground speed, plain odometry over-reads it. */
+    rc_dyn_t d;
+    const float f[3] = {2.0f, 2.0f, 0.0f};
+    float ground[3] = {0.0f, 0.5f, 0.0f}, w[3], fz[3], acc[3], odo[3];
+    xb_wheel_geom_t g = {P.a, P.b, P.wheel_r};
+    rc_dyn_forward(&P, f, acc);
+    rc_dyn_normal(&P, f, fz);
+    const float s = rc_dyn_expected_slip(&P, f[0], fz[0]);
+    xb_kin_local_to_wheels(&g, ground, w);
+    rc_dyn_reset(&d, w, &P);
+    memcpy(d.force, f, sizeof f);
+    for (int k = 0; k < 300; k++) { /* 0.48 s, 0.5 -> 1.8 m/s */
+        for (int i = 0; i < 3; i++)
+            ground[i] += acc[i] * P.dt;
+        xb_kin_local_to_wheels(&g, ground, w);
+        for (int i = 0; i < 2; i++)
+            w[i] /= 1.0f - s; /* drive slip, eq. 3.30 */
+        rc_dyn_estimate(&d, &P, w);
+    }
+    xb_kin_wheels_to_local(&g, w, odo);
+    printf("estimator: slip %.3f, ground %.3f m/s, estimate %.3f, odometry %.3f\n", (double)s, (double)ground[1],
+           (double)d.v_est[1], (double)odo[1]);
+    ck_assert_float_gt(s, 0.02f);
+    ck_assert_float_eq_tol(d.v_est[1], ground[1], 0.003f);
+    ck_assert_float_eq_tol(d.v_est[0], 0.0f, 1e-3f);
+    ck_assert_float_eq_tol(d.v_est[2], 0.0f, 1e-3f);
+    ck_assert_float_gt(odo[1] - ground[1], 0.9f * s * ground[1]);
+}
+END_TEST
+
 START_TEST(closed_loop_keeps_direction)
 {
-    /* A diagonal velocity step far beyond the adhesion limit: the robot
+    /* A 2 m/s step at 80 degrees from rest: the lateral share is beyond what
+     * wheel 3 transmits, so the forces are scaled down and the robot
      * accelerates more slowly than asked, but along the commanded direction. */
     static rc_rig_t r;
     rig_init(&r, 0x09, RIG_BODY);
     xb_msg_t m = rig_msg(XB_CMD_BODY_VELOCITY);
-    m.u.vel.vx = 1.5f;
-    m.u.vel.vy = 1.0f;
-    float want = atan2f(1.0f, 1.5f), worst = 0.0f, min_lambda = 1.0f;
-    for (int k = 0; k < 40; k++) {
+    const float want = 80.0f / 57.2958f, speed = 2.0f;
+    m.u.vel.vx = speed * cosf(want);
+    m.u.vel.vy = speed * sinf(want);
+    float worst = 0.0f, min_lambda = 1.0f;
+    for (int k = 0; k < 60; k++) {
         rig_drive(&r, &m, 0x09, 0.02f);
         const float *v = r.rc.odom.vel;
-        min_lambda = fminf(min_lambda, r.rc.dyn.lambda);
-        if (hypotf(v[0], v[1]) > 0.1f)
+        min_lambda = fminf(min_lambda, fminf(r.rc.dyn.lambda, r.rc.dyn.ramp_lambda));
+        /* Above 0.2 m/s, as in test_sim_firmware: below, one encoder count
+         * per cycle (7 mm/s of rim speed) is degrees of direction. */
+        if (hypotf(v[0], v[1]) > 0.2f)
             worst = fmaxf(worst, fabsf(atan2f(v[1], v[0]) - want) * 57.2958f);
     }
-    printf("closed loop: velocity direction within %.2f deg of the command, lambda down to %.2f\n",
+    printf("closed loop, 2 m/s at 80 deg: velocity direction within %.2f deg of the command, lambda down to %.2f\n",
            (double)worst, (double)min_lambda);
-    ck_assert_float_lt(min_lambda, 1.0f);
+    ck_assert_float_lt(min_lambda, 0.9f);
     /* The forces keep it exactly (over_limit_keeps_direction); the rig's plant
      * differs from the controller's model (rotor inertia per axis, Coulomb
-     * fade), which costs about a degree. */
-    ck_assert_float_lt(worst, 1.5f);
-    ck_assert_float_eq_tol(r.rc.odom.vel[0], 1.5f, 0.03f);
-    ck_assert_float_eq_tol(r.rc.odom.vel[1], 1.0f, 0.03f);
+     * fade), which the feedback on the ramped set-point corrects. */
+    ck_assert_float_lt(worst, 1.0f);
+    ck_assert_float_eq_tol(r.rc.odom.vel[0], m.u.vel.vx, 0.03f);
+    ck_assert_float_eq_tol(r.rc.odom.vel[1], m.u.vel.vy, 0.03f);
 }
 END_TEST
 
@@ -154,6 +208,8 @@ int main(void)
     tcase_add_test(tc, motor_limit_at_speed);
     tcase_add_test(tc, slip_definition);
     tcase_add_test(tc, estimator_distrusts_spinning_wheels);
+    tcase_add_test(tc, expected_slip_inverts_mu);
+    tcase_add_test(tc, estimator_subtracts_expected_slip);
     tcase_add_test(tc, closed_loop_keeps_direction);
     suite_add_tcase(s, tc);
     return rig_run_suite(s);

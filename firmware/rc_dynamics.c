@@ -9,6 +9,10 @@
 #define RC_G 9.81f
 /* Rim speed below which the Coulomb term fades linearly to zero (chosen). */
 #define RC_COULOMB_FADE 0.02f
+/* The Coulomb term is taken at the rim speed this far ahead, so a wheel
+ * starting from rest gets its friction in the direction it is meant to turn
+ * (chosen, s). */
+#define RC_COULOMB_LEAD 0.01f
 /* Estimator weights of the odometry per cycle, rolling and slipping (chosen). */
 #define RC_EST_W_ROLL 0.3f
 #define RC_EST_W_SLIP 0.02f
@@ -20,7 +24,7 @@
 #define RC_EST_SLIP_LP 0.08f
 /* Share of the force limits the set-point ramp may use; the rest is the
  * feedback's (chosen). */
-#define RC_RAMP_MARGIN 0.85f
+#define RC_RAMP_MARGIN 0.9f
 
 static float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 static xb_wheel_geom_t geom(const rc_params_t *p) { return (xb_wheel_geom_t){p->a, p->b, p->wheel_r}; }
@@ -95,7 +99,7 @@ float rc_dyn_limit(const rc_params_t *p, const float f[3], const float v_r[3], f
 void rc_dyn_voltages(const rc_params_t *p, const float f[3], const float v_r[3], const float dv_r[3], float u[3])
 {
     for (int i = 0; i < 3; i++)
-        u[i] = (f[i] + p->k_omega * v_r[i] + p->k_j * dv_r[i] + coulomb(p, v_r[i])) / p->k_u;
+        u[i] = (f[i] + p->k_omega * v_r[i] + p->k_j * dv_r[i] + coulomb(p, v_r[i] + RC_COULOMB_LEAD * dv_r[i])) / p->k_u;
 }
 
 float rc_dyn_hold_voltage(const rc_params_t *p, float wheel_speed)

@@ -135,7 +135,8 @@ float rc_dyn_expected_slip(const rc_params_t *p, float f, float f_z)
  * v_b): drive slip leaves |v_b| < |v_r|, brake slip |v_b| > |v_r|. */
 static float ground_speed(float v_r, float s)
 {
-    return s * v_r >= 0.0f ? v_r * (1.0f - fabsf(s)) : v_r / (1.0f - fabsf(s));
+    float k = fmaxf(1.0f - fabsf(s), 1e-3f); /* |s| <= slip_peak, which a PARAM could make ~1 */
+    return s * v_r >= 0.0f ? v_r * k : v_r / k;
 }
 
 /* Propagate the ground velocity with the model, pull it toward the wheel

@@ -180,7 +180,7 @@ int main(int argc, char **argv)
     teleop_init(&c.teleop);
     if (c.use_teleop && duration > 0)
         c.end_utime = xb_now_utime() + (int64_t)(duration * 1e6);
-    xb_objects_t_subscribe(c.proc.lcm, "OBJECTS", on_objects, &c);
+    xb_objects_t_subscription_t *sub = xb_objects_t_subscribe(c.proc.lcm, "OBJECTS", on_objects, &c);
     xb_proc_add_timer(&c.proc, 1.0 / rate, on_tick, &c);
     struct termios saved;
     int raw = c.use_teleop && isatty(0) && tcgetattr(0, &saved) == 0;
@@ -195,6 +195,7 @@ int main(int argc, char **argv)
     int rc = xb_proc_run(&c.proc);
     xb_robot_command_t stop = {.level = XB_ROBOT_COMMAND_T_LEVEL_STOP};
     publish(&c, &stop, xb_now_utime()); /* never leave a robot driving */
+    xb_objects_t_unsubscribe(c.proc.lcm, sub); /* after the loop, never in a handler */
     if (raw)
         tcsetattr(0, TCSANOW, &saved);
     if (c.run.timeouts)

@@ -36,6 +36,8 @@ typedef struct {
     int64_t next_stats_utime, report_window_utime;
     int report_lines;
     uint8_t cycle_buf[RADIO_CYCLE_MAX_BYTES];
+    xb_robot_cmd_t_subscription_t *cmd_sub;
+    xb_radio_packet_t_subscription_t *reply_sub; /* --sim only */
 } radio_app_t;
 
 static void usage(FILE *f)
@@ -260,9 +262,9 @@ static int setup(radio_app_t *a, const radio_opts_t *o)
     }
     if (xb_proc_init(&a->proc, "radio", o->lcm_url))
         return -1;
-    xb_robot_cmd_t_subscribe(a->proc.lcm, "COMMANDS_.*", on_commands, a);
+    a->cmd_sub = xb_robot_cmd_t_subscribe(a->proc.lcm, "COMMANDS_.*", on_commands, a);
     if (a->sim)
-        xb_radio_packet_t_subscribe(a->proc.lcm, "PACKETS_REPLY", on_reply, a);
+        a->reply_sub = xb_radio_packet_t_subscribe(a->proc.lcm, "PACKETS_REPLY", on_reply, a);
     return xb_proc_add_timer(&a->proc, a->cfg.cycle, on_cycle, a);
 }
 
@@ -276,6 +278,9 @@ int main(int argc, char **argv)
         return 1;
     int rc = xb_proc_run(&app.proc);
     print_stats(&app);
+    xb_robot_cmd_t_unsubscribe(app.proc.lcm, app.cmd_sub); /* after the loop, never in a handler */
+    if (app.reply_sub)
+        xb_radio_packet_t_unsubscribe(app.proc.lcm, app.reply_sub);
     if (!app.sim)
         radio_link_close(&app.link);
     xb_proc_destroy(&app.proc);

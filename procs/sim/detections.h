@@ -38,6 +38,7 @@ public:
     // The next detections whose latency has passed by simulated time t_us.
     bool pop_ready(int64_t t_us, xb::detections_t *out);
     int64_t frame_period_us() const { return period_us_; }
+    void set_epoch(int64_t us) { epoch_us_ = us; }
 
 private:
     xb::detections_t capture(const World &w);

@@ -162,7 +162,12 @@ void on_tick(void *ctx, int64_t)
     if (a->opt.speed > 0) {
         target = a->sim0_us + (int64_t)(micros_since(a->wall0) * a->opt.speed);
         if (target - a->runner->time_us() > kMaxLagUs) {
-            a->sim0_us += target - a->runner->time_us() - kMaxLagUs;
+            const int64_t dropped = target - a->runner->time_us() - kMaxLagUs;
+            a->sim0_us += dropped;
+            // Without --epoch, message times follow the wall clock: the other
+            // processes (agents, radio) run on it too.
+            if (!a->opt.have_epoch)
+                a->runner->set_epoch(a->runner->epoch() + dropped);
             target = a->runner->time_us() + kMaxLagUs;
         }
     } else {
@@ -226,6 +231,9 @@ int main(int argc, char **argv)
     }
     a.sink = std::make_unique<LcmSink>(&a.proc, !a.opt.render || a.opt.detections);
     xb_radio_packet_t_subscription_t *sub = xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
+    // The clock starts with the loop, not before the renderer's set-up.
+    if (!a.opt.have_epoch)
+        a.runner->set_epoch(xb_now_utime());
     a.wall0 = std::chrono::steady_clock::now();
     xb_proc_add_timer(&a.proc, a.opt.speed > 0 ? 0.001 : 1e-6, on_tick, &a);
     fprintf(stderr, "sim: %s, %d robots, speed %g%s\n", a.opt.scenario.c_str(), a.runner->world().num_robots(),

@@ -121,10 +121,12 @@ int main(int argc, char **argv)
     }
     if (xb_proc_init(&m.proc, "xb-monitor", url))
         return 1;
-    xb_proc_status_t_subscribe(m.proc.lcm, "PROC_STATUS", on_status, &m);
-    xb_objects_t_subscribe(m.proc.lcm, "OBJECTS", on_objects, &m);
+    xb_proc_status_t_subscription_t *s1 = xb_proc_status_t_subscribe(m.proc.lcm, "PROC_STATUS", on_status, &m);
+    xb_objects_t_subscription_t *s2 = xb_objects_t_subscribe(m.proc.lcm, "OBJECTS", on_objects, &m);
     xb_proc_add_timer(&m.proc, 1.0, print_line, &m);
     int rc = xb_proc_run(&m.proc);
+    xb_proc_status_t_unsubscribe(m.proc.lcm, s1);
+    xb_objects_t_unsubscribe(m.proc.lcm, s2);
     xb_proc_destroy(&m.proc);
     return rc ? 1 : 0;
 }

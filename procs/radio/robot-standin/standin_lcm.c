@@ -32,7 +32,7 @@ int standin_lcm_open(standin_lcm_t *l, const char *url, uint8_t *fifo, size_t *f
     l->fifo = fifo;
     l->fifo_len = fifo_len;
     l->fifo_cap = cap;
-    xb_radio_packet_t_subscribe(l->lcm, "PACKETS", on_packets, l);
+    l->sub = xb_radio_packet_t_subscribe(l->lcm, "PACKETS", on_packets, l);
     return 0;
 }
 
@@ -53,7 +53,9 @@ void standin_lcm_reply(standin_lcm_t *l, const uint8_t *bytes, size_t n)
 
 void standin_lcm_close(standin_lcm_t *l)
 {
-    if (l->lcm)
+    if (l->lcm) {
+        xb_radio_packet_t_unsubscribe(l->lcm, l->sub);
         lcm_destroy(l->lcm);
+    }
     l->lcm = NULL;
 }

@@ -7,8 +7,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "xb_radio_packet_t.h"
+
 typedef struct {
     lcm_t *lcm;
+    xb_radio_packet_t_subscription_t *sub;
     uint8_t *fifo;      /* where received bytes are appended */
     size_t *fifo_len, fifo_cap;
     int64_t seq, packets_in, dropped;

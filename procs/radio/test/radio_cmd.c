@@ -174,9 +174,10 @@ int main(int argc, char **argv)
     xb_proc_t p;
     if (xb_proc_init(&p, "radio-cmd", url))
         return 1;
-    xb_robot_status_t_subscribe(p.lcm, "STATUS", on_status, &a);
+    xb_robot_status_t_subscription_t *sub = xb_robot_status_t_subscribe(p.lcm, "STATUS", on_status, &a);
     setvbuf(stdout, NULL, _IOLBF, 0);
     run(&a, &p);
+    xb_robot_status_t_unsubscribe(p.lcm, sub);
     if (a.log)
         fclose(a.log);
     xb_proc_destroy(&p);

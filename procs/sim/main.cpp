@@ -162,12 +162,7 @@ void on_tick(void *ctx, int64_t)
     if (a->opt.speed > 0) {
         target = a->sim0_us + (int64_t)(micros_since(a->wall0) * a->opt.speed);
         if (target - a->runner->time_us() > kMaxLagUs) {
-            const int64_t dropped = target - a->runner->time_us() - kMaxLagUs;
-            a->sim0_us += dropped;
-            // Without --epoch, message times follow the wall clock: the other
-            // processes (agents, radio) run on it too.
-            if (!a->opt.have_epoch)
-                a->runner->set_epoch(a->runner->epoch() + dropped);
+            a->sim0_us += target - a->runner->time_us() - kMaxLagUs;
             target = a->runner->time_us() + kMaxLagUs;
         }
     } else {

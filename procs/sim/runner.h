@@ -50,8 +50,7 @@ public:
     World &world() { return *world_; }
     int64_t time_us() const { return world_->time_us(); }
     const std::string &render_error() const { return render_error_; }
-    // Message time of simulated t = 0.  A real-time run moves it when it
-    // drops lag, so message times keep following the wall clock.
+    // Message time of simulated t = 0 (set when the loop starts).
     int64_t epoch() const { return opt_.epoch_us; }
     void set_epoch(int64_t us)
     {

@@ -5,7 +5,7 @@
 # the commands as control input and without them (cmd_timeout = 0).
 # Against SIM_TRUTH: one CONFIRMED track YELLOW 0 throughout; the commands
 # make the estimate better overall (start and stop are predicted); while
-s with the commands./s with the commands.
+# driving, the velocity estimate is better with the commands.
 source "$(dirname "$0")/../../../test/integ/lib.sh"
 LCMLOG="$TOP/procs/tracker/test/lcmlog.py"
 start_logger "$WORK/loop.lcm" --channel='DETECTIONS|SIM_TRUTH|OBJECTS|COMMANDS_YELLOW|PROC_STATUS'

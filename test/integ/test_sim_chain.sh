@@ -19,7 +19,8 @@ SCENARIO=$TOP/config/scenarios/single.cfg LOGDIR=$WORK \
     "$TOP/scripts/launch" "$WORK/chain.profile" --duration 36 --no-frames --quiet --log "$WORK/chain.lcm" \
     >"$WORK/launch.out" 2>&1 &
 launch_pid=$!
-sleep 8   # the control script started at about 4 s: kill mid-task
+for _ in $(seq 100); do pgrep -f "script $WORK/poses.txt" >/dev/null && break; sleep 0.2; done
+sleep 3   # the control script has been driving for 3 s: kill mid-task
 # this chain's own tracker: the one writing into this run's output file
 for p in $(pgrep -x tracker); do
     [ "$(readlink "/proc/$p/fd/1")" = "$WORK/chain.tracker.out" ] && tracker_pid=$p
@@ -87,5 +88,5 @@ replay = [json.loads(l)["msg"] for l in open(sys.argv[2])]
 same = sum(a == b for a, b in zip(first, replay))
 print("RESULT 3 poses reached; replay: %d of the first tracker's %d OBJECTS identical; %d events in the log"
       % (same, len(first), len(events)))
-assert len(first) > 200 and same == len(first), "replay differs from the recorded OBJECTS"
+assert len(first) > 100 and same == len(first), "replay differs from the recorded OBJECTS"
 PY

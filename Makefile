@@ -78,7 +78,9 @@ $(GEN_STAMP): $(LCMTYPES) | $(DEPS_STAMP)
 
 GEN_C_SRCS = $(patsubst lcmtypes/%.lcm,$(GEN)/c/%.c,$(LCMTYPES))
 GEN_C_OBJS = $(patsubst $(GEN)/c/%.c,$(BUILD)/obj/gen/%.o,$(GEN_C_SRCS))
-$(GEN)/c/%.c: $(GEN_STAMP) ;
+# Every generated file comes from the stamp's rule: a header listed in a .d file is then
+# regenerated before make compares its time with the object's.
+$(GEN)/c/%.c $(GEN)/c/%.h $(GEN)/cpp/xb/%.hpp: $(GEN_STAMP) ;
 $(BUILD)/obj/gen/%.o: $(GEN)/c/%.c $(GEN_STAMP)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(CFLAGS) -w -c $< -o $@

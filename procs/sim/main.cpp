@@ -12,10 +12,12 @@
 #include <string>
 
 #include "runner.h"
+#include "sim_control.h"
 
 extern "C" {
 #include "xb_proc.h"
 #include "xb_radio_packet_t.h"
+#include "xb_sim_control_t.h"
 }
 
 using namespace sim;
@@ -48,7 +50,7 @@ void usage(FILE *f)
             "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
-            "Publishes SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS; subscribes PACKETS.\n");
+            "Publishes SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS; subscribes PACKETS, SIM_CONTROL.\n");
 }
 
 int parse(int argc, char **argv, Options *o)
@@ -150,6 +152,15 @@ void on_packets(const lcm_recv_buf_t *, const char *channel, const xb_radio_pack
     a->runner->radio_input(m->bytes, (size_t)m->num_bytes);
 }
 
+void on_sim_control(const lcm_recv_buf_t *, const char *, const xb_sim_control_t *m, void *ctx)
+{
+    App *a = static_cast<App *>(ctx);
+    std::vector<std::string> problems;
+    apply_sim_control(a->runner->world(), *m, &problems);
+    for (const std::string &why : problems)
+        xb_proc_bad_input(&a->proc, "%s", why.c_str());
+}
+
 // Catch-up beyond this is dropped: a stalled host must not make the
 // simulation race to recover.
 constexpr int64_t kMaxLagUs = 100000;
@@ -226,6 +237,7 @@ int main(int argc, char **argv)
     }
     a.sink = std::make_unique<LcmSink>(&a.proc, !a.opt.render || a.opt.detections);
     xb_radio_packet_t_subscription_t *sub = xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
+    xb_sim_control_t_subscription_t *ctl_sub = xb_sim_control_t_subscribe(a.proc.lcm, "SIM_CONTROL", on_sim_control, &a);
     // The clock starts with the loop, not before the renderer's set-up.
     if (!a.opt.have_epoch)
         a.runner->set_epoch(xb_now_utime());
@@ -235,6 +247,7 @@ int main(int argc, char **argv)
             a.opt.speed, a.opt.render ? ", rendering" : "");
     const int rc = xb_proc_run(&a.proc);
     xb_radio_packet_t_unsubscribe(a.proc.lcm, sub);  // after the loop, never from a handler (DESIGN.md §7)
+    xb_sim_control_t_unsubscribe(a.proc.lcm, ctl_sub);
     xb_proc_destroy(&a.proc);
     return rc ? 1 : 0;
 }

@@ -1,5 +1,6 @@
 #include "runner.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sim {
@@ -52,6 +53,8 @@ xb::sim_truth_t Runner::make_truth() const
     t.ball_z = w.params().ball.radius;
     t.ball_vx = w.ball().vel.x();
     t.ball_vy = w.ball().vel.y();
+    t.robot_contacts = (int32_t)std::min<int64_t>(w.contacts().robot_contacts(), INT32_MAX);
+    t.num_contacts = 0;  // the events go out once, in advance()
     return t;
 }
 
@@ -108,6 +111,7 @@ void Runner::advance(int64_t t_us, Sink &sink)
         if (w.time_us() >= next_truth_us_) {
             xb::sim_truth_t t = make_truth();
             t.seq = truth_seq_++;
+            contacts_to_truth(w.contacts(), opt_.epoch_us, &t);
             sink.truth(t);
             next_truth_us_ += truth_period_us_;
         }

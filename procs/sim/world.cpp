@@ -160,6 +160,7 @@ void World::step()
     ball_step(wp_.ball, ball_, dt);
     collide();
     t_us_ += wp_.step_us;
+    contacts_.observe(*this);
 }
 
 void World::run_until(int64_t t_us)

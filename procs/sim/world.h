@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "ball.h"
+#include "contact_log.h"
 #include "fw_robot.h"
 #include "robot.h"
 #include "walls.h"
@@ -80,6 +81,9 @@ public:
     void step();                  // one fixed step
     void run_until(int64_t t_us); // steps while time() < t_us
     int64_t time_us() const { return t_us_; }
+    // Contacts begun so far (contact_log.h), observed after every step.
+    ContactLog &contacts() { return contacts_; }
+    const ContactLog &contacts() const { return contacts_; }
 
     // Kicks the ball off robot r with speed v (m/s) along its heading if the
     // ball sits at its kicker; returns whether it did.
@@ -100,6 +104,7 @@ private:
     BallState ball_;
     std::vector<uint8_t> replies_;
     int64_t t_us_ = 0;
+    ContactLog contacts_;
 };
 
 // Ball centre in the robot frame.

@@ -1,0 +1,213 @@
+#include "act_planner.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+typedef struct {
+    act_motion_t m;
+    act_check_t c;
+} cand_t;
+
+void act_plan_memory_init(act_plan_memory_t *m, uint64_t seed)
+{
+    memset(m, 0, sizeof *m);
+    m->rng = seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
+    if (!m->rng)
+        m->rng = 1;
+}
+
+static double rnd(act_plan_memory_t *m) /* uniform [0, 1) */
+{
+    uint64_t x = m->rng;
+    x ^= x >> 12;
+    x ^= x << 25;
+    x ^= x >> 27;
+    m->rng = x;
+    return (double)((x * 0x2545F4914F6CDD1Dull) >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static bool is_free(const cand_t *c) { return isinf(c->c.t_hit); }
+
+/* a better than b: free first (earliest arrival), else the latest collision. */
+static bool better(const cand_t *a, const cand_t *b)
+{
+    if (is_free(a) != is_free(b))
+        return is_free(a);
+    if (is_free(a))
+        return a->m.T < b->m.T;
+    if (fabs(a->c.t_hit - b->c.t_hit) > 1e-6)
+        return a->c.t_hit > b->c.t_hit;
+    return a->m.T < b->m.T;
+}
+
+static void check(const act_planner_params_t *pp, const act_checker_t *ck, cand_t *c)
+{
+    act_check_motion(ck, &c->m, fmin(c->m.T + 0.5, pp->horizon), &c->c);
+}
+
+/* Moves the goal out of the zones, then out of robots that stand on it (a
+ * mate's planned end point counts as standing). */
+static act_xy_t free_goal(const act_zones_t *z, const act_obstacle_t *obs, int n, double robot_radius, act_xy_t g)
+{
+    g = act_zone_project(z, g, 0.005);
+    for (int pass = 0; pass < 2; pass++)
+        for (int j = 0; j < n; j++) {
+            const act_obstacle_t *o = &obs[j];
+            act_xy_t at = o->p;
+            if (o->kind == ACT_OBS_MOTION) {
+                at.x = o->motion->to_goal.x.x_end;
+                at.y = o->motion->to_goal.y.x_end;
+            } else if (hypot(o->v.x, o->v.y) > 0.1)
+                continue;
+            const double r = robot_radius + o->radius + o->margin + 0.01;
+            const double dx = g.x - at.x, dy = g.y - at.y, d = hypot(dx, dy);
+            if (d >= r)
+                continue;
+            if (d < 1e-6) {
+                g.x = at.x + r;
+                continue;
+            }
+            g.x = at.x + dx / d * r;
+            g.y = at.y + dy / d * r;
+            g = act_zone_project(z, g, 0.005);
+        }
+    return g;
+}
+
+static void try_via(const act_planner_params_t *pp, const act_checker_t *ck, const act_zones_t *z,
+                    const act_state_t *s, act_xy_t sub, double frac, act_xy_t goal, cand_t *best, int *count,
+                    double *best_frac)
+{
+    cand_t c;
+    sub = act_zone_project(z, sub, 0.01);
+    const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
+    act_bb2_t probe;
+    act_bb2_plan(&probe, p0, v0, sub, pp->vmax, pp->amax);
+    act_motion_via(&c.m, p0, v0, sub, frac * probe.T, goal, pp->vmax, pp->amax);
+    check(pp, ck, &c);
+    (*count)++;
+    if (better(&c, best)) {
+        *best = c;
+        *best_frac = frac;
+    }
+}
+
+void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obstacle_t *obs, int n_obs,
+              const act_zones_t *zones, double robot_radius, const act_state_t *s, double goal_x, double goal_y,
+              double goal_phi, act_plan_memory_t *mem, act_plan_t *out)
+{
+    const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
+    const act_xy_t goal = free_goal(zones, obs, n_obs, robot_radius, (act_xy_t){goal_x, goal_y});
+    act_checker_prepare(ck, obs, n_obs, zones, robot_radius, p0, pp->horizon);
+    out->goal = goal;
+    out->candidates = 1;
+
+    cand_t best;
+    act_motion_direct(&best.m, p0, v0, goal, pp->vmax, pp->amax);
+    check(pp, ck, &best);
+    out->result = ACT_PLAN_DIRECT;
+    if (!is_free(&best)) {
+        const cand_t direct = best;
+        double frac = 0;
+        bool found_via = false;
+        cand_t via = best;
+        via.c.t_hit = -1; /* any candidate beats it */
+        via.c.what = ACT_HIT_NONE;
+        int count = 0;
+        if (mem->have_sub)
+            try_via(pp, ck, zones, s, mem->sub, mem->switch_frac, goal, &via, &count, &frac);
+        /* a ring around the robot, relative to the goal direction */
+        const double dir = atan2(goal.y - p0.y, goal.x - p0.x);
+        static const double ring_angle[] = {0.35, -0.35, 0.8, -0.8, 1.3, -1.3, 2.0, -2.0, PI};
+        static const double ring_dist[] = {0.5, 1.0};
+        for (int i = 0; i < (int)(sizeof ring_dist / sizeof *ring_dist); i++)
+            for (int k = 0; k < (int)(sizeof ring_angle / sizeof *ring_angle); k++) {
+                const double a = dir + ring_angle[k];
+                try_via(pp, ck, zones, s, (act_xy_t){p0.x + ring_dist[i] * cos(a), p0.y + ring_dist[i] * sin(a)},
+                        0.7, goal, &via, &count, &frac);
+            }
+        /* beside the obstacle the direct motion hits, both sides */
+        if (direct.c.what >= 0) {
+            const int j = direct.c.what;
+            int k = 0;
+            while (k + 1 < ck->n_t && ck->t[k] < direct.c.t_hit)
+                k++;
+            const act_xy_t o = {ck->ox[k][j], ck->oy[k][j]};
+            const double r = sqrt(ck->rr[k][j]) + 0.15;
+            const double ox = o.x - p0.x, oy = o.y - p0.y, d = fmax(hypot(ox, oy), 1e-6);
+            for (int side = -1; side <= 1; side += 2)
+                try_via(pp, ck, zones, s, (act_xy_t){o.x - side * oy / d * r, o.y + side * ox / d * r}, 0.8, goal,
+                        &via, &count, &frac);
+        }
+        /* random points around the way */
+        const double mx = 0.5 * (p0.x + goal.x), my = 0.5 * (p0.y + goal.y);
+        const double rad = 0.5 + 0.5 * hypot(goal.x - p0.x, goal.y - p0.y);
+        for (int i = 0; i < pp->random_samples; i++) {
+            const double a = 2 * PI * rnd(mem), r = rad * sqrt(rnd(mem));
+            try_via(pp, ck, zones, s, (act_xy_t){mx + r * cos(a), my + r * sin(a)}, 0.3 + 0.7 * rnd(mem), goal,
+                    &via, &count, &frac);
+        }
+        out->candidates += count;
+        if (better(&via, &best)) {
+            best = via;
+            found_via = true;
+            out->result = is_free(&best) ? ACT_PLAN_VIA : ACT_PLAN_BEST_EFFORT;
+        } else {
+            out->result = ACT_PLAN_BEST_EFFORT;
+        }
+        if (!is_free(&best)) {
+            /* nothing free: braking to a stop competes */
+            const double sp = hypot(v0.x, v0.y);
+            const double stop = sp * sp / (2 * pp->amax);
+            cand_t brake;
+            act_xy_t to = p0;
+            if (sp > 1e-6)
+                to.x += v0.x / sp * stop, to.y += v0.y / sp * stop;
+            act_motion_direct(&brake.m, p0, v0, to, pp->vmax, pp->amax);
+            check(pp, ck, &brake);
+            out->candidates++;
+            if (brake.c.t_hit > best.c.t_hit + 1e-6) {
+                best = brake;
+                found_via = false;
+                out->result = ACT_PLAN_BRAKE;
+            }
+        }
+        mem->have_sub = found_via && best.m.via;
+        if (mem->have_sub) {
+            mem->sub = best.m.sub;
+            mem->switch_frac = frac;
+        }
+    } else {
+        mem->have_sub = false;
+    }
+    out->motion = best.m;
+    out->check = best.c;
+    act_xy_t p, v;
+    act_motion_state(&out->motion, pp->lookahead, &p, &v);
+    out->vx = v.x;
+    out->vy = v.y;
+    const double phi_goal = s->phi + remainder(goal_phi - s->phi, 2 * PI);
+    act_bb1_plan(&out->rot, s->phi, s->omega, phi_goal, pp->wmax, pp->alpha_max);
+    double ph, w;
+    act_bb1_state(&out->rot, pp->lookahead, &ph, &w);
+    out->omega = w;
+}
+
+int act_plan_points(const act_plan_t *p, double dt, int max, double *x, double *y, double *t)
+{
+    int n = 0;
+    for (double tt = 0; n < max; tt += dt) {
+        act_xy_t q, v;
+        const bool last = tt >= p->motion.T;
+        act_motion_state(&p->motion, last ? p->motion.T : tt, &q, &v);
+        x[n] = q.x;
+        y[n] = q.y;
+        t[n] = last ? p->motion.T : tt;
+        n++;
+        if (last)
+            break;
+    }
+    return n;
+}

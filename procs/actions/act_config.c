@@ -13,9 +13,17 @@ void act_config_defaults(act_config_t *c)
                                      .horizon = 3.0, .random_samples = 12};
     c->cat = (act_catalogue_params_t){.reach = 1.0, .speed = 1.2, .margin = 0.08, .replan_dist = 0.1};
     c->margin = 0.04;
+    c->cmd_trust = 0.5;
+    c->ref_reset = 0.05;
+    c->pos_gain = 3.0;
+    c->angle_gain = 4.0;
+    c->turn_latency = 0.03;
+    c->final_dist = 0.06;
+    c->final_speed = 0.5;
     c->mate_margin = 0.03;
     c->opponent_decel = 2.0;
     c->opponent_grow = 0.1;
+    c->opponent_grow_max = 0.06;
     c->ball_margin = 0.06;
     c->ball_far_margin = 0.5;
     c->boundary_margin = 0.02;
@@ -31,6 +39,7 @@ void act_config_defaults(act_config_t *c)
     c->dribble_speed = 1.0;
     c->dribble_accel = 1.5;
     c->shot_approach = 0.5;
+    c->kicker_front = 0.07;
     c->shot_element = true;
     c->paths_every = 5;
     c->max_path_points = 2000;
@@ -115,8 +124,12 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"random_samples", 1, &c->plan.random_samples, 0},
             {"catalogue_reach", 0, &c->cat.reach, 0}, {"catalogue_speed", 0, &c->cat.speed, 0},
             {"catalogue_margin", 0, &c->cat.margin, 0}, {"catalogue_replan", 0, &c->cat.replan_dist, 0},
-            {"margin", 0, &c->margin, 0}, {"mate_margin", 0, &c->mate_margin, 0},
+            {"margin", 0, &c->margin, 0}, {"cmd_trust", 0, &c->cmd_trust, 0},
+            {"ref_reset", 0, &c->ref_reset, 0}, {"pos_gain", 0, &c->pos_gain, 0}, {"angle_gain", 0, &c->angle_gain, 0},
+            {"final_dist", 0, &c->final_dist, 0}, {"final_speed", 0, &c->final_speed, 0},
+            {"turn_latency", 0, &c->turn_latency, 0}, {"mate_margin", 0, &c->mate_margin, 0},
             {"opponent_decel", 0, &c->opponent_decel, 0}, {"opponent_grow", 0, &c->opponent_grow, 0},
+            {"opponent_grow_max", 0, &c->opponent_grow_max, 0},
             {"ball_margin", 0, &c->ball_margin, 0}, {"ball_far_margin", 0, &c->ball_far_margin, 0},
             {"boundary_margin", 0, &c->boundary_margin, 0}, {"field_margin", 0, &c->field_margin, 0},
             {"defence_margin", 0, &c->defence_margin, 0},
@@ -125,6 +138,7 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"ball_roll_decel", 0, &c->ball_roll_decel, 0}, {"ball_slide_decel", 0, &c->ball_slide_decel, 0},
             {"pass_speed", 0, &c->pass_speed, 0}, {"dribble_speed", 0, &c->dribble_speed, 0},
             {"dribble_accel", 0, &c->dribble_accel, 0}, {"shot_approach", 0, &c->shot_approach, 0},
+            {"kicker_front", 0, &c->kicker_front, 0},
             {"shot_element", 2, &c->shot_element, 0}, {"paths_every", 1, &c->paths_every, 0},
             {"max_path_points", 1, &c->max_path_points, 0}, {"path_lateral_gain", 0, &c->path_lateral_gain, 0},
             {"path_lat_accel", 0, &c->path_lat_accel, 0},

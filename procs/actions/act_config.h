@@ -25,10 +25,17 @@ typedef struct {
     int planner;                 /* ACT_PLANNER_* */
     act_planner_params_t plan;   /* speed, accel, omega, alpha, lookahead, horizon, random_samples */
     act_catalogue_params_t cat;
+    double cmd_trust;            /* m/s: plan from the reference while its velocity is this close to the tracked one */
+    double ref_reset;            /* m: a reference farther from the tracked pose is dropped */
+    double pos_gain, angle_gain; /* 1/s: feedback of the reference's offset from the tracked pose */
+    double turn_latency;         /* s from the tracked heading to the command acting (body-frame conversion) */
+    double final_dist;           /* m: nearer the goal (and slow) the robot drives one track element to it */
+    double final_speed;          /* m/s cruise of that element */
     double margin;               /* m clearance to other robots beyond both radii */
     double mate_margin;          /* m clearance to team mates (their plans are known) */
     double opponent_decel;       /* m/s^2 of the braking model of opponents */
-    double opponent_grow;        /* m/s: clearance growth per second of an opponent's forecast */
+    double opponent_grow;        /* m/s: clearance growth per second of an opponent's forecast ... */
+    double opponent_grow_max;    /* ... up to this, m */
     double ball_margin;          /* m clearance to the ball when it is an obstacle */
     double ball_far_margin;      /* m: flag "keep 0.5 m from the ball" (referee STOP) */
     double boundary_margin;      /* m the robot's disc keeps from the walls */
@@ -44,6 +51,7 @@ typedef struct {
     double dribble_speed;        /* m/s carrying the ball */
     double dribble_accel;        /* m/s^2 carrying the ball */
     double shot_approach;        /* m/s the robot meets the ball with in SHOOT / PASS */
+    double kicker_front;         /* m from the robot centre to the kicker plate (the simulator's: 0.07) */
     bool shot_element;           /* use the firmware's aimed-shot element for a ball at rest */
     int paths_every;             /* PATHS (planned) every n-th frame */
     int max_path_points;         /* FOLLOW_PATH: longest accepted path (points) */

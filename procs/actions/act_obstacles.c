@@ -96,7 +96,7 @@ void act_checker_prepare(act_checker_t *c, const act_obstacle_t *obs, int n, con
         for (k = 0; k < c->n_t; k++) {
             act_xy_t p;
             act_obstacle_at(o, c->t[k], &p);
-            const double r = robot_radius + o->radius + o->margin + o->grow * c->t[k];
+            const double r = robot_radius + o->radius + o->margin + fmin(o->grow * c->t[k], o->grow_max);
             c->ox[k][j] = (float)p.x;
             c->oy[k][j] = (float)p.y;
             c->rr[k][j] = (float)(r * r);

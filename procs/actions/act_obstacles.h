@@ -35,7 +35,8 @@ typedef struct {
     act_xy_t p, v;              /* at t = 0 */
     double radius;              /* body radius, m */
     double margin;              /* clearance wanted beyond both radii, m */
-    double grow;                /* extra clearance per second of prediction, m/s */
+    double grow;                /* extra clearance per second of prediction, m/s ... */
+    double grow_max;            /* ... up to this, m */
     double decel;               /* BRAKING, ROLLING, m/s^2 */
     const act_motion_t *motion; /* MOTION: the mate's plan ... */
     double motion_t0;           /* ... whose time at our t = 0 is this */

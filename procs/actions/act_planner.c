@@ -76,27 +76,29 @@ static act_xy_t free_goal(const act_zones_t *z, const act_obstacle_t *obs, int n
     return g;
 }
 
+/* A motion via sub, leaving it after frac of the way there (or at t_switch if frac < 0). */
 static void try_via(const act_planner_params_t *pp, const act_checker_t *ck, const act_zones_t *z,
-                    const act_state_t *s, act_xy_t sub, double frac, act_xy_t goal, cand_t *best, int *count,
-                    double *best_frac)
+                    const act_state_t *s, act_xy_t sub, double frac, double t_switch, act_xy_t goal, cand_t *best,
+                    int *count)
 {
     cand_t c;
     sub = act_zone_project(z, sub, 0.01);
     const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
-    act_bb2_t probe;
-    act_bb2_plan(&probe, p0, v0, sub, pp->vmax, pp->amax);
-    act_motion_via(&c.m, p0, v0, sub, frac * probe.T, goal, pp->vmax, pp->amax);
+    if (frac >= 0) {
+        act_bb2_t probe;
+        act_bb2_plan(&probe, p0, v0, sub, pp->vmax, pp->amax);
+        t_switch = frac * probe.T;
+    }
+    act_motion_via(&c.m, p0, v0, sub, t_switch, goal, pp->vmax, pp->amax);
     check(pp, ck, &c);
     (*count)++;
-    if (better(&c, best)) {
+    if (better(&c, best))
         *best = c;
-        *best_frac = frac;
-    }
 }
 
 void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obstacle_t *obs, int n_obs,
-              const act_zones_t *zones, double robot_radius, const act_state_t *s, double goal_x, double goal_y,
-              double goal_phi, act_plan_memory_t *mem, act_plan_t *out)
+              const act_zones_t *zones, double robot_radius, const act_state_t *s, double now, double goal_x,
+              double goal_y, double goal_phi, act_plan_memory_t *mem, act_plan_t *out)
 {
     const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
     const act_xy_t goal = free_goal(zones, obs, n_obs, robot_radius, (act_xy_t){goal_x, goal_y});
@@ -110,14 +112,13 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
     out->result = ACT_PLAN_DIRECT;
     if (!is_free(&best)) {
         const cand_t direct = best;
-        double frac = 0;
         bool found_via = false;
         cand_t via = best;
         via.c.t_hit = -1; /* any candidate beats it */
         via.c.what = ACT_HIT_NONE;
         int count = 0;
-        if (mem->have_sub)
-            try_via(pp, ck, zones, s, mem->sub, mem->switch_frac, goal, &via, &count, &frac);
+        if (mem->have_sub && mem->switch_at > now + 0.02)
+            try_via(pp, ck, zones, s, mem->sub, -1, mem->switch_at - now, goal, &via, &count);
         /* a ring around the robot, relative to the goal direction */
         const double dir = atan2(goal.y - p0.y, goal.x - p0.x);
         static const double ring_angle[] = {0.35, -0.35, 0.8, -0.8, 1.3, -1.3, 2.0, -2.0, PI};
@@ -126,7 +127,7 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
             for (int k = 0; k < (int)(sizeof ring_angle / sizeof *ring_angle); k++) {
                 const double a = dir + ring_angle[k];
                 try_via(pp, ck, zones, s, (act_xy_t){p0.x + ring_dist[i] * cos(a), p0.y + ring_dist[i] * sin(a)},
-                        0.7, goal, &via, &count, &frac);
+                        0.7, 0, goal, &via, &count);
             }
         /* beside the obstacle the direct motion hits, both sides */
         if (direct.c.what >= 0) {
@@ -138,16 +139,16 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
             const double r = sqrt(ck->rr[k][j]) + 0.15;
             const double ox = o.x - p0.x, oy = o.y - p0.y, d = fmax(hypot(ox, oy), 1e-6);
             for (int side = -1; side <= 1; side += 2)
-                try_via(pp, ck, zones, s, (act_xy_t){o.x - side * oy / d * r, o.y + side * ox / d * r}, 0.8, goal,
-                        &via, &count, &frac);
+                try_via(pp, ck, zones, s, (act_xy_t){o.x - side * oy / d * r, o.y + side * ox / d * r}, 0.8, 0,
+                        goal, &via, &count);
         }
         /* random points around the way */
         const double mx = 0.5 * (p0.x + goal.x), my = 0.5 * (p0.y + goal.y);
         const double rad = 0.5 + 0.5 * hypot(goal.x - p0.x, goal.y - p0.y);
         for (int i = 0; i < pp->random_samples; i++) {
             const double a = 2 * PI * rnd(mem), r = rad * sqrt(rnd(mem));
-            try_via(pp, ck, zones, s, (act_xy_t){mx + r * cos(a), my + r * sin(a)}, 0.3 + 0.7 * rnd(mem), goal,
-                    &via, &count, &frac);
+            try_via(pp, ck, zones, s, (act_xy_t){mx + r * cos(a), my + r * sin(a)}, 0.3 + 0.7 * rnd(mem), 0, goal,
+                    &via, &count);
         }
         out->candidates += count;
         if (better(&via, &best)) {
@@ -177,7 +178,7 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
         mem->have_sub = found_via && best.m.via;
         if (mem->have_sub) {
             mem->sub = best.m.sub;
-            mem->switch_frac = frac;
+            mem->switch_at = now + best.m.t_switch;
         }
     } else {
         mem->have_sub = false;

@@ -29,7 +29,7 @@ typedef struct {
 typedef struct {
     bool have_sub;
     act_xy_t sub;
-    double switch_frac;  /* t_switch / arrival at the sub-goal */
+    double switch_at;    /* when the chosen motion leaves the sub-goal for the goal (the caller's clock, s) */
     uint64_t rng;
 } act_plan_memory_t;
 
@@ -51,10 +51,12 @@ typedef struct {
 
 void act_plan_memory_init(act_plan_memory_t *m, uint64_t seed);
 
-/* Plans from s to the goal pose.  checker is scratch space (large). */
+/* Plans from s at time now (s, any monotone clock) to the goal pose.
+ * checker is scratch space (large).  Last frame's choice is kept with its
+ * switch time, so a sub-goal is left when planned, not ever later. */
 void act_plan(const act_planner_params_t *pp, act_checker_t *checker, const act_obstacle_t *obs, int n_obs,
-              const act_zones_t *zones, double robot_radius, const act_state_t *s, double goal_x, double goal_y,
-              double goal_phi, act_plan_memory_t *mem, act_plan_t *out);
+              const act_zones_t *zones, double robot_radius, const act_state_t *s, double now, double goal_x,
+              double goal_y, double goal_phi, act_plan_memory_t *mem, act_plan_t *out);
 
 /* The motion's path as points every dt seconds (for PATHS), at most max; returns the count. */
 int act_plan_points(const act_plan_t *p, double dt, int max, double *x, double *y, double *t);

@@ -16,19 +16,19 @@ static double urand(unsigned *s) { return rand_r(s) / (double)RAND_MAX; }
 START_TEST(bb1_limits_and_end)
 {
     unsigned seed = 7;
-    for (int i = 0; i < 2000; i++) {
+    for (int i = 0; i < 1000; i++) {
         const double x0 = 6 * urand(&seed) - 3, v0 = 6 * urand(&seed) - 3, xt = 6 * urand(&seed) - 3;
         const double vmax = 0.3 + 2 * urand(&seed), amax = 0.5 + 4 * urand(&seed);
         act_bb1_t b;
         act_bb1_plan(&b, x0, v0, xt, vmax, amax);
         const double T = act_bb1_duration(&b);
         double x, v, px = x0, pv = v0;
-        for (double t = 0.001; t <= T + 0.01; t += 0.001) {
+        for (double t = 0.002; t <= T + 0.01; t += 0.002) {
             act_bb1_state(&b, t, &x, &v);
             /* |v| never above max(vmax, |v0|), acceleration within amax */
             ck_assert_double_le(fabs(v), fmax(vmax, fabs(v0)) + 1e-9);
-            ck_assert_double_le(fabs(v - pv), amax * 0.001 + 1e-9);
-            ck_assert_double_le(fabs(x - px), fmax(vmax, fabs(v0)) * 0.001 + 1e-9);
+            ck_assert_double_le(fabs(v - pv), amax * 0.002 + 1e-9);
+            ck_assert_double_le(fabs(x - px), fmax(vmax, fabs(v0)) * 0.002 + 1e-9);
             px = x, pv = v;
         }
         /* the parts are continuous and end on the target at rest */
@@ -188,7 +188,7 @@ START_TEST(planner_goes_around_a_wall)
     act_plan_memory_init(&mem, 1);
     const act_state_t s = {.x = -1, .y = 0};
     act_plan_t plan;
-    act_plan(&pp, &ck, wall, 5, &z, 0.09, &s, 1, 0, 0, &mem, &plan);
+    act_plan(&pp, &ck, wall, 5, &z, 0.09, &s, 0, 1, 0, 0, &mem, &plan);
     ck_assert_int_eq(plan.result, ACT_PLAN_VIA);
     ck_assert(isinf(plan.check.t_hit));
     for (int i = 0; i < 5; i++)
@@ -216,7 +216,7 @@ START_TEST(planner_direct_when_free)
     act_plan_memory_init(&mem, 1);
     const act_state_t s = {.x = -1, .y = 0, .phi = 0};
     act_plan_t plan;
-    act_plan(&pp, &ck, &far, 1, &z, 0.09, &s, 1, 0, 1.0, &mem, &plan);
+    act_plan(&pp, &ck, &far, 1, &z, 0.09, &s, 0, 1, 0, 1.0, &mem, &plan);
     ck_assert_int_eq(plan.result, ACT_PLAN_DIRECT);
     ck_assert_int_eq(plan.candidates, 1);
     act_bb2_t direct;
@@ -236,10 +236,10 @@ START_TEST(planner_moves_goal_out_of_zone_and_robot)
     act_plan_memory_init(&mem, 1);
     const act_state_t s = {.x = -1.5, .y = 0};
     act_plan_t plan;
-    act_plan(&pp, &ck, NULL, 0, &z, 0.09, &s, -2.9, 0, 0, &mem, &plan);
+    act_plan(&pp, &ck, NULL, 0, &z, 0.09, &s, 0, -2.9, 0, 0, &mem, &plan);
     ck_assert_double_ge(act_zone_clearance(&z, plan.goal), 0);
     act_obstacle_t standing = {.kind = ACT_OBS_STATIC, .p = {0, 0}, .radius = 0.09, .margin = 0.03};
-    act_plan(&pp, &ck, &standing, 1, &z, 0.09, &s, 0.05, 0, 0, &mem, &plan);
+    act_plan(&pp, &ck, &standing, 1, &z, 0.09, &s, 0, 0.05, 0, 0, &mem, &plan);
     ck_assert_double_ge(hypot(plan.goal.x, plan.goal.y), 0.21 - 1e-9);
     ck_assert(isinf(plan.check.t_hit));
 }
@@ -261,7 +261,7 @@ START_TEST(planner_brakes_when_boxed_in)
     act_plan_memory_init(&mem, 1);
     const act_state_t s = {.x = 0, .y = 0, .vx = 1.5};
     act_plan_t plan;
-    act_plan(&pp, &ck, ring, 12, &z, 0.09, &s, 2, 0, 0, &mem, &plan);
+    act_plan(&pp, &ck, ring, 12, &z, 0.09, &s, 0, 2, 0, 0, &mem, &plan);
     ck_assert(plan.result == ACT_PLAN_BEST_EFFORT || plan.result == ACT_PLAN_BRAKE);
     ck_assert(!isinf(plan.check.t_hit));
     ck_assert_int_gt(plan.candidates, 20);

@@ -1,0 +1,186 @@
+/* actions: the action layer as a process (thesis §4.7, docs/actions.md).
+ * One per team, or per robot group with --ids.  Subscribes OBJECTS,
+ * ACTIONS_<team>, USER_<team>, PATHS; answers every OBJECTS at once with
+ * COMMANDS_<team> (frame_utime set), ACTION_STATE_<team> and, every
+ * paths_every frames, the planned paths on PATHS. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "act_core.h"
+#include "xb_proc.h"
+
+typedef struct {
+    xb_proc_t proc;
+    act_core_t core;
+    char ch_actions[48], ch_user[48], ch_cmd[48], ch_state[48];
+    xb_seq_t seq_objects, seq_actions, seq_user, seq_paths;
+} app_t;
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: actions --team YELLOW|BLUE [options]\n"
+            "The action layer (docs/actions.md): turns the actions on ACTIONS_<team> (and USER_<team>)\n"
+            "into COMMANDS_<team>, once per OBJECTS frame, with the planner and collision checks.\n"
+            "  --team T        YELLOW or BLUE (required)\n"
+            "  --ids LIST      the robots of this process, e.g. 0,1,2 or 0-5 (default all 16)\n"
+            "  --config FILE   parameters (default config/actions.cfg)\n"
+            "  --planner P     bangbang (default) or catalogue: overrides the config\n"
+            "  --name NAME     process name on PROC_STATUS and robot_cmd_t.source (default actions-<team>)\n"
+            "  --lcm-url URL   LCM provider (default LCM_DEFAULT_URL)\n"
+            "  --help          this text\n"
+            "In: OBJECTS, ACTIONS_<team>, USER_<team>, PATHS.  Out: COMMANDS_<team>, ACTION_STATE_<team>, PATHS,\n"
+            "PROC_STATUS.\n");
+}
+
+static int parse_ids(const char *s, uint16_t *mask)
+{
+    *mask = 0;
+    while (*s) {
+        char *end;
+        long a = strtol(s, &end, 10), b = a;
+        if (end == s)
+            return -1;
+        s = end;
+        if (*s == '-') {
+            b = strtol(s + 1, &end, 10);
+            if (end == s + 1)
+                return -1;
+            s = end;
+        }
+        if (a < 0 || b > 15 || a > b)
+            return -1;
+        for (long i = a; i <= b; i++)
+            *mask |= (uint16_t)(1u << i);
+        if (*s == ',')
+            s++;
+        else if (*s)
+            return -1;
+    }
+    return *mask ? 0 : -1;
+}
+
+static void on_report(void *ctx, const char *msg)
+{
+    app_t *a = ctx;
+    xb_proc_bad_input(&a->proc, "%s", msg);
+}
+
+static void on_objects(const lcm_recv_buf_t *rb, const char *ch, const xb_objects_t *m, void *ctx)
+{
+    (void)rb, (void)ch;
+    app_t *a = ctx;
+    xb_proc_seq(&a->proc, &a->seq_objects, m->seq);
+    act_output_t out;
+    act_core_on_objects(&a->core, m, xb_now_utime(), &out);
+    xb_robot_cmd_t_publish(a->proc.lcm, a->ch_cmd, &out.cmd);
+    xb_action_state_t_publish(a->proc.lcm, a->ch_state, &out.state);
+    a->proc.messages_out += 2;
+    if (out.paths_due && out.paths.num_paths > 0) {
+        xb_paths_t_publish(a->proc.lcm, "PATHS", &out.paths);
+        a->proc.messages_out++;
+    }
+}
+
+static void on_actions(const lcm_recv_buf_t *rb, const char *ch, const xb_action_cmd_t *m, void *ctx)
+{
+    (void)rb, (void)ch;
+    app_t *a = ctx;
+    xb_proc_seq(&a->proc, &a->seq_actions, m->seq);
+    act_core_on_actions(&a->core, m);
+}
+
+static void on_user(const lcm_recv_buf_t *rb, const char *ch, const xb_user_cmd_t *m, void *ctx)
+{
+    (void)rb, (void)ch;
+    app_t *a = ctx;
+    xb_proc_seq(&a->proc, &a->seq_user, m->seq);
+    act_core_on_user(&a->core, m);
+}
+
+static void on_paths(const lcm_recv_buf_t *rb, const char *ch, const xb_paths_t *m, void *ctx)
+{
+    (void)rb, (void)ch;
+    app_t *a = ctx;
+    act_core_on_paths(&a->core, m);
+}
+
+int main(int argc, char **argv)
+{
+    enum { TEAM = 1, IDS, CONFIG, PLANNER, NAME, URL, HELP };
+    static const struct option opts[] = {{"team", required_argument, 0, TEAM},    {"ids", required_argument, 0, IDS},
+                                         {"config", required_argument, 0, CONFIG}, {"planner", required_argument, 0, PLANNER},
+                                         {"name", required_argument, 0, NAME},    {"lcm-url", required_argument, 0, URL},
+                                         {"help", no_argument, 0, HELP},          {0, 0, 0, 0}};
+    int team = -1, c;
+    uint16_t ids = 0xFFFF;
+    const char *config = NULL, *planner = NULL, *name = NULL, *url = NULL;
+    while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (c) {
+        case TEAM:
+            team = strcasecmp(optarg, "YELLOW") == 0 ? 0 : strcasecmp(optarg, "BLUE") == 0 ? 1 : -2;
+            break;
+        case IDS:
+            if (parse_ids(optarg, &ids)) {
+                fprintf(stderr, "actions: bad --ids '%s' (e.g. 0,1,2 or 0-5, ids 0..15)\n", optarg);
+                return 2;
+            }
+            break;
+        case CONFIG: config = optarg; break;
+        case PLANNER: planner = optarg; break;
+        case NAME: name = optarg; break;
+        case URL: url = optarg; break;
+        case HELP: usage(stdout); return 0;
+        default: usage(stderr); return 2;
+        }
+    }
+    if (team < 0 || optind < argc) {
+        fprintf(stderr, team == -2 ? "actions: --team must be YELLOW or BLUE\n" : "actions: --team YELLOW|BLUE is required\n");
+        usage(stderr);
+        return 2;
+    }
+    char def_config[512], err[512];
+    snprintf(def_config, sizeof def_config, "%s/actions.cfg", xb_config_dir());
+    act_config_t cfg;
+    if (act_config_load(config ? config : def_config, &cfg, err, sizeof err)) {
+        fprintf(stderr, "actions: %s\n", err);
+        return 1;
+    }
+    if (planner) {
+        if (strcmp(planner, "bangbang") && strcmp(planner, "catalogue")) {
+            fprintf(stderr, "actions: --planner must be bangbang or catalogue\n");
+            return 2;
+        }
+        cfg.planner = strcmp(planner, "catalogue") == 0 ? ACT_PLANNER_CATALOGUE : ACT_PLANNER_BANGBANG;
+    }
+    static app_t a; /* large (the planner's tables): not on the stack */
+    const char *tn = team ? "BLUE" : "YELLOW";
+    char pname[64];
+    snprintf(pname, sizeof pname, "%s", name ? name : "");
+    if (!name)
+        snprintf(pname, sizeof pname, "actions-%s", tn);
+    if (xb_proc_init(&a.proc, pname, url))
+        return 1;
+    act_core_init(&a.core, &cfg, team, ids, pname, on_report, &a);
+    snprintf(a.ch_actions, sizeof a.ch_actions, "ACTIONS_%s", tn);
+    snprintf(a.ch_user, sizeof a.ch_user, "USER_%s", tn);
+    snprintf(a.ch_cmd, sizeof a.ch_cmd, "COMMANDS_%s", tn);
+    snprintf(a.ch_state, sizeof a.ch_state, "ACTION_STATE_%s", tn);
+    xb_objects_t_subscription_t *s1 = xb_objects_t_subscribe(a.proc.lcm, "OBJECTS", on_objects, &a);
+    xb_action_cmd_t_subscription_t *s2 = xb_action_cmd_t_subscribe(a.proc.lcm, a.ch_actions, on_actions, &a);
+    xb_user_cmd_t_subscription_t *s3 = xb_user_cmd_t_subscribe(a.proc.lcm, a.ch_user, on_user, &a);
+    xb_paths_t_subscription_t *s4 = xb_paths_t_subscribe(a.proc.lcm, "PATHS", on_paths, &a);
+    fprintf(stderr, "%s: robots 0x%04x, planner %s, config %s\n", pname, ids,
+            cfg.planner == ACT_PLANNER_CATALOGUE ? "catalogue" : "bangbang", config ? config : def_config);
+    const int rc = xb_proc_run(&a.proc);
+    xb_objects_t_unsubscribe(a.proc.lcm, s1); /* after the loop, never from a handler (DESIGN.md §7) */
+    xb_action_cmd_t_unsubscribe(a.proc.lcm, s2);
+    xb_user_cmd_t_unsubscribe(a.proc.lcm, s3);
+    xb_paths_t_unsubscribe(a.proc.lcm, s4);
+    act_core_free(&a.core);
+    xb_proc_destroy(&a.proc);
+    return rc ? 1 : 0;
+}

@@ -20,8 +20,9 @@ void act_config_defaults(act_config_t *c)
     c->turn_latency = 0.03;
     c->final_dist = 0.06;
     c->final_speed = 0.5;
-    c->mate_margin = 0.03;
+    c->mate_margin = 0.05;
     c->opponent_decel = 2.0;
+    c->opponent_react = 0.5;
     c->opponent_grow = 0.1;
     c->opponent_grow_max = 0.06;
     c->ball_margin = 0.06;
@@ -128,7 +129,8 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"ref_reset", 0, &c->ref_reset, 0}, {"pos_gain", 0, &c->pos_gain, 0}, {"angle_gain", 0, &c->angle_gain, 0},
             {"final_dist", 0, &c->final_dist, 0}, {"final_speed", 0, &c->final_speed, 0},
             {"turn_latency", 0, &c->turn_latency, 0}, {"mate_margin", 0, &c->mate_margin, 0},
-            {"opponent_decel", 0, &c->opponent_decel, 0}, {"opponent_grow", 0, &c->opponent_grow, 0},
+            {"opponent_decel", 0, &c->opponent_decel, 0},
+            {"opponent_react", 0, &c->opponent_react, 0}, {"opponent_grow", 0, &c->opponent_grow, 0},
             {"opponent_grow_max", 0, &c->opponent_grow_max, 0},
             {"ball_margin", 0, &c->ball_margin, 0}, {"ball_far_margin", 0, &c->ball_far_margin, 0},
             {"boundary_margin", 0, &c->boundary_margin, 0}, {"field_margin", 0, &c->field_margin, 0},

@@ -117,6 +117,7 @@ static int make_obstacles(act_core_t *c, int self, act_obstacle_t *obs)
             } else {
                 o->kind = ACT_OBS_BRAKING;
                 o->decel = team == c->team ? cfg->plan.amax : cfg->opponent_decel;
+                o->react = team == c->team ? 0 : cfg->opponent_react;
                 o->margin = cfg->margin;
                 o->grow = team == c->team ? 0.05 : cfg->opponent_grow;
                 o->grow_max = team == c->team ? 0.03 : cfg->opponent_grow_max;
@@ -209,7 +210,7 @@ static bool final_element(act_core_t *c, act_slot_t *s, const act_body_t *me, co
             return false;
         }
     const double since = (c->world.t - s->fin_t) * 1e-6;
-    const bool off = d > cfg->pos_tolerance * 0.6 || fabs(e) > cfg->angle_tolerance * 0.6;
+    const bool off = d > cfg->pos_tolerance * 0.5 || fabs(e) > cfg->angle_tolerance * 0.35;
     if (!s->fin_latched || (since > s->fin_T + 0.3 && off)) {
         xb_track_element_t el = {0};
         el.kind = XB_TRACK_ELEMENT_T_KIND_STRAIGHT;
@@ -224,13 +225,20 @@ static bool final_element(act_core_t *c, act_slot_t *s, const act_body_t *me, co
         s->fin_goal = g;
         s->fin_phi = o->gphi;
     }
+    s->have_plan = false; /* the next plan starts from the tracked state */
+    s->have_cmd = false;
+    c->st.planned++;
+    if (since > s->fin_T + 0.3 && !off) {
+        /* arrived and settled: motors off.  The firmware's controllers fight
+         * the carpet's stick-slip at rest and now and then spin a wheel up
+         * (docs/actions.md "Known limits"); standing, the robot needs none. */
+        cmd->level = XB_ROBOT_COMMAND_T_LEVEL_STOP;
+        return true;
+    }
     cmd->level = XB_ROBOT_COMMAND_T_LEVEL_TRACK;
     c->track[cmd->id] = s->fin_el;
     cmd->num_track = 1;
     cmd->track = &c->track[cmd->id];
-    s->have_plan = false; /* the next plan starts from the tracked state */
-    s->have_cmd = false;
-    c->st.planned++;
     return true;
 }
 

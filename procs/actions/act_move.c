@@ -35,7 +35,9 @@ void act_run_goto(const act_ctx_t *c, act_slot_t *s, act_out_t *o)
     const double tol = act_param(a, 1, c->cfg->pos_tolerance), atol = act_param(a, 2, c->cfg->angle_tolerance);
     plan_to(o, a->tx, a->ty, a->tphi, act_param(a, 0, 0));
     const double d = hypot(a->tx - c->me->x, a->ty - c->me->y), e = fabs(remainder(a->tphi - c->me->phi, 2 * PI));
-    if (d <= tol && e <= atol)
+    /* arrived = within the tolerances and standing (a robot passing through is not there) */
+    const bool still = hypot(c->me->vx, c->me->vy) < 0.05 && fabs(c->me->omega) < 0.1;
+    if (d <= tol && e <= atol && (still || s->phase == 1))
         act_phase(s, c->w->t, 1, "arrived", XB_ROBOT_ACTION_STATE_T_STATUS_DONE);
     else if (s->phase != 1 || d > 2 * tol || e > 2 * atol) /* hysteresis: noise does not flip DONE */
         act_phase(s, c->w->t, 0, "driving", XB_ROBOT_ACTION_STATE_T_STATUS_RUNNING);

@@ -17,8 +17,9 @@ void act_obstacle_at(const act_obstacle_t *o, double t, act_xy_t *p)
             p->y = o->p.y + (o->decel > 0 ? 0 : o->v.y * t);
             return;
         }
-        const double ts = fmin(t, speed / o->decel);
-        const double s = speed * ts - 0.5 * o->decel * ts * ts;
+        const double tr = o->kind == ACT_OBS_BRAKING ? fmin(t, o->react) : 0;
+        const double ts = fmin(t - tr, speed / o->decel);
+        const double s = speed * tr + speed * ts - 0.5 * o->decel * ts * ts;
         p->x = o->p.x + o->v.x / speed * s;
         p->y = o->p.y + o->v.y / speed * s;
         return;
@@ -116,7 +117,7 @@ void act_check_motion(const act_checker_t *c, const act_motion_t *m, double unti
     out->t_hit = INFINITY;
     out->what = ACT_HIT_NONE;
     out->min_gap = INFINITY;
-    for (int k = 0; k < c->n_t && c->t[k] <= until + 1e-9; k++) {
+    for (int k = 0; k < c->n_t && c->t[k] <= until + 1e-9 && c->t[k] <= out->t_hit + 1.0; k++) {
         act_xy_t p, v;
         act_motion_state(m, c->t[k], &p, &v);
         const float px = (float)p.x, py = (float)p.y;
@@ -126,20 +127,24 @@ void act_check_motion(const act_checker_t *c, const act_motion_t *m, double unti
             const float rr = c->rr[k][j];
             if (d2 >= rr + 0.25f) /* more than ~0.5 m clear: no need for the root */
                 continue;
-            const double gap = sqrt((double)d2) - sqrt((double)rr);
+            double gap = sqrt((double)d2) - sqrt((double)rr);
+            if (c->start_gap[j] < 0) /* overlapping at the start: only digging in counts */
+                gap = fmin(gap - c->start_gap[j] + ACT_DIG_IN, 0.5);
             if (gap < out->min_gap)
                 out->min_gap = gap;
-            if (gap < 0 && (c->start_gap[j] >= 0 || gap < c->start_gap[j] - ACT_DIG_IN)) {
+            if (gap < 0 && isinf(out->t_hit)) {
                 out->t_hit = c->t[k];
                 out->what = j;
-                return;
             }
         }
-        const double zc = act_zone_clearance(&c->zones, p);
-        if (zc < 0 && (c->start_zone >= 0 || zc < c->start_zone - ACT_DIG_IN)) {
+        double zc = act_zone_clearance(&c->zones, p);
+        if (c->start_zone < 0)
+            zc = fmin(zc - c->start_zone + ACT_DIG_IN, 0.5);
+        if (zc < out->min_gap)
+            out->min_gap = zc;
+        if (zc < 0 && isinf(out->t_hit)) {
             out->t_hit = c->t[k];
             out->what = ACT_HIT_ZONE;
-            return;
         }
     }
 }

@@ -1,9 +1,9 @@
 /* What a robot must not touch, and the check of a planned motion against it.
  *
  * Obstacles move: a team mate along its own planned motion (MOTION), an
- * opponent as a braking robot (BRAKING: it keeps its direction and slows at
- * `decel` until it stands; we cannot know its plan, so we assume it avoids
- * us by braking), the ball as a rolling ball (ROLLING), or they stand
+ * opponent as a braking robot (BRAKING: it keeps its velocity for a reaction
+ * time `react`, then slows at `decel` until it stands: we cannot know its
+ * plan, and a robot that does not see us keeps going at first), the ball as a rolling ball (ROLLING), or they stand
  * (STATIC).  Each has a body radius, a clearance margin, and a growth of
  * that margin per second of prediction (uncertainty of the forecast).
  * Zones are where the robot's centre may not go: outside the field
@@ -38,6 +38,7 @@ typedef struct {
     double grow;                /* extra clearance per second of prediction, m/s ... */
     double grow_max;            /* ... up to this, m */
     double decel;               /* BRAKING, ROLLING, m/s^2 */
+    double react;               /* BRAKING: s at constant velocity before it brakes */
     const act_motion_t *motion; /* MOTION: the mate's plan ... */
     double motion_t0;           /* ... whose time at our t = 0 is this */
 } act_obstacle_t;
@@ -65,7 +66,7 @@ typedef struct {
 typedef struct {
     double t_hit;     /* first collision, s (INFINITY: none within the horizon) */
     int what;         /* obstacle index, ACT_HIT_ZONE, or ACT_HIT_NONE */
-    double min_gap;   /* smallest gap over the checked samples, m */
+    double min_gap;   /* smallest gap (beyond the margins) up to 1 s after the first collision, m */
 } act_check_t;
 
 #define ACT_HIT_NONE (-1)

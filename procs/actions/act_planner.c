@@ -30,13 +30,23 @@ static double rnd(act_plan_memory_t *m) /* uniform [0, 1) */
 
 static bool is_free(const cand_t *c) { return isinf(c->c.t_hit); }
 
-/* a better than b: free first (earliest arrival), else the latest collision. */
+/* A free motion's cost: its arrival time, plus a penalty for grazing the
+ * clearances (the real robot deviates from the plan by centimetres). */
+#define GRAZE_GAP 0.05   /* m */
+#define GRAZE_COST 10.0  /* s per m closer than GRAZE_GAP */
+static double free_cost(const cand_t *c) { return c->m.T + GRAZE_COST * fmax(0, GRAZE_GAP - c->c.min_gap); }
+
+/* a better than b: free first (earliest arrival); of two that collide, the
+ * one that digs less deep into the clearances (a brush of the margin beats
+ * a crash), then the later collision. */
 static bool better(const cand_t *a, const cand_t *b)
 {
     if (is_free(a) != is_free(b))
         return is_free(a);
     if (is_free(a))
-        return a->m.T < b->m.T;
+        return free_cost(a) < free_cost(b);
+    if (fabs(a->c.min_gap - b->c.min_gap) > 0.005)
+        return a->c.min_gap > b->c.min_gap;
     if (fabs(a->c.t_hit - b->c.t_hit) > 1e-6)
         return a->c.t_hit > b->c.t_hit;
     return a->m.T < b->m.T;
@@ -115,6 +125,7 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
         bool found_via = false;
         cand_t via = best;
         via.c.t_hit = -1; /* any candidate beats it */
+        via.c.min_gap = -INFINITY;
         via.c.what = ACT_HIT_NONE;
         int count = 0;
         if (mem->have_sub && mem->switch_at > now + 0.02)
@@ -169,7 +180,7 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
             act_motion_direct(&brake.m, p0, v0, to, pp->vmax, pp->amax);
             check(pp, ck, &brake);
             out->candidates++;
-            if (brake.c.t_hit > best.c.t_hit + 1e-6) {
+            if (better(&brake, &best)) {
                 best = brake;
                 found_via = false;
                 out->result = ACT_PLAN_BRAKE;

@@ -5,25 +5,25 @@
 ACTIONS_MAINS := $(BUILD)/obj/procs/actions/main.o $(BUILD)/obj/procs/actions/actions_cmd_main.o
 ACTIONS_OBJS := $(filter-out $(ACTIONS_MAINS),$(call objs,procs/actions))
 ACTIONS_LIB := $(BUILD)/libactions.a
-$(BUILD)/obj/procs/actions/%.o: CFLAGS += -Iprocs/actions $(ROBOCON_CFLAGS)
-$(BUILD)/obj/procs/actions/%.o: CXXFLAGS += -Iprocs/actions $(ROBOCON_CFLAGS)
+$(BUILD)/obj/procs/actions/%.o: CFLAGS += -Iprocs/actions -Ifirmware
+$(BUILD)/obj/procs/actions/%.o: CXXFLAGS += -Iprocs/actions -Ifirmware
 # The catalogue checks the firmware's own track shapes (rc_track_point).
-ACTIONS_LINK = $(ACTIONS_LIB) $(ROBOCON_HOST_LIB) $(XB_LIBS) $(XB_LDLIBS)
+ACTIONS_LINK = $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS) $(XB_LDLIBS)
 
 $(ACTIONS_LIB): $(ACTIONS_OBJS)
 	@rm -f $@; ar rcs $@ $^
 
-$(BUILD)/bin/actions: $(BUILD)/obj/procs/actions/main.o $(ACTIONS_LIB) $(ROBOCON_HOST_LIB) $(XB_LIBS)
+$(BUILD)/bin/actions: $(BUILD)/obj/procs/actions/main.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
-$(BUILD)/bin/actions-cmd: $(BUILD)/obj/procs/actions/actions_cmd_main.o $(ACTIONS_LIB) $(ROBOCON_HOST_LIB) $(XB_LIBS)
+$(BUILD)/bin/actions-cmd: $(BUILD)/obj/procs/actions/actions_cmd_main.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
 BINS += $(BUILD)/bin/actions $(BUILD)/bin/actions-cmd
 
 # Unit tests of the library (C, Check).
 ACT_UNIT := $(patsubst procs/actions/test/%.c,$(BUILD)/test/%,$(wildcard procs/actions/test/test_act_*.c))
-$(ACT_UNIT): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACTIONS_LIB) $(ROBOCON_HOST_LIB) $(XB_LIBS)
+$(ACT_UNIT): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK) $(CHECK_LIBS)
 UNIT_TESTS += $(ACT_UNIT)
@@ -34,7 +34,9 @@ UNIT_TESTS += $(ACT_UNIT)
 ACT_LOOP_OBJ := $(BUILD)/obj/procs/actions/test/loop.o
 $(BUILD)/obj/procs/actions/test/%.o: CXXFLAGS += -Iprocs/sim -Iprocs/sim/render -Iprocs/tracker -Iprocs/radio
 ACT_LOOP_LINK = $(ACT_LOOP_OBJ) $(ACTIONS_LIB) $(BUILD)/libtracker.a $(BUILD)/libradio.a $(SIM_LINK)
-ACT_LOOP_DEPS = $(ACT_LOOP_OBJ) $(ACTIONS_LIB) $(BUILD)/libtracker.a $(BUILD)/libradio.a $(SIM_DEPS)
+# (this fragment is read before procs/sim's: its libraries are named here, not through SIM_DEPS)
+ACT_LOOP_DEPS := $(ACT_LOOP_OBJ) $(ACTIONS_LIB) $(BUILD)/libtracker.a $(BUILD)/libradio.a $(BUILD)/libsim.a \
+                 $(BUILD)/libsimrender.a $(BUILD)/librobocon-host.a $(XB_LIBS)
 ACT_LOOP_TESTS := $(patsubst procs/actions/test/%.cpp,$(BUILD)/test/%,$(wildcard procs/actions/test/test_act_loop_*.cpp))
 $(ACT_LOOP_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACT_LOOP_DEPS)
 	@mkdir -p $(@D)

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <check.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>

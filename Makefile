@@ -68,22 +68,25 @@ deps:
 
 # ---- generated LCM bindings (never committed) ----
 LCMTYPES := $(wildcard lcmtypes/*.lcm)
-$(GEN_STAMP): $(LCMTYPES) | $(DEPS_STAMP)
+$(GEN_STAMP): $(LCMTYPES) scripts/lcm-schema | $(DEPS_STAMP)
 	@rm -rf $(GEN) && mkdir -p $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java
 	lcm-gen -c --c-cpath $(GEN)/c --c-hpath $(GEN)/c $(LCMTYPES)
 	lcm-gen -x --cpp-hpath $(GEN)/cpp $(LCMTYPES)
 	lcm-gen -p --ppath $(GEN)/py $(LCMTYPES)
 	lcm-gen -j --jpath $(GEN)/java $(LCMTYPES)
+	scripts/lcm-schema lcmtypes $(GEN)/c
 	@touch $@
 
-GEN_C_SRCS = $(patsubst lcmtypes/%.lcm,$(GEN)/c/%.c,$(LCMTYPES))
+GEN_C_SRCS = $(patsubst lcmtypes/%.lcm,$(GEN)/c/%.c,$(LCMTYPES)) $(GEN)/c/xb_msg_schema.c
 GEN_C_OBJS = $(patsubst $(GEN)/c/%.c,$(BUILD)/obj/gen/%.o,$(GEN_C_SRCS))
 # Every generated file comes from the stamp's rule: a header listed in a .d file is then
 # regenerated before make compares its time with the object's.
 $(GEN)/c/%.c $(GEN)/c/%.h $(GEN)/cpp/xb/%.hpp: $(GEN_STAMP) ;
+# LCM's coretypes memcpy zero-length byte arrays from a NULL pointer (lcm_malloc(0)):
+# harmless, but UBSan's nonnull check would end every process on an empty array.
 $(BUILD)/obj/gen/%.o: $(GEN)/c/%.c $(GEN_STAMP)
 	@mkdir -p $(@D)
-	$(Q)$(CC) $(CFLAGS) -w -c $< -o $@
+	$(Q)$(CC) $(CFLAGS) $(if $(SANFLAGS),-fno-sanitize=nonnull-attribute) -w -c $< -o $@
 
 # ---- generic compile rules ----
 $(BUILD)/obj/%.o: %.c | $(GEN_STAMP)

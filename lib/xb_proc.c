@@ -5,11 +5,14 @@
 #include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/select.h>
 #include <time.h>
 #include <unistd.h>
 
+#include "xb_lockstep_t.h"
+#include "xb_msg_types.h"
 #include "xb_proc_status_t.h"
 
 /* The one piece of global state: a signal handler can reach nothing else. */
@@ -54,11 +57,18 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
+    const char *ls = getenv("XB_LOCKSTEP");
+    p->lockstep = ls && !strcmp(ls, "1");
     return 0;
 }
 
 void xb_proc_destroy(xb_proc_t *p)
 {
+    /* Released here, never from inside a handler (DESIGN.md §7). */
+    for (int i = 0; i < p->num_subs; i++)
+        if (p->subs[i].lcm_sub)
+            lcm_unsubscribe(p->lcm, p->subs[i].lcm_sub);
+    p->num_subs = 0;
     if (p->lcm)
         lcm_destroy(p->lcm);
     p->lcm = NULL;
@@ -86,6 +96,141 @@ int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq)
     p->messages_in++;
     p->window_in++;
     return missed;
+}
+
+/* The seq record of one sender on one channel; a full table recycles its
+ * entries in turn, so a flood of invented sender names cannot grow it. */
+static xb_seq_t *seq_of(xb_proc_t *p, const char *channel, const char *source)
+{
+    char key[sizeof p->seqs[0].key];
+    snprintf(key, sizeof key, "%s/%s", channel, source);
+    for (int i = 0; i < p->num_seqs; i++)
+        if (!strcmp(p->seqs[i].key, key))
+            return &p->seqs[i].seq;
+    xb_seq_key_t *k;
+    if (p->num_seqs < XB_MAX_SEQ_KEYS) {
+        k = &p->seqs[p->num_seqs++];
+    } else {
+        k = &p->seqs[p->next_seq_evict];
+        p->next_seq_evict = (p->next_seq_evict + 1) % XB_MAX_SEQ_KEYS;
+    }
+    memset(k, 0, sizeof *k);
+    snprintf(k->key, sizeof k->key, "%s", key);
+    return &k->seq;
+}
+
+/* Checks, counts and times one message; false if it must not be used. */
+static bool accept_message(xb_proc_t *p, const xb_msg_type_t *t, const char *channel, const void *data, int len)
+{
+    char why[256];
+    if (xb_msg_check(t, data, len, why, sizeof why) < 0) {
+        xb_proc_bad_input(p, "%s: %s", channel, why);
+        return false;
+    }
+    if (t->seq_at >= 0) {
+        char source[64];
+        xb_msg_sender(t, data, len, source, sizeof source);
+        xb_proc_seq(p, seq_of(p, channel, source), xb_msg_peek_i64(data, len, t->seq_at));
+    } else {
+        p->messages_in++;
+        p->window_in++;
+    }
+    if (p->max_skew_us > 0 && t->utime_at >= 0) {
+        int64_t skew = xb_msg_peek_i64(data, len, t->utime_at) - xb_proc_now(p);
+        if (skew > p->max_skew_us || skew < -p->max_skew_us) {
+            xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel, (double)skew * 1e-6,
+                              (double)p->max_skew_us * 1e-6);
+            return false;
+        }
+    }
+    return true;
+}
+
+static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    xb_proc_sub_t *s = user;
+    xb_proc_t *p = s->proc;
+    if (!accept_message(p, s->type, channel, rb->data, (int)rb->data_size))
+        return;
+    if (s->raw) {
+        s->raw(s->ctx, channel, rb->data, (int)rb->data_size, rb->recv_utime);
+        return;
+    }
+    void *msg = calloc(1, s->type->c_size);
+    if (!msg) {
+        xb_proc_bad_input(p, "%s: out of memory for a %s", channel, s->type->name);
+        return;
+    }
+    if (s->type->c_decode(rb->data, 0, (int)rb->data_size, msg) == (int)rb->data_size) {
+        s->fn(s->ctx, channel, msg, rb->recv_utime);
+        s->type->c_cleanup(msg);
+    } else {
+        xb_proc_bad_input(p, "%s: %s decoder disagrees with the schema", channel, s->type->name);
+    }
+    free(msg);
+}
+
+static int add_sub(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_msg_fn fn, xb_raw_fn raw, void *ctx)
+{
+    if (p->num_subs >= XB_MAX_SUBS) {
+        fprintf(stderr, "%s: more than %d subscriptions\n", p->name, XB_MAX_SUBS);
+        return -1;
+    }
+    xb_proc_sub_t *s = &p->subs[p->num_subs];
+    *s = (xb_proc_sub_t){p, t, fn, raw, ctx, NULL};
+    s->lcm_sub = lcm_subscribe(p->lcm, channel, on_lcm_message, s);
+    if (!s->lcm_sub) {
+        fprintf(stderr, "%s: cannot subscribe to %s\n", p->name, channel);
+        return -1;
+    }
+    p->num_subs++;
+    return 0;
+}
+
+int xb_proc_subscribe(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_msg_fn fn, void *ctx)
+{
+    return add_sub(p, channel, t, fn, NULL, ctx);
+}
+
+int xb_proc_subscribe_raw(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_raw_fn fn, void *ctx)
+{
+    return add_sub(p, channel, t, NULL, fn, ctx);
+}
+
+void xb_proc_queue_capacity(xb_proc_t *p, int n)
+{
+    if (p->num_subs > 0)
+        lcm_subscription_set_queue_capacity(p->subs[p->num_subs - 1].lcm_sub, n);
+}
+
+int xb_proc_publish(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, const void *msg)
+{
+    int n = t->c_encoded_size(msg);
+    void *buf = malloc((size_t)n);
+    int rc = -1;
+    if (buf && t->c_encode(buf, 0, n, msg) == n)
+        rc = lcm_publish(p->lcm, channel, buf, (unsigned)n);
+    free(buf);
+    if (rc == 0)
+        p->messages_out++;
+    else
+        fprintf(stderr, "%s: cannot publish a %s on %s\n", p->name, t->name, channel);
+    return rc;
+}
+
+int64_t xb_proc_now(const xb_proc_t *p)
+{
+    (void)p;
+    return xb_now_utime();
+}
+
+void xb_proc_answered(xb_proc_t *p, int64_t frame_utime)
+{
+    if (!p->lockstep)
+        return;
+    xb_lockstep_t m = {.utime = xb_proc_now(p), .seq = p->lockstep_seq++, .name = p->name,
+                       .kind = XB_LOCKSTEP_T_KIND_ANSWER, .frame_utime = frame_utime};
+    xb_proc_publish(p, "LOCKSTEP", XB_MSG(lockstep_t), &m);
 }
 
 int xb_proc_add_timer(xb_proc_t *p, double period_s, xb_timer_fn fn, void *ctx)

@@ -13,6 +13,10 @@ $(BUILD)/fuzz/fuzz_deframer: test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) lib/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_deframer
+$(BUILD)/fuzz/fuzz_msg: test/fuzz/fuzz_msg.c lib/xb_msg.c lib/xb_msg.h $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=nonnull-attribute -I$(GEN)/c -w -o $@ test/fuzz/fuzz_msg.c lib/xb_msg.c $(GEN_C_SRCS) $(LCM_LIBS)
+FUZZERS += $(BUILD)/fuzz/fuzz_msg
 .PHONY: fuzzers
 fuzzers: $(FUZZERS)
 

@@ -12,6 +12,7 @@
 #include "control_run.h"
 #include "teleop.h"
 #include "xb_objects_t.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_robot_cmd_t.h"
 
@@ -20,7 +21,6 @@ typedef struct {
     int team, id;
     char source[64], channel[32];
     int64_t seq;
-    xb_seq_t objects_seq;
     script_t script;
     control_run_t run;
     teleop_t teleop;
@@ -61,15 +61,14 @@ static void publish(control_t *c, const xb_robot_command_t *cmd, int64_t now)
     one.id = (int8_t)c->id;
     xb_robot_cmd_t msg = {.utime = now, .seq = c->seq++, .team = (int8_t)c->team, .source = c->source,
                           .num_commands = 1, .commands = &one};
-    xb_robot_cmd_t_publish(c->proc.lcm, c->channel, &msg);
-    c->proc.messages_out++;
+    xb_proc_publish(&c->proc, c->channel, XB_MSG(robot_cmd_t), &msg);
 }
 
-static void on_objects(const lcm_recv_buf_t *rbuf, const char *channel, const xb_objects_t *msg, void *user)
+static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf, (void)channel;
+    (void)channel, (void)recv_utime;
     control_t *c = user;
-    xb_proc_seq(&c->proc, &c->objects_seq, msg->seq);
+    const xb_objects_t *msg = m;
     for (int i = 0; i < msg->num_robots; i++) {
         const xb_robot_state_t *r = &msg->robots[i];
         if (r->team == c->team && r->id == c->id)
@@ -180,7 +179,10 @@ int main(int argc, char **argv)
     teleop_init(&c.teleop);
     if (c.use_teleop && duration > 0)
         c.end_utime = xb_now_utime() + (int64_t)(duration * 1e6);
-    xb_objects_t_subscription_t *sub = xb_objects_t_subscribe(c.proc.lcm, "OBJECTS", on_objects, &c);
+    if (xb_proc_subscribe(&c.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &c)) {
+        xb_proc_destroy(&c.proc);
+        return 1;
+    }
     xb_proc_add_timer(&c.proc, 1.0 / rate, on_tick, &c);
     struct termios saved;
     int raw = c.use_teleop && isatty(0) && tcgetattr(0, &saved) == 0;
@@ -195,7 +197,6 @@ int main(int argc, char **argv)
     int rc = xb_proc_run(&c.proc);
     xb_robot_command_t stop = {.level = XB_ROBOT_COMMAND_T_LEVEL_STOP};
     publish(&c, &stop, xb_now_utime()); /* never leave a robot driving */
-    xb_objects_t_unsubscribe(c.proc.lcm, sub); /* after the loop, never in a handler */
     if (raw)
         tcsetattr(0, TCSANOW, &saved);
     if (c.run.timeouts)

@@ -10,16 +10,11 @@
 #include "radio_core.h"
 #include "radio_link.h"
 #include "xb_params.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_radio_packet_t.h"
 
-#define MAX_SEQ_CHANNELS 32
 #define REPORT_LINES_PER_S 10
-
-typedef struct {
-    char name[64];
-    xb_seq_t seq;
-} chan_seq_t;
 
 typedef struct {
     xb_proc_t proc;
@@ -29,15 +24,10 @@ typedef struct {
     radio_link_t link;
     bool link_was_up;
     int64_t packets_seq;
-    xb_seq_t reply_seq;
-    chan_seq_t chans[MAX_SEQ_CHANNELS];
-    int num_chans;
     double stats_every;
     int64_t next_stats_utime, report_window_utime;
     int report_lines;
     uint8_t cycle_buf[RADIO_CYCLE_MAX_BYTES];
-    xb_robot_cmd_t_subscription_t *cmd_sub;
-    xb_radio_packet_t_subscription_t *reply_sub; /* --sim only */
 } radio_app_t;
 
 static void usage(FILE *f)
@@ -79,26 +69,11 @@ static void on_report(void *ctx, int count, const char *msg)
     a->proc.bad_input += count;
 }
 
-static xb_seq_t *channel_seq(radio_app_t *a, const char *channel)
+static void on_commands(void *ctx, const char *channel, const void *msg, int64_t recv_utime)
 {
-    for (int i = 0; i < a->num_chans; i++)
-        if (!strcmp(a->chans[i].name, channel))
-            return &a->chans[i].seq;
-    if (a->num_chans == MAX_SEQ_CHANNELS)
-        return NULL;
-    chan_seq_t *c = &a->chans[a->num_chans++];
-    snprintf(c->name, sizeof c->name, "%s", channel);
-    return &c->seq;
-}
-
-static void on_commands(const lcm_recv_buf_t *rbuf, const char *channel, const xb_robot_cmd_t *m, void *ctx)
-{
-    (void)rbuf;
+    (void)recv_utime;
     radio_app_t *a = ctx;
-    xb_seq_t *s = channel_seq(a, channel);
-    if (s)
-        xb_proc_seq(&a->proc, s, m->seq);
-    radio_core_commands(&a->core, channel, m, xb_now_utime());
+    radio_core_commands(&a->core, channel, msg, xb_now_utime());
 }
 
 static void publish_statuses(radio_app_t *a, const uint8_t *bytes, size_t n, int64_t now)
@@ -106,17 +81,16 @@ static void publish_statuses(radio_app_t *a, const uint8_t *bytes, size_t n, int
     xb_robot_status_t st[64];
     int k = radio_core_rx(&a->core, bytes, n, now, st, 64);
     for (int i = 0; i < k; i++) {
-        xb_robot_status_t_publish(a->proc.lcm, "STATUS", &st[i]);
-        a->proc.messages_out++;
+        xb_proc_publish(&a->proc, "STATUS", XB_MSG(robot_status_t), &st[i]);
     }
 }
 
-static void on_reply(const lcm_recv_buf_t *rbuf, const char *channel, const xb_radio_packet_t *m, void *ctx)
+static void on_reply(void *ctx, const char *channel, const void *msg, int64_t recv_utime)
 {
-    (void)rbuf;
     (void)channel;
+    (void)recv_utime;
     radio_app_t *a = ctx;
-    xb_proc_seq(&a->proc, &a->reply_seq, m->seq);
+    const xb_radio_packet_t *m = msg;
     if (m->num_bytes % XB_FRAME_LEN)
         xb_proc_bad_input(&a->proc, "PACKETS_REPLY: %d bytes, not a multiple of %d (decoding them anyway)",
                           m->num_bytes, XB_FRAME_LEN);
@@ -161,8 +135,7 @@ static void on_cycle(void *ctx, int64_t now)
     if (a->sim) {
         if (n) {
             xb_radio_packet_t m = {.utime = now, .seq = a->packets_seq++, .num_bytes = (int32_t)n, .bytes = buf};
-            xb_radio_packet_t_publish(a->proc.lcm, "PACKETS", &m);
-            a->proc.messages_out++;
+            xb_proc_publish(&a->proc, "PACKETS", XB_MSG(radio_packet_t), &m);
         }
     } else {
         serial_cycle(a, buf, n, now);
@@ -262,9 +235,9 @@ static int setup(radio_app_t *a, const radio_opts_t *o)
     }
     if (xb_proc_init(&a->proc, "radio", o->lcm_url))
         return -1;
-    a->cmd_sub = xb_robot_cmd_t_subscribe(a->proc.lcm, "COMMANDS_.*", on_commands, a);
-    if (a->sim)
-        a->reply_sub = xb_radio_packet_t_subscribe(a->proc.lcm, "PACKETS_REPLY", on_reply, a);
+    if (xb_proc_subscribe(&a->proc, "COMMANDS_.*", XB_MSG(robot_cmd_t), on_commands, a) ||
+        (a->sim && xb_proc_subscribe(&a->proc, "PACKETS_REPLY", XB_MSG(radio_packet_t), on_reply, a)))
+        return -1;
     return xb_proc_add_timer(&a->proc, a->cfg.cycle, on_cycle, a);
 }
 
@@ -278,9 +251,6 @@ int main(int argc, char **argv)
         return 1;
     int rc = xb_proc_run(&app.proc);
     print_stats(&app);
-    xb_robot_cmd_t_unsubscribe(app.proc.lcm, app.cmd_sub); /* after the loop, never in a handler */
-    if (app.reply_sub)
-        xb_radio_packet_t_unsubscribe(app.proc.lcm, app.reply_sub);
     if (!app.sim)
         radio_link_close(&app.link);
     xb_proc_destroy(&app.proc);

@@ -14,6 +14,7 @@
 #include "runner.h"
 
 extern "C" {
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_radio_packet_t.h"
 }
@@ -127,7 +128,6 @@ struct App {
     xb_proc_t proc;
     std::unique_ptr<Runner> runner;
     std::unique_ptr<LcmSink> sink;
-    xb_seq_t packets_seq = {0, false};
     uint64_t rx_dropped = 0;  // radio bytes the robots' receive rings had no room for
     std::chrono::steady_clock::time_point wall0;
     int64_t sim0_us = 0;
@@ -138,11 +138,11 @@ int64_t micros_since(std::chrono::steady_clock::time_point t0)
     return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void on_packets(const lcm_recv_buf_t *, const char *channel, const xb_radio_packet_t *m, void *ctx)
+void on_packets(void *ctx, const char *channel, const void *msg, int64_t)
 {
     App *a = static_cast<App *>(ctx);
-    xb_proc_seq(&a->proc, &a->packets_seq, m->seq);
-    if (m->num_bytes < 0 || m->num_bytes % XB_FRAME_LEN != 0) {
+    const xb_radio_packet_t *m = static_cast<const xb_radio_packet_t *>(msg);
+    if (m->num_bytes % XB_FRAME_LEN != 0) {
         xb_proc_bad_input(&a->proc, "%s: %d bytes, not a multiple of %d (sync + 12-byte packet)", channel,
                           m->num_bytes, XB_FRAME_LEN);
         return;
@@ -225,7 +225,10 @@ int main(int argc, char **argv)
         return 1;
     }
     a.sink = std::make_unique<LcmSink>(&a.proc, !a.opt.render || a.opt.detections);
-    xb_radio_packet_t_subscription_t *sub = xb_radio_packet_t_subscribe(a.proc.lcm, "PACKETS", on_packets, &a);
+    if (xb_proc_subscribe(&a.proc, "PACKETS", XB_MSG(radio_packet_t), on_packets, &a)) {
+        xb_proc_destroy(&a.proc);
+        return 1;
+    }
     // The clock starts with the loop, not before the renderer's set-up.
     if (!a.opt.have_epoch)
         a.runner->set_epoch(xb_now_utime());
@@ -234,7 +237,6 @@ int main(int argc, char **argv)
     fprintf(stderr, "sim: %s, %d robots, speed %g%s\n", a.opt.scenario.c_str(), a.runner->world().num_robots(),
             a.opt.speed, a.opt.render ? ", rendering" : "");
     const int rc = xb_proc_run(&a.proc);
-    xb_radio_packet_t_unsubscribe(a.proc.lcm, sub);  // after the loop, never from a handler (DESIGN.md §7)
     xb_proc_destroy(&a.proc);
     return rc ? 1 : 0;
 }

@@ -14,7 +14,7 @@ $(BUILD)/bin/lcm-dump: procs/tools/lcm-dump/lcm-dump.sh $(BUILD)/lcm-dump.jar
 BINS += $(BUILD)/bin/lcm-dump
 
 # Publishes encoded messages from files after checking the C bindings reproduce them.
-$(BUILD)/bin/xb-lcm-send: $(BUILD)/obj/procs/tools/xb-lcm-send.o $(BUILD)/obj/procs/tools/xb_types_table.o $(XB_LIBS)
+$(BUILD)/bin/xb-lcm-send: $(BUILD)/obj/procs/tools/xb-lcm-send.o $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $(filter %.o,$^) $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-lcm-send

@@ -1,9 +1,11 @@
 /* xb-lcm-send: publishes encoded messages read from files.
  *   xb-lcm-send [--lcm-url URL] CHANNEL=FILE...
  * Each file holds one encoded message of a project type (fingerprint
- * first).  It is decoded and re-encoded with the generated C bindings and
- * published only if the bytes come out identical, so the tool both injects
- * messages and checks the C bindings against whoever wrote the file. */
+ * first).  It is checked against the schema (lib/xb_msg.h), decoded and
+ * re-encoded with the generated C bindings and published only if the bytes
+ * come out identical, so the tool both injects messages and checks the C
+ * bindings against whoever wrote the file.  (Malformed messages for probes
+ * are sent with --raw.) */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,13 +13,14 @@
 
 #include <lcm/lcm.h>
 
-#include "xb_types_table.h"
+#include "xb_msg.h"
 
 static void usage(FILE *f)
 {
-    fprintf(f, "usage: xb-lcm-send [--lcm-url URL] CHANNEL=FILE...\n"
+    fprintf(f, "usage: xb-lcm-send [--lcm-url URL] [--raw] CHANNEL=FILE...\n"
                "Publishes each FILE (one encoded xb message) on CHANNEL after checking that\n"
-               "the C bindings decode and re-encode it to the same bytes.\n");
+               "it is well-formed and the C bindings decode and re-encode it to the same bytes.\n"
+               "  --raw   publish the bytes unchecked (robustness probes)\n");
 }
 
 static unsigned char *read_file(const char *path, long *len)
@@ -37,7 +40,30 @@ static unsigned char *read_file(const char *path, long *len)
     return buf;
 }
 
-static int send_one(lcm_t *lcm, const char *arg)
+/* 0 when buf is a well-formed message whose C decode + encode gives the same bytes. */
+static int roundtrip_check(const void *buf, int len, char *why, size_t why_len)
+{
+    const xb_msg_type_t *t = xb_msg_type_of(buf, len);
+    if (!t) {
+        snprintf(why, why_len, "unknown type fingerprint");
+        return -1;
+    }
+    void *m = calloc(1, t->c_size);
+    if (!m || xb_msg_decode(t, buf, len, m, why, why_len) < 0) {
+        free(m);
+        return -1;
+    }
+    void *out = malloc((size_t)len);
+    int same = out && t->c_encoded_size(m) == len && t->c_encode(out, 0, len, m) == len && !memcmp(out, buf, (size_t)len);
+    if (!same)
+        snprintf(why, why_len, "C bindings do not reproduce the bytes of the %s", t->name);
+    free(out);
+    xb_msg_free(t, m);
+    free(m);
+    return same ? 0 : -1;
+}
+
+static int send_one(lcm_t *lcm, const char *arg, int raw)
 {
     const char *eq = strchr(arg, '=');
     if (!eq || eq == arg) {
@@ -52,12 +78,12 @@ static int send_one(lcm_t *lcm, const char *arg)
         fprintf(stderr, "xb-lcm-send: cannot read %s\n", eq + 1);
         return -1;
     }
-    int rc = xb_types_roundtrip_check(buf, (int)len);
+    char why[256] = "";
+    int rc = raw ? 0 : roundtrip_check(buf, (int)len, why, sizeof why);
     if (rc == 0)
         rc = lcm_publish(lcm, channel, buf, (unsigned)len);
     else
-        fprintf(stderr, "xb-lcm-send: %s: %s\n", eq + 1,
-                rc == XB_TYPES_UNKNOWN ? "unknown type fingerprint" : "C bindings do not reproduce the bytes");
+        fprintf(stderr, "xb-lcm-send: %s: %s\n", eq + 1, why);
     free(buf);
     return rc;
 }
@@ -65,11 +91,15 @@ static int send_one(lcm_t *lcm, const char *arg)
 int main(int argc, char **argv)
 {
     const char *url = NULL;
-    static const struct option opts[] = {{"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'}, {0}};
+    int raw = 0;
+    static const struct option opts[] = {
+        {"lcm-url", required_argument, 0, 'u'}, {"raw", no_argument, 0, 'r'}, {"help", no_argument, 0, 'h'}, {0}};
     int c;
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         if (c == 'u')
             url = optarg;
+        else if (c == 'r')
+            raw = 1;
         else {
             usage(c == 'h' ? stdout : stderr);
             return c == 'h' ? 0 : 2;
@@ -86,7 +116,7 @@ int main(int argc, char **argv)
     }
     int failed = 0;
     for (int i = optind; i < argc; i++)
-        failed |= send_one(lcm, argv[i]) != 0;
+        failed |= send_one(lcm, argv[i], raw) != 0;
     lcm_destroy(lcm);
     return failed ? 1 : 0;
 }

@@ -11,6 +11,7 @@
 #include <time.h>
 
 #include "xb_objects_t.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_proc_status_t.h"
 
@@ -44,10 +45,11 @@ static seen_t *find(monitor_t *m, const char *name)
     return s;
 }
 
-static void on_status(const lcm_recv_buf_t *rb, const char *ch, const xb_proc_status_t *msg, void *user)
+static void on_status(void *user, const char *ch, const void *msgp, int64_t recv_utime)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv_utime;
     monitor_t *m = user;
+    const xb_proc_status_t *msg = msgp;
     if (!strcmp(msg->name, m->proc.name))
         return;
     seen_t *s = find(m, msg->name);
@@ -60,10 +62,11 @@ static void on_status(const lcm_recv_buf_t *rb, const char *ch, const xb_proc_st
     snprintf(s->last_error, sizeof s->last_error, "%s", msg->last_error);
 }
 
-static void on_objects(const lcm_recv_buf_t *rb, const char *ch, const xb_objects_t *msg, void *user)
+static void on_objects(void *user, const char *ch, const void *msgp, int64_t recv_utime)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv_utime;
     monitor_t *m = user;
+    const xb_objects_t *msg = msgp;
     m->latency = msg->latency;
     m->objects_utime = xb_now_utime();
 }
@@ -121,12 +124,13 @@ int main(int argc, char **argv)
     }
     if (xb_proc_init(&m.proc, "xb-monitor", url))
         return 1;
-    xb_proc_status_t_subscription_t *s1 = xb_proc_status_t_subscribe(m.proc.lcm, "PROC_STATUS", on_status, &m);
-    xb_objects_t_subscription_t *s2 = xb_objects_t_subscribe(m.proc.lcm, "OBJECTS", on_objects, &m);
+    if (xb_proc_subscribe(&m.proc, "PROC_STATUS", XB_MSG(proc_status_t), on_status, &m) ||
+        xb_proc_subscribe(&m.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &m)) {
+        xb_proc_destroy(&m.proc);
+        return 1;
+    }
     xb_proc_add_timer(&m.proc, 1.0, print_line, &m);
     int rc = xb_proc_run(&m.proc);
-    xb_proc_status_t_unsubscribe(m.proc.lcm, s1);
-    xb_objects_t_unsubscribe(m.proc.lcm, s2);
     xb_proc_destroy(&m.proc);
     return rc ? 1 : 0;
 }

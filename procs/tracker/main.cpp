@@ -8,59 +8,60 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <lcm/lcm-cpp.hpp>
 #include <string>
 
 #include "log_replay.h"
 #include "tracker_io.h"
+#include "xb_msg.hpp"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 
 namespace {
 
 struct App {
     xb_proc_t proc;
-    lcm::LCM *lcm;
     xbt::Tracker *tracker;
     bool wall_clock;
-    xb_seq_t seq_det, seq_cmd[2];
 
-    /* Raw handlers: the typed ones of lcm-cpp would let a decoder exception
-     * (a malformed count) end the process. */
+    /* The harness hands over checked bytes (xb_proc_subscribe_raw), so the
+     * C++ decoders below cannot fail or allocate beyond the message. */
     template <typename T>
-    bool decode(const lcm::ReceiveBuffer *rb, const std::string &chan, T *msg)
+    bool decode(const void *data, int len, const char *chan, T *msg)
     {
         std::string why;
-        if (xbt::decode_input(rb->data, (int)rb->data_size, msg, &why))
+        if (xb::checked_decode(data, len, msg, &why))
             return true;
-        xb_proc_bad_input(&proc, "%s: %s", chan.c_str(), why.c_str());
+        xb_proc_bad_input(&proc, "%s: %s", chan, why.c_str());
         return false;
     }
 
-    void on_detections(const lcm::ReceiveBuffer *rb, const std::string &chan)
+    static void on_detections(void *ctx, const char *chan, const void *data, int len, int64_t)
     {
+        App *a = static_cast<App *>(ctx);
         xb::detections_t d;
-        if (!decode(rb, chan, &d))
+        if (!a->decode(data, len, chan, &d))
             return;
-        xb_proc_seq(&proc, &seq_det, d.seq);
         std::vector<std::string> problems;
-        int64_t now = wall_clock ? xb_now_utime() : d.utime;
-        xbt::tracker_feed(tracker, d, now, &problems, [this](const char *channel, const auto &msg) {
-            lcm->publish(channel, &msg);
-            proc.messages_out++;
+        int64_t now = a->wall_clock ? xb_now_utime() : d.utime;
+        xbt::tracker_feed(a->tracker, d, now, &problems, [a](const char *channel, const auto &msg) {
+            std::vector<uint8_t> buf(msg.getEncodedSize());
+            msg.encode(buf.data(), 0, (int)buf.size());
+            lcm_publish(a->proc.lcm, channel, buf.data(), (unsigned)buf.size());
+            a->proc.messages_out++;
         });
         for (const std::string &p : problems)
-            xb_proc_bad_input(&proc, "DETECTIONS %s", p.c_str());
+            xb_proc_bad_input(&a->proc, "DETECTIONS %s", p.c_str());
     }
 
-    void on_commands(const lcm::ReceiveBuffer *rb, const std::string &chan)
+    static void on_commands(void *ctx, const char *chan, const void *data, int len, int64_t)
     {
+        App *a = static_cast<App *>(ctx);
         xb::robot_cmd_t c;
         std::string problem;
-        if (!decode(rb, chan, &c))
+        if (!a->decode(data, len, chan, &c))
             return;
-        xb_proc_seq(&proc, &seq_cmd[chan == "COMMANDS_BLUE"], c.seq);
-        if (!tracker->add_commands(c, &problem))
-            xb_proc_bad_input(&proc, "%s: %s", chan.c_str(), problem.c_str());
+        if (!a->tracker->add_commands(c, &problem))
+            xb_proc_bad_input(&a->proc, "%s: %s", chan, problem.c_str());
     }
 };
 
@@ -130,14 +131,14 @@ int main(int argc, char **argv)
     App app{};
     if (xb_proc_init(&app.proc, "tracker", url) != 0)
         return 1;
-    lcm::LCM lcm(app.proc.lcm);
     xbt::Tracker tracker(cfg);
-    app.lcm = &lcm;
     app.tracker = &tracker;
     app.wall_clock = wall;
-    lcm.subscribe("DETECTIONS", &App::on_detections, &app);
-    lcm.subscribe("COMMANDS_YELLOW", &App::on_commands, &app);
-    lcm.subscribe("COMMANDS_BLUE", &App::on_commands, &app);
+    if (xb_proc_subscribe_raw(&app.proc, "DETECTIONS", XB_MSG(detections_t), App::on_detections, &app) ||
+        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app)) {
+        xb_proc_destroy(&app.proc);
+        return 1;
+    }
     int rc = xb_proc_run(&app.proc);
     xb_proc_destroy(&app.proc);
     return rc == 0 ? 0 : 1;

@@ -13,46 +13,17 @@
 #include <vector>
 
 #include "tracker_core.h"
+#include "xb_msg.hpp"
 
 namespace xbt {
 
-/* The counts of an encoded detections_t against its length (every robot
- * and ball entry takes 52 bytes), before the decoder allocates for them. */
-inline bool counts_fit(const xb::detections_t *, const void *data, int len)
-{
-    const uint8_t *b = static_cast<const uint8_t *>(data);
-    auto i32 = [b](int at) { return (int32_t)((uint32_t)b[at] << 24 | b[at + 1] << 16 | b[at + 2] << 8 | b[at + 3]); };
-    const int64_t entry = 52, robots_at = 34;
-    if (len < robots_at + 4)
-        return false;
-    int64_t nr = i32(robots_at), balls_at = robots_at + 4 + entry * nr;
-    if (nr < 0 || balls_at + 4 > len)
-        return false;
-    int64_t nb = i32((int)balls_at);
-    return nb >= 0 && balls_at + 4 + entry * nb <= len;
-}
-
-template <typename T>
-bool counts_fit(const T *, const void *, int) { return true; }
-
-/* The generated decoders size their arrays from the counts in the message:
- * a negative or absurd count throws (length_error, bad_alloc).  Returns
- * false with the reason in *why instead. */
+/* Every input is decoded through the schema check of lib/xb_msg.h (one code
+ * path for all processes): a negative or absurd count is a false return with
+ * the reason in *why, never an exception or a huge allocation. */
 template <typename T>
 bool decode_input(const void *data, int len, T *out, std::string *why)
 {
-    if (!counts_fit(out, data, len)) {
-        *why = "counts do not fit the message length";
-        return false;
-    }
-    try {
-        if (out->decode(data, 0, len) >= 0)
-            return true;
-        *why = "cannot decode (wrong type, truncated or bad counts)";
-    } catch (const std::exception &e) {
-        *why = std::string("cannot decode: ") + e.what();
-    }
-    return false;
+    return xb::checked_decode(data, len, out, why);
 }
 
 template <typename Out>

@@ -6,6 +6,7 @@
 
 #include "pipeline.hpp"
 #include "teach.hpp"
+#include "xb_msg_types.h"
 
 namespace xbv {
 
@@ -23,8 +24,9 @@ static bool load_log_frame(const LabelledImage &li, cv::Mat &rgb, std::string &e
         bool mine = li.channel == ev->channel && seen++ == li.frame_index;
         if (mine) {
             xb_frame_t f;
-            if (xb_frame_t_decode(ev->data, 0, ev->datalen, &f) < 0) {
-                err = "LCM log '" + li.log_path + "': event " + std::to_string(ev->eventnum) + " is no xb.frame_t";
+            char why[256];
+            if (xb_msg_decode(XB_MSG(frame_t), ev->data, ev->datalen, &f, why, sizeof why) < 0) {
+                err = "LCM log '" + li.log_path + "': event " + std::to_string(ev->eventnum) + ": " + why;
             } else {
                 std::string why = check_frame(f, f.width, f.height);
                 ok = why.empty() && frame_to_rgb(f, rgb, why);

@@ -13,6 +13,7 @@
 
 #include "pipeline.hpp"
 #include "teach.hpp"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 
 namespace {
@@ -111,16 +112,15 @@ struct Vision {
     xb_proc_t proc;
     std::unique_ptr<xbv::Pipeline> pipe;
     Options opt;
-    xb_seq_t frame_seq{};
     int64_t seg_seq = 0, det_seq = 0;
 };
 
-void on_frame(const lcm_recv_buf_t *, const char *, const xb_frame_t *msg, void *user)
+void on_frame(void *user, const char *, const void *m, int64_t)
 {
     Vision *v = static_cast<Vision *>(user);
+    const xb_frame_t *msg = static_cast<const xb_frame_t *>(m);
     if (v->opt.camera_id >= 0 && msg->camera_id != v->opt.camera_id)
         return; /* another camera's frame: its own vision process handles it */
-    xb_proc_seq(&v->proc, &v->frame_seq, msg->seq);
     std::string err;
     if (!v->pipe->process_frame(*msg, err)) {
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
@@ -132,15 +132,13 @@ void on_frame(const lcm_recv_buf_t *, const char *, const xb_frame_t *msg, void 
         v->pipe->fill_segments(*msg, &seg);
         seg.utime = now;
         seg.seq = v->seg_seq++;
-        xb_segments_t_publish(v->proc.lcm, v->opt.seg_ch.c_str(), &seg);
-        v->proc.messages_out++;
+        xb_proc_publish(&v->proc, v->opt.seg_ch.c_str(), XB_MSG(segments_t), &seg);
     }
     xb_detections_t det{};
     v->pipe->fill_detections(*msg, &det);
     det.utime = now;
     det.seq = v->det_seq++;
-    xb_detections_t_publish(v->proc.lcm, v->opt.det_ch.c_str(), &det);
-    v->proc.messages_out++;
+    xb_proc_publish(&v->proc, v->opt.det_ch.c_str(), XB_MSG(detections_t), &det);
 }
 } // namespace
 
@@ -174,11 +172,13 @@ int main(int argc, char **argv)
     v.pipe = std::make_unique<xbv::Pipeline>(cam, lut, po);
     if (xb_proc_init(&v.proc, "vision", v.opt.url.empty() ? nullptr : v.opt.url.c_str()))
         return 1;
-    xb_frame_t_subscription_t *sub = xb_frame_t_subscribe(v.proc.lcm, v.opt.frame_ch.c_str(), on_frame, &v);
+    if (xb_proc_subscribe(&v.proc, v.opt.frame_ch.c_str(), XB_MSG(frame_t), on_frame, &v)) {
+        xb_proc_destroy(&v.proc);
+        return 1;
+    }
     /* The newest frame wins: a slow moment drops old frames instead of queueing them. */
-    xb_frame_t_subscription_set_queue_capacity(sub, 2);
+    xb_proc_queue_capacity(&v.proc, 2);
     int rc = xb_proc_run(&v.proc);
-    xb_frame_t_unsubscribe(v.proc.lcm, sub); /* outside any handler, as LCM 1.3.1 needs */
     xb_proc_destroy(&v.proc);
     return rc ? 1 : 0;
 }

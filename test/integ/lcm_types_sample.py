@@ -23,6 +23,8 @@ CHANNEL_TYPES = {
     "PATHS": "paths_t", "ACTIONS_YELLOW": "action_cmd_t", "COMMANDS_BLUE": "robot_cmd_t",
     "PACKETS": "radio_packet_t", "STATUS": "robot_status_t", "USER_YELLOW": "user_cmd_t",
     "FORMATION_BLUE": "formation_t", "SIM_TRUTH": "sim_truth_t", "PROC_STATUS": "proc_status_t",
+    "CLOCK": "clock_t", "LOCKSTEP": "lockstep_t", "REFEREE": "referee_t", "ACTION_STATE_YELLOW": "action_state_t",
+    "REGIE_STATE_BLUE": "regie_state_t", "SIM_CONTROL": "sim_control_t",
 }
 INT_RANGE = {"int8_t": 127, "int16_t": 32767, "int32_t": 2**31 - 1, "int64_t": 2**63 - 1, "byte": 255}
 FIELD_RE = re.compile(r"^\s*([\w.]+)\s+(\w+)\s*((?:\[\s*\w+\s*\])*)\s*;")
@@ -71,6 +73,7 @@ class Filler:
         obj = getattr(mod, tname)()
         expected = {}
         sizes = {}
+        counts = {d[0] for _, _, d in self.types[tname] if d and not d[0].isdigit()}
         for ftype, fname, dims in self.types[tname]:
             if dims:
                 count = int(dims[0]) if dims[0].isdigit() else sizes[dims[0]]
@@ -88,7 +91,7 @@ class Filler:
                 v, e = self.value(ftype)
                 if ftype in INT_RANGE and ftype != "byte":
                     # array length fields: small, so arrays stay short
-                    v = e = 2 + self.n % 2 if fname.startswith(("num_", "size")) else v
+                    v = e = 2 + self.n % 2 if fname in counts else v
                     sizes[fname] = v
                 setattr(obj, fname, v)
                 expected[fname] = e

@@ -19,6 +19,7 @@ start_logger() {
     local log=$1; shift
     lcm-logger --quiet "$@" "$log" >"$WORK/logger.out" 2>&1 &
     LOGGER_PID=$!
+    PIDS+=("$LOGGER_PID") # a test that fails before stop_logger must not wait for it forever
     sleep 0.5
 }
 

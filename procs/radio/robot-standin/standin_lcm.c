@@ -4,13 +4,21 @@
 #include <string.h>
 #include <sys/time.h>
 
+#include "xb_msg_types.h"
 #include "xb_radio_packet_t.h"
 
-static void on_packets(const lcm_recv_buf_t *rb, const char *ch, const xb_radio_packet_t *m, void *ctx)
+/* Checked decoding (lib/xb_msg.h): a malformed PACKETS message is dropped. */
+static void on_packets(const lcm_recv_buf_t *rb, const char *ch, void *ctx)
 {
-    (void)rb;
-    (void)ch;
     standin_lcm_t *l = ctx;
+    xb_radio_packet_t msg;
+    char why[256];
+    if (xb_msg_decode(XB_MSG(radio_packet_t), rb->data, (int)rb->data_size, &msg, why, sizeof why) < 0) {
+        fprintf(stderr, "robocon-tty: %s: %s\n", ch, why);
+        l->bad++;
+        return;
+    }
+    const xb_radio_packet_t *m = &msg;
     size_t n = (size_t)m->num_bytes, room = l->fifo_cap - *l->fifo_len;
     if (n > room) {
         l->dropped += (int64_t)(n - room);
@@ -19,6 +27,7 @@ static void on_packets(const lcm_recv_buf_t *rb, const char *ch, const xb_radio_
     memcpy(l->fifo + *l->fifo_len, m->bytes, n);
     *l->fifo_len += n;
     l->packets_in++;
+    xb_msg_free(XB_MSG(radio_packet_t), &msg);
 }
 
 int standin_lcm_open(standin_lcm_t *l, const char *url, uint8_t *fifo, size_t *fifo_len, size_t cap)
@@ -32,7 +41,7 @@ int standin_lcm_open(standin_lcm_t *l, const char *url, uint8_t *fifo, size_t *f
     l->fifo = fifo;
     l->fifo_len = fifo_len;
     l->fifo_cap = cap;
-    l->sub = xb_radio_packet_t_subscribe(l->lcm, "PACKETS", on_packets, l);
+    l->sub = lcm_subscribe(l->lcm, "PACKETS", on_packets, l);
     return 0;
 }
 
@@ -54,7 +63,7 @@ void standin_lcm_reply(standin_lcm_t *l, const uint8_t *bytes, size_t n)
 void standin_lcm_close(standin_lcm_t *l)
 {
     if (l->lcm) {
-        xb_radio_packet_t_unsubscribe(l->lcm, l->sub);
+        lcm_unsubscribe(l->lcm, l->sub);
         lcm_destroy(l->lcm);
     }
     l->lcm = NULL;

@@ -11,10 +11,10 @@
 
 typedef struct {
     lcm_t *lcm;
-    xb_radio_packet_t_subscription_t *sub;
+    lcm_subscription_t *sub;
     uint8_t *fifo;      /* where received bytes are appended */
     size_t *fifo_len, fifo_cap;
-    int64_t seq, packets_in, dropped;
+    int64_t seq, packets_in, dropped, bad;
 } standin_lcm_t;
 
 /* 0, or -1 after a one-line error. */

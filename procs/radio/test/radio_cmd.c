@@ -11,6 +11,7 @@
 #include <sys/select.h>
 
 #include "radio_cmd_parse.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_robot_cmd_t.h"
 #include "xb_robot_status_t.h"
@@ -50,11 +51,12 @@ static void usage(FILE *f)
             "  --lcm-url URL\n");
 }
 
-static void on_status(const lcm_recv_buf_t *rb, const char *ch, const xb_robot_status_t *s, void *ctx)
+static void on_status(void *ctx, const char *ch, const void *msg, int64_t recv_utime)
 {
-    (void)rb;
     (void)ch;
+    (void)recv_utime;
     cmd_app_t *a = ctx;
+    const xb_robot_status_t *s = msg;
     a->statuses++;
     if (a->print_status)
         printf("status team=%d id=%d level=%d watchdog=%d ball=%d busy=%d battery=%.1f accepted=%d rejected=%d "
@@ -174,10 +176,12 @@ int main(int argc, char **argv)
     xb_proc_t p;
     if (xb_proc_init(&p, "radio-cmd", url))
         return 1;
-    xb_robot_status_t_subscription_t *sub = xb_robot_status_t_subscribe(p.lcm, "STATUS", on_status, &a);
+    if (xb_proc_subscribe(&p, "STATUS", XB_MSG(robot_status_t), on_status, &a)) {
+        xb_proc_destroy(&p);
+        return 1;
+    }
     setvbuf(stdout, NULL, _IOLBF, 0);
     run(&a, &p);
-    xb_robot_status_t_unsubscribe(p.lcm, sub);
     if (a.log)
         fclose(a.log);
     xb_proc_destroy(&p);

@@ -52,7 +52,7 @@ static Centroid centroid(const xb::frame_t &f, double u, double v, double rad, C
 struct FrameAndTruth : Sink {
     Runner *runner = nullptr;
     xb::frame_t image;
-    xb::sim_truth_t truth;
+    xb::sim_truth_t truth{};
     bool have = false;
     void frame(const xb::frame_t &f) override
     {

@@ -42,7 +42,7 @@ void check(const T &msg)
 /* A command from payload bytes: team, id, level, then vx, vy, omega. */
 xb::robot_cmd_t command_from(const uint8_t *p, size_t len)
 {
-    xb::robot_cmd_t c;
+    xb::robot_cmd_t c{};
     uint8_t raw[3 + 3 * sizeof(double)] = {};
     memcpy(raw, p, std::min(len, sizeof raw));
     c.utime = 1700000000000000LL + (int64_t)raw[2] * 20000;

@@ -56,7 +56,7 @@ kill -TERM "$tracker"
 wait "$tracker"
 stop_logger
 cat "$WORK/bad.err"
-grep -q "DETECTIONS: counts do not fit the message length" "$WORK/bad.err"
+grep -q "DETECTIONS: robots: count -7 is negative" "$WORK/bad.err"
 "$BIN/lcm-dump" "$WORK/bad_out.lcm" >"$WORK/bad_out.jsonl"
 PYTHONPATH="$TOP/procs/tracker/test" python3 - "$WORK" $FRAMES <<'PY'
 import json, sys

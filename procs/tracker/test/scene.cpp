@@ -177,7 +177,7 @@ xb::detections_t detections(const Scene &s, int frame, std::mt19937_64 &rng)
 
 xb::robot_cmd_t commands(const Scene &s, int team, int frame)
 {
-    xb::robot_cmd_t c;
+    xb::robot_cmd_t c{};
     c.utime = frame_utime(s, frame);
     c.seq = frame;
     c.team = (int8_t)team;

@@ -164,7 +164,7 @@ Result run(double offset_s, uint64_t seed)
         Cmd c = agent(tf, f);
         c.t = tf + (lat + 2000) * 1e-6;
         sent.push_back(c);
-        xb::robot_cmd_t m;
+        xb::robot_cmd_t m{};
         m.utime = d.frame_utime + off + lat + 2000;
         m.team = 0;
         xb::robot_command_t rc{};
@@ -269,7 +269,7 @@ START_TEST(test_reanchor_against_command)
             anchored_at = f;
         if (anchored_at >= 0 || f < 50)
             ck_assert_msg(e < 0.015, "frame %d: %.1f mm off the detections", f, e * 1e3);
-        xb::robot_cmd_t m;
+        xb::robot_cmd_t m{};
         m.utime = d.utime + 2000;
         m.team = 0;
         xb::robot_command_t rc{};

@@ -47,7 +47,8 @@ dets = [e["msg"] for e in events if e["channel"] == "DETECTIONS"]
 segs = [e["msg"] for e in events if e["channel"] == "SEGMENTS"]
 status = [e["msg"] for e in events if e["channel"] == "PROC_STATUS" and e["msg"]["pid"] == int(sys.argv[4])]
 other = [e["msg"] for e in events if e["channel"] == "PROC_STATUS" and e["msg"]["pid"] == int(sys.argv[5])]
-assert other and other[-1]["messages_in"] == 0 and other[-1]["bad_input"] == 0, other[-1:]
+# it hears camera 0's frames (counted as received, no gap, no bad input) but answers none
+assert other and other[-1]["bad_input"] == 0 and other[-1]["seq_gaps"] == 0, other[-1:]
 assert not [e for e in events if e["channel"] == "DET5"]
 print(f"FRAME {len(frames)}, DETECTIONS {len(dets)}, SEGMENTS {len(segs)}")
 # UDP on a loaded 2-core machine may lose a 1.3 MB datagram now and then: allow

@@ -1,0 +1,47 @@
+# procs/ssl/: RoboCup SSL protocols <-> LCM (docs/ssl.md).
+#   libsslmap.a   our .proto files compiled by protoc, the pure mappings, SSL log files, UDP sockets
+#   ssl-bridge    live directions (vision, tracked, referee, simulation protocol)
+#   lcm-to-ssllog, ssllog-to-lcm   log converters
+#   ssl-log-recorder, ssl-log-player, ssl-vision-tracker-client   the league's Go tools (peers/)
+PROTO_LIBS = $(shell pkg-config --libs protobuf 2>/dev/null)
+SSL_PROTOS := $(wildcard procs/ssl/proto/*.proto)
+SSL_PB_DIR := $(GEN)/ssl
+SSL_PB_SRCS := $(patsubst procs/ssl/proto/%.proto,$(SSL_PB_DIR)/%.pb.cc,$(SSL_PROTOS))
+SSL_PB_OBJS := $(patsubst $(SSL_PB_DIR)/%.pb.cc,$(BUILD)/obj/gen/ssl/%.pb.o,$(SSL_PB_SRCS))
+SSL_PB_STAMP := $(SSL_PB_DIR)/.stamp
+
+$(SSL_PB_STAMP): $(SSL_PROTOS) | $(DEPS_STAMP)
+	@rm -rf $(SSL_PB_DIR) && mkdir -p $(SSL_PB_DIR)
+	protoc -Iprocs/ssl/proto --cpp_out=$(SSL_PB_DIR) $(SSL_PROTOS)
+	@touch $@
+$(SSL_PB_DIR)/%.pb.cc $(SSL_PB_DIR)/%.pb.h: $(SSL_PB_STAMP) ;
+$(BUILD)/obj/gen/ssl/%.pb.o: $(SSL_PB_DIR)/%.pb.cc $(SSL_PB_STAMP)
+	@mkdir -p $(@D)
+	$(Q)$(CXX) $(CXXFLAGS) -I$(SSL_PB_DIR) -w -c $< -o $@
+
+SSL_DIR_OBJS := $(call objs,procs/ssl)
+SSL_MAIN_OBJS := $(filter %_main.o,$(SSL_DIR_OBJS))
+SSL_LIB_OBJS := $(filter-out $(SSL_MAIN_OBJS),$(SSL_DIR_OBJS))
+# Every object here (and its tests) sees the generated protobuf headers.
+$(SSL_DIR_OBJS) $(BUILD)/obj/procs/ssl/test/%.o: CXXFLAGS += -I$(SSL_PB_DIR) -Iprocs/ssl -Iprocs/sim/render
+$(SSL_DIR_OBJS) $(BUILD)/obj/procs/ssl/test/%.o: CFLAGS += -Iprocs/ssl
+$(SSL_DIR_OBJS) $(patsubst %.cpp,$(BUILD)/obj/%.o,$(wildcard procs/ssl/test/*.cpp)): | $(SSL_PB_STAMP)
+
+$(BUILD)/libsslmap.a: $(SSL_LIB_OBJS) $(SSL_PB_OBJS)
+	@rm -f $@; ar rcs $@ $^
+SSL_LINK = $(BUILD)/libsslmap.a $(BUILD)/libxbcamera.a $(XB_LIBS) $(XB_LDLIBS) $(PROTO_LIBS) $(OPENCV_LIBS) -lz
+
+define ssl_bin
+$(BUILD)/bin/$(1): $(BUILD)/obj/procs/ssl/$(2)_main.o $(BUILD)/libsslmap.a $(BUILD)/libxbcamera.a $(XB_LIBS)
+	@mkdir -p $$(@D)
+	$$(CXX) $$(LDFLAGS) -o $$@ $$< $$(SSL_LINK)
+BINS += $(BUILD)/bin/$(1)
+endef
+#$(eval $(call ssl_bin,ssl-bridge,bridge))
+#$(eval $(call ssl_bin,lcm-to-ssllog,lcm_to_ssllog))
+#$(eval $(call ssl_bin,ssllog-to-lcm,ssllog_to_lcm))
+
+SSL_UNIT := $(patsubst procs/ssl/test/%.cpp,%,$(wildcard procs/ssl/test/test_*.cpp))
+$(foreach t,$(SSL_UNIT),$(eval $(BUILD)/test/$(t): $(BUILD)/obj/procs/ssl/test/$(t).o $(BUILD)/libsslmap.a $(BUILD)/libxbcamera.a $(XB_LIBS) ; \
+    @mkdir -p $$(@D) && $$(CXX) $$(LDFLAGS) -o $$@ $$< $$(SSL_LINK) $$(CHECK_LIBS)))
+UNIT_TESTS += $(patsubst %,$(BUILD)/test/%,$(SSL_UNIT))

@@ -37,9 +37,9 @@ $(BUILD)/bin/$(1): $(BUILD)/obj/procs/ssl/$(2)_main.o $(BUILD)/libsslmap.a $(BUI
 	$$(CXX) $$(LDFLAGS) -o $$@ $$< $$(SSL_LINK)
 BINS += $(BUILD)/bin/$(1)
 endef
-#$(eval $(call ssl_bin,ssl-bridge,bridge))
-#$(eval $(call ssl_bin,lcm-to-ssllog,lcm_to_ssllog))
-#$(eval $(call ssl_bin,ssllog-to-lcm,ssllog_to_lcm))
+$(eval $(call ssl_bin,ssl-bridge,bridge))
+$(eval $(call ssl_bin,lcm-to-ssllog,lcm_to_ssllog))
+$(eval $(call ssl_bin,ssllog-to-lcm,ssllog_to_lcm))
 
 SSL_UNIT := $(patsubst procs/ssl/test/%.cpp,%,$(wildcard procs/ssl/test/test_*.cpp))
 $(foreach t,$(SSL_UNIT),$(eval $(BUILD)/test/$(t): $(BUILD)/obj/procs/ssl/test/$(t).o $(BUILD)/libsslmap.a $(BUILD)/libxbcamera.a $(XB_LIBS) ; \

@@ -45,3 +45,20 @@ SSL_UNIT := $(patsubst procs/ssl/test/%.cpp,%,$(wildcard procs/ssl/test/test_*.c
 $(foreach t,$(SSL_UNIT),$(eval $(BUILD)/test/$(t): $(BUILD)/obj/procs/ssl/test/$(t).o $(BUILD)/libsslmap.a $(BUILD)/libxbcamera.a $(XB_LIBS) ; \
     @mkdir -p $$(@D) && $$(CXX) $$(LDFLAGS) -o $$@ $$< $$(SSL_LINK) $$(CHECK_LIBS)))
 UNIT_TESTS += $(patsubst %,$(BUILD)/test/%,$(SSL_UNIT))
+
+# The league's Go tools (procs/ssl/peers/go.mod pins ssl-go-tools v1.12.0,
+# go.sum is committed): built with the machine's Go, module and build caches
+# inside build/, so a fresh clone needs only Go and the module proxy.  No Go:
+# nothing is built here and the peer tests fail saying so.
+GO := $(or $(shell command -v go 2>/dev/null),$(wildcard /usr/local/go/bin/go))
+SSL_PEERS := ssl-log-recorder ssl-log-player ssl-vision-tracker-client
+SSL_GOENV = GOPATH=$(abspath $(BUILD))/go GOMODCACHE=$(abspath $(BUILD))/go/mod GOCACHE=$(abspath $(BUILD))/go/cache \
+            GOTOOLCHAIN=local GOFLAGS="-buildvcs=false -modcacherw -mod=readonly"
+ifneq ($(GO),)
+$(addprefix $(BUILD)/bin/,$(SSL_PEERS)): $(BUILD)/bin/%: procs/ssl/peers/go.mod procs/ssl/peers/go.sum
+	@mkdir -p $(@D)
+	@echo "  GO   $(@F) (ssl-go-tools, procs/ssl/peers)"
+	$(Q)cd procs/ssl/peers && $(SSL_GOENV) nice -n 5 $(GO) build -o $(abspath $@) github.com/RoboCup-SSL/ssl-go-tools/cmd/$*
+BINS += $(addprefix $(BUILD)/bin/,$(SSL_PEERS))
+endif
+INTEG_TESTS += procs/ssl/test/integ_ssl_peers.sh

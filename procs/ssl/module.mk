@@ -80,3 +80,4 @@ FUZZERS += $(BUILD)/fuzz/$(1)
 endef
 $(eval $(call ssl_fuzzer,fuzz_ssl_packets))
 $(eval $(call ssl_fuzzer,fuzz_ssl_log))
+INTEG_TESTS += procs/ssl/test/integ_ssl_udp.sh

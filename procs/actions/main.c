@@ -10,13 +10,13 @@
 #include <strings.h>
 
 #include "act_core.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 
 typedef struct {
     xb_proc_t proc;
     act_core_t core;
     char ch_actions[48], ch_user[48], ch_cmd[48], ch_state[48];
-    xb_seq_t seq_objects, seq_actions, seq_user, seq_paths;
 } app_t;
 
 static void usage(FILE *f)
@@ -69,43 +69,39 @@ static void on_report(void *ctx, const char *msg)
     xb_proc_bad_input(&a->proc, "%s", msg);
 }
 
-static void on_objects(const lcm_recv_buf_t *rb, const char *ch, const xb_objects_t *m, void *ctx)
+static void on_objects(void *ctx, const char *ch, const void *msg, int64_t recv)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv;
     app_t *a = ctx;
-    xb_proc_seq(&a->proc, &a->seq_objects, m->seq);
+    const xb_objects_t *m = msg;
     act_output_t out;
-    act_core_on_objects(&a->core, m, xb_now_utime(), &out);
-    xb_robot_cmd_t_publish(a->proc.lcm, a->ch_cmd, &out.cmd);
-    xb_action_state_t_publish(a->proc.lcm, a->ch_state, &out.state);
-    a->proc.messages_out += 2;
-    if (out.paths_due && out.paths.num_paths > 0) {
-        xb_paths_t_publish(a->proc.lcm, "PATHS", &out.paths);
-        a->proc.messages_out++;
-    }
+    act_core_on_objects(&a->core, m, xb_proc_now(&a->proc), &out);
+    xb_proc_publish(&a->proc, a->ch_cmd, XB_MSG(robot_cmd_t), &out.cmd);
+    xb_proc_publish(&a->proc, a->ch_state, XB_MSG(action_state_t), &out.state);
+    if (out.paths_due && out.paths.num_paths > 0)
+        xb_proc_publish(&a->proc, "PATHS", XB_MSG(paths_t), &out.paths);
+    xb_proc_answered(&a->proc, m->frame_utime);
 }
 
-static void on_actions(const lcm_recv_buf_t *rb, const char *ch, const xb_action_cmd_t *m, void *ctx)
+static void on_actions(void *ctx, const char *ch, const void *msg, int64_t recv)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv;
     app_t *a = ctx;
-    xb_proc_seq(&a->proc, &a->seq_actions, m->seq);
-    act_core_on_actions(&a->core, m);
+    act_core_on_actions(&a->core, msg);
 }
 
-static void on_user(const lcm_recv_buf_t *rb, const char *ch, const xb_user_cmd_t *m, void *ctx)
+static void on_user(void *ctx, const char *ch, const void *msg, int64_t recv)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv;
     app_t *a = ctx;
-    xb_proc_seq(&a->proc, &a->seq_user, m->seq);
-    act_core_on_user(&a->core, m);
+    act_core_on_user(&a->core, msg);
 }
 
-static void on_paths(const lcm_recv_buf_t *rb, const char *ch, const xb_paths_t *m, void *ctx)
+static void on_paths(void *ctx, const char *ch, const void *msg, int64_t recv)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv;
     app_t *a = ctx;
-    act_core_on_paths(&a->core, m);
+    act_core_on_paths(&a->core, msg);
 }
 
 int main(int argc, char **argv)
@@ -169,17 +165,17 @@ int main(int argc, char **argv)
     snprintf(a.ch_user, sizeof a.ch_user, "USER_%s", tn);
     snprintf(a.ch_cmd, sizeof a.ch_cmd, "COMMANDS_%s", tn);
     snprintf(a.ch_state, sizeof a.ch_state, "ACTION_STATE_%s", tn);
-    xb_objects_t_subscription_t *s1 = xb_objects_t_subscribe(a.proc.lcm, "OBJECTS", on_objects, &a);
-    xb_action_cmd_t_subscription_t *s2 = xb_action_cmd_t_subscribe(a.proc.lcm, a.ch_actions, on_actions, &a);
-    xb_user_cmd_t_subscription_t *s3 = xb_user_cmd_t_subscribe(a.proc.lcm, a.ch_user, on_user, &a);
-    xb_paths_t_subscription_t *s4 = xb_paths_t_subscribe(a.proc.lcm, "PATHS", on_paths, &a);
+    if (xb_proc_subscribe(&a.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &a) ||
+        xb_proc_subscribe(&a.proc, a.ch_actions, XB_MSG(action_cmd_t), on_actions, &a) ||
+        xb_proc_subscribe(&a.proc, a.ch_user, XB_MSG(user_cmd_t), on_user, &a) ||
+        xb_proc_subscribe(&a.proc, "PATHS", XB_MSG(paths_t), on_paths, &a)) {
+        act_core_free(&a.core);
+        xb_proc_destroy(&a.proc);
+        return 1;
+    }
     fprintf(stderr, "%s: robots 0x%04x, planner %s, config %s\n", pname, ids,
             cfg.planner == ACT_PLANNER_CATALOGUE ? "catalogue" : "bangbang", config ? config : def_config);
     const int rc = xb_proc_run(&a.proc);
-    xb_objects_t_unsubscribe(a.proc.lcm, s1); /* after the loop, never from a handler (DESIGN.md §7) */
-    xb_action_cmd_t_unsubscribe(a.proc.lcm, s2);
-    xb_user_cmd_t_unsubscribe(a.proc.lcm, s3);
-    xb_paths_t_unsubscribe(a.proc.lcm, s4);
     act_core_free(&a.core);
     xb_proc_destroy(&a.proc);
     return rc ? 1 : 0;

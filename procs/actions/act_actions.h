@@ -26,8 +26,6 @@ typedef void (*act_fn)(const act_ctx_t *c, act_slot_t *s, act_out_t *o);
 void act_phase(act_slot_t *s, int64_t t, int phase, const char *name, int status);
 /* params[i] if given and not 0, else def (docs/actions.md). */
 double act_param(const act_action_t *a, int i, double def);
-/* Index of the flags parameter of an action code. */
-int act_flags_index(int code);
 unsigned act_flags(const act_action_t *a);
 
 enum {

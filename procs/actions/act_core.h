@@ -180,6 +180,8 @@ void act_core_on_paths(act_core_t *c, const xb_paths_t *m);
 void act_core_on_objects(act_core_t *c, const xb_objects_t *m, int64_t now, act_output_t *out);
 
 const char *act_action_name(int code);
+/* Index of the flags parameter of an action code (docs/actions.md), -1 if it has none. */
+int act_flags_index(int code);
 /* Code of a name ("goto", "GOTO", "follow-path" ...), -1 if none. */
 int act_action_code(const char *name);
 

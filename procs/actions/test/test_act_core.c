@@ -1,0 +1,216 @@
+/* The actions core without the simulator: inputs checked entry by entry
+ * (the other team's message, an unknown code, a non-finite target, paths of
+ * 0 and 100 000 points, a bad id) are refused and counted, and the robot
+ * keeps its last valid action; idle robots get no command; every OBJECTS
+ * frame is answered with COMMANDS (frame_utime set) and ACTION_STATE; the
+ * referee flags limit speed and kicking; actions-cmd's words give the
+ * parameters of docs/actions.md. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "act_cli.h"
+#include "act_core.h"
+#include "xb_check.h"
+
+static int reports;
+static void count_report(void *ctx, const char *msg)
+{
+    (void)ctx, (void)msg;
+    reports++;
+}
+
+static act_core_t *make_core(void)
+{
+    act_config_t cfg;
+    char err[256], path[512];
+    snprintf(path, sizeof path, "%s/actions.cfg", xb_config_dir());
+    ck_assert_msg(act_config_load(path, &cfg, err, sizeof err) == 0, "%s", err);
+    act_core_t *c = calloc(1, sizeof *c);
+    act_core_init(c, &cfg, 0, 0x000F, "test", count_report, NULL);
+    return c;
+}
+
+static xb_robot_state_t robot(int team, int id, double x, double y, double phi)
+{
+    xb_robot_state_t r = {0};
+    r.team = (int8_t)team, r.id = (int8_t)id, r.x = x, r.y = y, r.phi = phi;
+    r.track_state = XB_ROBOT_STATE_T_TRACK_CONFIRMED;
+    return r;
+}
+
+static void frame(act_core_t *c, xb_robot_state_t *robots, int n, int64_t t, act_output_t *out)
+{
+    xb_objects_t m = {0};
+    m.utime = m.predict_utime = t;
+    m.frame_utime = t - 30000;
+    m.num_robots = n;
+    m.robots = robots;
+    act_core_on_objects(c, &m, t, out);
+}
+
+static int give(act_core_t *c, int team, xb_robot_action_t *a, int n)
+{
+    xb_action_cmd_t m = {0};
+    m.team = (int8_t)team;
+    m.source = (char *)"test";
+    m.num_actions = n;
+    m.actions = a;
+    return act_core_on_actions(c, &m);
+}
+
+static const xb_robot_command_t *cmd_for(const act_output_t *o, int id)
+{
+    for (int i = 0; i < o->cmd.num_commands; i++)
+        if (o->cmd.commands[i].id == id)
+            return &o->cmd.commands[i];
+    return NULL;
+}
+
+START_TEST(bad_input_is_refused_and_counted)
+{
+    act_core_t *c = make_core();
+    xb_robot_state_t rs[2] = {robot(0, 0, -1, 0, 0), robot(0, 1, 1, 0, 0)};
+    act_output_t out;
+    xb_robot_action_t a = {.id = 0, .action = XB_ROBOT_ACTION_T_ACTION_GOTO, .target_x = 0.5, .ref_team = -1,
+                           .ref_id = -1};
+    ck_assert_int_eq(give(c, 0, &a, 1), 0);
+    reports = 0;
+    /* the other team's message on our channel */
+    ck_assert_int_eq(give(c, 1, &a, 1), 1);
+    /* unknown code, NaN target, bad id */
+    xb_robot_action_t bad[3] = {a, a, a};
+    bad[0].action = 42;
+    bad[1].target_y = NAN;
+    bad[2].id = 17;
+    ck_assert_int_eq(give(c, 0, bad, 3), 3);
+    /* paths of 0 and of 100 000 points */
+    static double pts[4 + 200000];
+    xb_robot_action_t path = {.id = 0, .action = XB_ROBOT_ACTION_T_ACTION_FOLLOW_PATH, .ref_team = -1,
+                              .ref_id = -1, .num_params = 4, .params = pts};
+    ck_assert_int_eq(give(c, 0, &path, 1), 1);
+    path.num_params = 4 + 200000;
+    ck_assert_int_eq(give(c, 0, &path, 1), 1);
+    ck_assert_int_eq(reports, 6);
+    ck_assert_int_eq(c->st.foreign_team, 1);
+    ck_assert_int_eq(c->st.unknown_code, 1);
+    ck_assert_int_eq(c->st.bad_path, 2);
+    ck_assert_int_eq(c->st.bad_value, 2);
+    /* robot 0 still does its last valid GOTO */
+    frame(c, rs, 2, 1000000, &out);
+    ck_assert_int_eq(out.state.num_robots, 2);
+    const xb_robot_action_state_t *st = &out.state.robots[0];
+    ck_assert_int_eq(st->action, XB_ROBOT_ACTION_T_ACTION_GOTO);
+    ck_assert_double_eq(st->target_x, 0.5);
+    /* robot 1 never had a valid action: idle, no command */
+    ck_assert_ptr_nonnull(cmd_for(&out, 0));
+    ck_assert_ptr_null(cmd_for(&out, 1));
+    ck_assert_int_eq(out.state.robots[1].status, XB_ROBOT_ACTION_STATE_T_STATUS_IDLE);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
+START_TEST(frames_are_answered)
+{
+    act_core_t *c = make_core();
+    xb_robot_state_t rs[3] = {robot(0, 2, 0, 0, 0), robot(1, 0, 1, 0, 0), robot(0, 9, 2, 0, 0)};
+    xb_robot_action_t a = {.id = 2, .action = XB_ROBOT_ACTION_T_ACTION_GOTO, .target_x = 1.5, .ref_team = -1,
+                           .ref_id = -1};
+    give(c, 0, &a, 1);
+    act_output_t out;
+    for (int k = 0; k < 10; k++) {
+        frame(c, rs, 3, 1000000 + k * 20000, &out);
+        ck_assert_int_eq(out.cmd.frame_utime, 1000000 + k * 20000 - 30000);
+        ck_assert_int_eq(out.state.frame_utime, out.cmd.frame_utime);
+        ck_assert_int_eq(out.cmd.team, 0);
+        ck_assert_int_eq(out.cmd.seq, k);
+        ck_assert_int_eq(out.paths_due, (k + 1) % 5 == 0);
+    }
+    /* robot 9 is not in this process's group (ids 0..3) */
+    ck_assert_int_eq(out.cmd.num_commands, 1);
+    const xb_robot_command_t *m = cmd_for(&out, 2);
+    ck_assert_int_eq(m->level, XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY);
+    ck_assert_double_gt(m->vx, 0); /* toward the goal, which lies ahead */
+    /* planned path of robot 2 on PATHS: from the robot toward the goal */
+    ck_assert_int_eq(out.paths.num_paths, 1);
+    ck_assert_int_eq(out.paths.paths[0].kind, XB_PATH_T_KIND_PLANNED);
+    ck_assert_int_ge(out.paths.paths[0].num_points, 2);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
+START_TEST(referee_flags)
+{
+    act_core_t *c = make_core();
+    xb_robot_state_t rs[1] = {robot(0, 0, -2, 0, 0)};
+    double p[4] = {0, 0, 0, 8 | 16}; /* at most 1.5 m/s, no kicking */
+    xb_robot_action_t a = {.id = 0, .action = XB_ROBOT_ACTION_T_ACTION_GOTO, .target_x = 2, .ref_team = -1,
+                           .ref_id = -1, .num_params = 4, .params = p};
+    give(c, 0, &a, 1);
+    act_output_t out;
+    double top = 0;
+    for (int k = 0; k < 150; k++) {
+        rs[0].x += rs[0].vx * 0.02; /* an ideal robot: does what it is told */
+        frame(c, rs, 1, 1000000 + k * 20000, &out);
+        const xb_robot_command_t *m = cmd_for(&out, 0);
+        if (m->level == XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY) {
+            rs[0].vx = m->vx;
+            top = fmax(top, hypot(m->vx, m->vy));
+        }
+        ck_assert_int_eq(m->kick_mode, XB_ROBOT_COMMAND_T_KICK_OFF);
+    }
+    printf("flag 'at most 1.5 m/s': top command %.3f m/s\n", top);
+    ck_assert_double_le(top, 1.5 + 1e-9);
+    ck_assert_double_gt(top, 1.3);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
+START_TEST(cli_words)
+{
+    act_cli_action_t a;
+    char err[128];
+    char *goto_args[] = {"goto", "1.5", "-0.5", "90", "speed=1.2", "flags=8"};
+    ck_assert_int_eq(act_cli_parse(6, goto_args, 0, 3, &a, err, sizeof err), 0);
+    ck_assert_int_eq(a.a.action, XB_ROBOT_ACTION_T_ACTION_GOTO);
+    ck_assert_double_eq(a.a.target_x, 1.5);
+    ck_assert_double_lt(fabs(a.a.target_phi - M_PI / 2), 1e-12);
+    ck_assert_double_eq(a.params[0], 1.2);
+    ck_assert_double_eq(a.params[3], 8);
+    char *path_args[] = {"follow-path", "0,0", "1,0", "1,1", "speed=0.8"};
+    ck_assert_int_eq(act_cli_parse(5, path_args, 0, 3, &a, err, sizeof err), 0);
+    ck_assert_int_eq(a.a.num_params, 10);
+    ck_assert_double_eq(a.params[0], 0);
+    ck_assert_double_eq(a.params[1], 0.8);
+    ck_assert_double_eq(a.params[9], 1);
+    char *line_args[] = {"line-defence", "-2.9,-0.3", "-2.9,0.3", "0", "ref=ball", "flags=2"};
+    ck_assert_int_eq(act_cli_parse(6, line_args, 1, 0, &a, err, sizeof err), 0);
+    ck_assert_double_eq(a.params[4], 2); /* LINE_DEFENCE's flags at [4] */
+    ck_assert_int_eq(a.a.ref_id, -1);
+    char *pass_args[] = {"pass", "4", "speed=1.5"};
+    ck_assert_int_eq(act_cli_parse(3, pass_args, 1, 0, &a, err, sizeof err), 0);
+    ck_assert_int_eq(a.a.ref_team, 1);
+    ck_assert_int_eq(a.a.ref_id, 4);
+    char *bad1[] = {"fly", "1"};
+    ck_assert_int_eq(act_cli_parse(2, bad1, 0, 0, &a, err, sizeof err), -1);
+    char *bad2[] = {"follow-object", "GREEN:2"};
+    ck_assert_int_eq(act_cli_parse(2, bad2, 0, 0, &a, err, sizeof err), -1);
+    printf("cli error: %s\n", err);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("act_core");
+    TCase *tc = tcase_create("core");
+    tcase_add_test(tc, bad_input_is_refused_and_counted);
+    tcase_add_test(tc, frames_are_answered);
+    tcase_add_test(tc, referee_flags);
+    tcase_add_test(tc, cli_words);
+    suite_add_tcase(s, tc);
+    return xb_check_run(s);
+}

@@ -10,7 +10,7 @@ void act_config_defaults(act_config_t *c)
     memset(c, 0, sizeof *c);
     c->planner = ACT_PLANNER_BANGBANG;
     c->plan = (act_planner_params_t){.vmax = 2.0, .amax = 3.0, .wmax = 6.0, .alpha_max = 15.0, .lookahead = 0.02,
-                                     .horizon = 3.0, .random_samples = 12};
+                                     .horizon = 3.0, .random_samples = 12, .emergency = 1.6};
     c->cat = (act_catalogue_params_t){.reach = 1.0, .speed = 1.2, .margin = 0.08, .replan_dist = 0.1};
     c->margin = 0.04;
     c->cmd_trust = 0.5;
@@ -18,11 +18,13 @@ void act_config_defaults(act_config_t *c)
     c->pos_gain = 3.0;
     c->angle_gain = 4.0;
     c->turn_latency = 0.03;
-    c->final_dist = 0.06;
+    c->final_dist = 0;
     c->final_speed = 0.5;
     c->mate_margin = 0.05;
     c->opponent_decel = 2.0;
     c->opponent_react = 0.5;
+    c->opponent_accel = 3.0;
+    c->opponent_speed_margin = 0.06;
     c->opponent_grow = 0.1;
     c->opponent_grow_max = 0.06;
     c->ball_margin = 0.06;
@@ -99,7 +101,7 @@ static int check_values(const act_config_t *c, const char *path, char *err, size
 {
     const act_planner_params_t *p = &c->plan;
     if (!(p->vmax > 0 && p->amax > 0 && p->wmax > 0 && p->alpha_max > 0 && p->lookahead >= 0 && p->horizon > 0.2 &&
-          p->random_samples >= 0 && p->random_samples <= 200 && c->margin >= 0 && c->opponent_decel > 0 &&
+          p->random_samples >= 0 && p->random_samples <= 200 && p->emergency >= 1 && c->margin >= 0 && c->opponent_decel > 0 &&
           c->cat.reach > 0.1 && c->cat.speed > 0 && c->paths_every > 0 && c->max_path_points >= 2 &&
           c->max_path_points <= 100000 && c->kick_speed_max >= 0 && c->ball_roll_decel > 0 &&
           c->dribble_speed > 0 && c->dribble_accel > 0 && c->shot_approach > 0)) {
@@ -122,7 +124,7 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"speed", 0, &c->plan.vmax, 0}, {"accel", 0, &c->plan.amax, 0},
             {"omega", 0, &c->plan.wmax, 0}, {"alpha", 0, &c->plan.alpha_max, 0},
             {"lookahead", 0, &c->plan.lookahead, 0}, {"horizon", 0, &c->plan.horizon, 0},
-            {"random_samples", 1, &c->plan.random_samples, 0},
+            {"random_samples", 1, &c->plan.random_samples, 0}, {"emergency", 0, &c->plan.emergency, 0},
             {"catalogue_reach", 0, &c->cat.reach, 0}, {"catalogue_speed", 0, &c->cat.speed, 0},
             {"catalogue_margin", 0, &c->cat.margin, 0}, {"catalogue_replan", 0, &c->cat.replan_dist, 0},
             {"margin", 0, &c->margin, 0}, {"cmd_trust", 0, &c->cmd_trust, 0},
@@ -130,7 +132,8 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"final_dist", 0, &c->final_dist, 0}, {"final_speed", 0, &c->final_speed, 0},
             {"turn_latency", 0, &c->turn_latency, 0}, {"mate_margin", 0, &c->mate_margin, 0},
             {"opponent_decel", 0, &c->opponent_decel, 0},
-            {"opponent_react", 0, &c->opponent_react, 0}, {"opponent_grow", 0, &c->opponent_grow, 0},
+            {"opponent_react", 0, &c->opponent_react, 0}, {"opponent_accel", 0, &c->opponent_accel, 0},
+            {"opponent_speed_margin", 0, &c->opponent_speed_margin, 0}, {"opponent_grow", 0, &c->opponent_grow, 0},
             {"opponent_grow_max", 0, &c->opponent_grow_max, 0},
             {"ball_margin", 0, &c->ball_margin, 0}, {"ball_far_margin", 0, &c->ball_far_margin, 0},
             {"boundary_margin", 0, &c->boundary_margin, 0}, {"field_margin", 0, &c->field_margin, 0},

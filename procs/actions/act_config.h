@@ -34,7 +34,9 @@ typedef struct {
     double margin;               /* m clearance to other robots beyond both radii */
     double mate_margin;          /* m clearance to team mates (their plans are known) */
     double opponent_decel;       /* m/s^2 of the braking model of opponents ... */
-    double opponent_react;       /* ... after keeping their velocity this long, s */
+    double opponent_react;       /* ... after going on as now (velocity, acceleration) this long, s */
+    double opponent_accel;       /* m/s^2: an opponent's acceleration is taken up to this */
+    double opponent_speed_margin;/* s: clearance to opponents grows by this times our speed */
     double opponent_grow;        /* m/s: clearance growth per second of an opponent's forecast ... */
     double opponent_grow_max;    /* ... up to this, m */
     double ball_margin;          /* m clearance to the ball when it is an obstacle */

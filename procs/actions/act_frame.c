@@ -118,6 +118,13 @@ static int make_obstacles(act_core_t *c, int self, act_obstacle_t *obs)
                 o->kind = ACT_OBS_BRAKING;
                 o->decel = team == c->team ? cfg->plan.amax : cfg->opponent_decel;
                 o->react = team == c->team ? 0 : cfg->opponent_react;
+                if (team != c->team) {
+                    o->a = (act_xy_t){b->ax, b->ay};
+                    const double an = hypot(b->ax, b->ay), amax = cfg->opponent_accel;
+                    if (an > amax)
+                        o->a.x *= amax / an, o->a.y *= amax / an;
+                }
+                o->speed_margin = team == c->team ? 0 : cfg->opponent_speed_margin;
                 o->margin = cfg->margin;
                 o->grow = team == c->team ? 0.05 : cfg->opponent_grow;
                 o->grow_max = team == c->team ? 0.03 : cfg->opponent_grow_max;
@@ -197,7 +204,7 @@ static bool final_element(act_core_t *c, act_slot_t *s, const act_body_t *me, co
     const double d = hypot(g.x - me->x, g.y - me->y), e = remainder(o->gphi - me->phi, 2 * PI);
     const bool goal_moved = s->fin_latched && (hypot(g.x - s->fin_goal.x, g.y - s->fin_goal.y) > 0.01 ||
                                                fabs(remainder(o->gphi - s->fin_phi, 2 * PI)) > 0.01);
-    const bool near = d < cfg->final_dist && fabs(e) < 0.6 && hypot(me->vx, me->vy) < 0.3;
+    const bool near = cfg->final_dist > 0 && d < cfg->final_dist && fabs(e) < 0.6 && hypot(me->vx, me->vy) < 0.3;
     if (!near || goal_moved) {
         s->fin_latched = false;
         if (!near)

@@ -2,6 +2,43 @@
 
 #include <math.h>
 
+/* Reaction time with the present acceleration (speed capped), then braking. */
+static void braking_at(const act_obstacle_t *o, double t, act_xy_t *p)
+{
+    const double vcap = o->vcap > 0 ? o->vcap : 2.0;
+    const double tr = fmin(t, o->react);
+    act_xy_t v = o->v, q = o->p;
+    /* the reaction phase: constant acceleration until the speed cap */
+    double ta = tr;
+    const double a2 = o->a.x * o->a.x + o->a.y * o->a.y;
+    if (a2 > 1e-12) {
+        /* |v + a t| = vcap: smallest t >= 0 */
+        const double b = 2 * (v.x * o->a.x + v.y * o->a.y), c = v.x * v.x + v.y * v.y - vcap * vcap;
+        const double disc = b * b - 4 * a2 * c;
+        if (c < 0 && disc >= 0)
+            ta = fmin(tr, (-b + sqrt(disc)) / (2 * a2));
+        else if (c >= 0)
+            ta = 0;
+        q.x += v.x * ta + 0.5 * o->a.x * ta * ta;
+        q.y += v.y * ta + 0.5 * o->a.y * ta * ta;
+        v.x += o->a.x * ta;
+        v.y += o->a.y * ta;
+    } else {
+        ta = 0;
+    }
+    q.x += v.x * (tr - ta);
+    q.y += v.y * (tr - ta);
+    /* then braking to a stand */
+    const double speed = hypot(v.x, v.y);
+    if (t > tr && speed > 1e-9 && o->decel > 0) {
+        const double ts = fmin(t - tr, speed / o->decel);
+        const double s = speed * ts - 0.5 * o->decel * ts * ts;
+        q.x += v.x / speed * s;
+        q.y += v.y / speed * s;
+    }
+    *p = q;
+}
+
 void act_obstacle_at(const act_obstacle_t *o, double t, act_xy_t *p)
 {
     act_xy_t v;
@@ -10,16 +47,16 @@ void act_obstacle_at(const act_obstacle_t *o, double t, act_xy_t *p)
         act_motion_state(o->motion, t + o->motion_t0, p, &v);
         return;
     case ACT_OBS_BRAKING:
+        braking_at(o, t, p);
+        return;
     case ACT_OBS_ROLLING: {
         const double speed = hypot(o->v.x, o->v.y);
         if (speed < 1e-9 || !(o->decel > 0)) {
-            p->x = o->p.x + (o->decel > 0 ? 0 : o->v.x * t);
-            p->y = o->p.y + (o->decel > 0 ? 0 : o->v.y * t);
+            *p = o->p;
             return;
         }
-        const double tr = o->kind == ACT_OBS_BRAKING ? fmin(t, o->react) : 0;
-        const double ts = fmin(t - tr, speed / o->decel);
-        const double s = speed * tr + speed * ts - 0.5 * o->decel * ts * ts;
+        const double ts = fmin(t, speed / o->decel);
+        const double s = speed * ts - 0.5 * o->decel * ts * ts;
         p->x = o->p.x + o->v.x / speed * s;
         p->y = o->p.y + o->v.y / speed * s;
         return;
@@ -104,6 +141,7 @@ void act_checker_prepare(act_checker_t *c, const act_obstacle_t *obs, int n, con
         }
         const double r0 = robot_radius + o->radius + o->margin;
         c->start_gap[j] = hypot(start.x - o->p.x, start.y - o->p.y) - r0;
+        c->speed_margin[j] = o->speed_margin;
     }
     c->start_zone = act_zone_clearance(zones, start);
 }
@@ -121,13 +159,14 @@ void act_check_motion(const act_checker_t *c, const act_motion_t *m, double unti
         act_xy_t p, v;
         act_motion_state(m, c->t[k], &p, &v);
         const float px = (float)p.x, py = (float)p.y;
+        const double speed = hypot(v.x, v.y);
         for (int j = 0; j < c->n_obs; j++) {
             const float dx = px - c->ox[k][j], dy = py - c->oy[k][j];
             const float d2 = dx * dx + dy * dy;
             const float rr = c->rr[k][j];
             if (d2 >= rr + 0.25f) /* more than ~0.5 m clear: no need for the root */
                 continue;
-            double gap = sqrt((double)d2) - sqrt((double)rr);
+            double gap = sqrt((double)d2) - sqrt((double)rr) - c->speed_margin[j] * speed;
             if (c->start_gap[j] < 0) /* overlapping at the start: only digging in counts */
                 gap = fmin(gap - c->start_gap[j] + ACT_DIG_IN, 0.5);
             if (gap < out->min_gap)

@@ -1,9 +1,10 @@
 /* What a robot must not touch, and the check of a planned motion against it.
  *
  * Obstacles move: a team mate along its own planned motion (MOTION), an
- * opponent as a braking robot (BRAKING: it keeps its velocity for a reaction
- * time `react`, then slows at `decel` until it stands: we cannot know its
- * plan, and a robot that does not see us keeps going at first), the ball as a rolling ball (ROLLING), or they stand
+ * opponent as a braking robot (BRAKING: for a reaction time `react` it goes
+ * on as it does now, with its present acceleration, then it slows at `decel`
+ * until it stands: we cannot know its plan, and a robot that does not see
+ * us keeps going at first), the ball as a rolling ball (ROLLING), or they stand
  * (STATIC).  Each has a body radius, a clearance margin, and a growth of
  * that margin per second of prediction (uncertainty of the forecast).
  * Zones are where the robot's centre may not go: outside the field
@@ -33,12 +34,15 @@ typedef struct {
     int kind;
     int8_t team, id;            /* the robot, or -1/-1 for the ball */
     act_xy_t p, v;              /* at t = 0 */
+    act_xy_t a;                 /* BRAKING: acceleration kept during the reaction time */
+    double vcap;                /* BRAKING: ... up to this speed (0: 2 m/s) */
     double radius;              /* body radius, m */
     double margin;              /* clearance wanted beyond both radii, m */
     double grow;                /* extra clearance per second of prediction, m/s ... */
     double grow_max;            /* ... up to this, m */
     double decel;               /* BRAKING, ROLLING, m/s^2 */
     double react;               /* BRAKING: s at constant velocity before it brakes */
+    double speed_margin;        /* s: more clearance the faster we pass (m per m/s of our speed) */
     const act_motion_t *motion; /* MOTION: the mate's plan ... */
     double motion_t0;           /* ... whose time at our t = 0 is this */
 } act_obstacle_t;
@@ -58,6 +62,7 @@ typedef struct {
     float oy[ACT_CHECK_SAMPLES][ACT_MAX_OBSTACLES];
     float rr[ACT_CHECK_SAMPLES][ACT_MAX_OBSTACLES]; /* squared clearance radius */
     double start_gap[ACT_MAX_OBSTACLES];             /* gap at t = 0 (negative: overlapping) */
+    double speed_margin[ACT_MAX_OBSTACLES];
     double start_zone;                               /* zone clearance at t = 0 */
     act_zones_t zones;
     double robot_radius;

@@ -106,6 +106,59 @@ static void try_via(const act_planner_params_t *pp, const act_checker_t *ck, con
         *best = c;
 }
 
+/* Sub-goal candidates (last frame's, a ring around the robot, beside the
+ * obstacle the direct motion hits, random ones around the way) under the
+ * limits of pp; the best one is kept in *via. */
+static void search_via(const act_planner_params_t *pp, const act_checker_t *ck, const act_zones_t *zones,
+                       const act_state_t *s, double now, act_xy_t goal, const cand_t *direct, act_plan_memory_t *mem,
+                       cand_t *via, int *count)
+{
+    const act_xy_t p0 = {s->x, s->y};
+    if (mem->have_sub && mem->switch_at > now + 0.02)
+        try_via(pp, ck, zones, s, mem->sub, -1, mem->switch_at - now, goal, via, count);
+    const double dir = atan2(goal.y - p0.y, goal.x - p0.x);
+    static const double ring_angle[] = {0.35, -0.35, 0.8, -0.8, 1.3, -1.3, 2.0, -2.0, PI};
+    static const double ring_dist[] = {0.5, 1.0};
+    for (int i = 0; i < (int)(sizeof ring_dist / sizeof *ring_dist); i++)
+        for (int k = 0; k < (int)(sizeof ring_angle / sizeof *ring_angle); k++) {
+            const double a = dir + ring_angle[k];
+            try_via(pp, ck, zones, s, (act_xy_t){p0.x + ring_dist[i] * cos(a), p0.y + ring_dist[i] * sin(a)}, 0.7,
+                    0, goal, via, count);
+        }
+    if (direct->c.what >= 0) {
+        const int j = direct->c.what;
+        int k = 0;
+        while (k + 1 < ck->n_t && ck->t[k] < direct->c.t_hit)
+            k++;
+        const act_xy_t o = {ck->ox[k][j], ck->oy[k][j]};
+        const double r = sqrt(ck->rr[k][j]) + 0.15;
+        const double ox = o.x - p0.x, oy = o.y - p0.y, d = fmax(hypot(ox, oy), 1e-6);
+        for (int side = -1; side <= 1; side += 2)
+            try_via(pp, ck, zones, s, (act_xy_t){o.x - side * oy / d * r, o.y + side * ox / d * r}, 0.8, 0, goal,
+                    via, count);
+    }
+    const double mx = 0.5 * (p0.x + goal.x), my = 0.5 * (p0.y + goal.y);
+    const double rad = 0.5 + 0.5 * hypot(goal.x - p0.x, goal.y - p0.y);
+    for (int i = 0; i < pp->random_samples; i++) {
+        const double a = 2 * PI * rnd(mem), r = rad * sqrt(rnd(mem));
+        try_via(pp, ck, zones, s, (act_xy_t){mx + r * cos(a), my + r * sin(a)}, 0.3 + 0.7 * rnd(mem), 0, goal, via,
+                count);
+    }
+}
+
+/* Braking to a stop at pp's deceleration. */
+static void brake_candidate(const act_planner_params_t *pp, const act_checker_t *ck, const act_state_t *s,
+                            cand_t *out)
+{
+    const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
+    const double sp = hypot(v0.x, v0.y), stop = sp * sp / (2 * pp->amax);
+    act_xy_t to = p0;
+    if (sp > 1e-6)
+        to.x += v0.x / sp * stop, to.y += v0.y / sp * stop;
+    act_motion_direct(&out->m, p0, v0, to, pp->vmax, pp->amax);
+    check(pp, ck, out);
+}
+
 void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obstacle_t *obs, int n_obs,
               const act_zones_t *zones, double robot_radius, const act_state_t *s, double now, double goal_x,
               double goal_y, double goal_phi, act_plan_memory_t *mem, act_plan_t *out)
@@ -120,80 +173,48 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
     act_motion_direct(&best.m, p0, v0, goal, pp->vmax, pp->amax);
     check(pp, ck, &best);
     out->result = ACT_PLAN_DIRECT;
+    mem->have_sub = false;
+    if (is_free(&best))
+        goto done;
+    const cand_t direct = best;
+    cand_t via = best;
+    via.c.t_hit = -1; /* any candidate beats it */
+    via.c.min_gap = -INFINITY;
+    via.c.what = ACT_HIT_NONE;
+    int count = 0;
+    search_via(pp, ck, zones, s, now, goal, &direct, mem, &via, &count);
+    if (!is_free(&via) && pp->emergency > 1) {
+        /* nothing free within the comfortable limits: what the robot can do */
+        act_planner_params_t em = *pp;
+        em.amax *= pp->emergency;
+        em.random_samples = 0;
+        search_via(&em, ck, zones, s, now, goal, &direct, mem, &via, &count);
+    }
+    out->candidates += count;
+    const bool via_wins = better(&via, &best);
+    if (via_wins)
+        best = via;
+    out->result = is_free(&best) ? ACT_PLAN_VIA : ACT_PLAN_BEST_EFFORT;
     if (!is_free(&best)) {
-        const cand_t direct = best;
-        bool found_via = false;
-        cand_t via = best;
-        via.c.t_hit = -1; /* any candidate beats it */
-        via.c.min_gap = -INFINITY;
-        via.c.what = ACT_HIT_NONE;
-        int count = 0;
-        if (mem->have_sub && mem->switch_at > now + 0.02)
-            try_via(pp, ck, zones, s, mem->sub, -1, mem->switch_at - now, goal, &via, &count);
-        /* a ring around the robot, relative to the goal direction */
-        const double dir = atan2(goal.y - p0.y, goal.x - p0.x);
-        static const double ring_angle[] = {0.35, -0.35, 0.8, -0.8, 1.3, -1.3, 2.0, -2.0, PI};
-        static const double ring_dist[] = {0.5, 1.0};
-        for (int i = 0; i < (int)(sizeof ring_dist / sizeof *ring_dist); i++)
-            for (int k = 0; k < (int)(sizeof ring_angle / sizeof *ring_angle); k++) {
-                const double a = dir + ring_angle[k];
-                try_via(pp, ck, zones, s, (act_xy_t){p0.x + ring_dist[i] * cos(a), p0.y + ring_dist[i] * sin(a)},
-                        0.7, 0, goal, &via, &count);
-            }
-        /* beside the obstacle the direct motion hits, both sides */
-        if (direct.c.what >= 0) {
-            const int j = direct.c.what;
-            int k = 0;
-            while (k + 1 < ck->n_t && ck->t[k] < direct.c.t_hit)
-                k++;
-            const act_xy_t o = {ck->ox[k][j], ck->oy[k][j]};
-            const double r = sqrt(ck->rr[k][j]) + 0.15;
-            const double ox = o.x - p0.x, oy = o.y - p0.y, d = fmax(hypot(ox, oy), 1e-6);
-            for (int side = -1; side <= 1; side += 2)
-                try_via(pp, ck, zones, s, (act_xy_t){o.x - side * oy / d * r, o.y + side * ox / d * r}, 0.8, 0,
-                        goal, &via, &count);
-        }
-        /* random points around the way */
-        const double mx = 0.5 * (p0.x + goal.x), my = 0.5 * (p0.y + goal.y);
-        const double rad = 0.5 + 0.5 * hypot(goal.x - p0.x, goal.y - p0.y);
-        for (int i = 0; i < pp->random_samples; i++) {
-            const double a = 2 * PI * rnd(mem), r = rad * sqrt(rnd(mem));
-            try_via(pp, ck, zones, s, (act_xy_t){mx + r * cos(a), my + r * sin(a)}, 0.3 + 0.7 * rnd(mem), 0, goal,
-                    &via, &count);
-        }
-        out->candidates += count;
-        if (better(&via, &best)) {
-            best = via;
-            found_via = true;
-            out->result = is_free(&best) ? ACT_PLAN_VIA : ACT_PLAN_BEST_EFFORT;
-        } else {
-            out->result = ACT_PLAN_BEST_EFFORT;
-        }
-        if (!is_free(&best)) {
-            /* nothing free: braking to a stop competes */
-            const double sp = hypot(v0.x, v0.y);
-            const double stop = sp * sp / (2 * pp->amax);
+        /* nothing free: braking to a stop competes (hard braking too) */
+        act_planner_params_t hard = *pp;
+        hard.amax *= fmax(pp->emergency, 1);
+        for (int k = 0; k < 2; k++) {
             cand_t brake;
-            act_xy_t to = p0;
-            if (sp > 1e-6)
-                to.x += v0.x / sp * stop, to.y += v0.y / sp * stop;
-            act_motion_direct(&brake.m, p0, v0, to, pp->vmax, pp->amax);
-            check(pp, ck, &brake);
+            brake_candidate(k ? &hard : pp, ck, s, &brake);
             out->candidates++;
             if (better(&brake, &best)) {
                 best = brake;
-                found_via = false;
                 out->result = ACT_PLAN_BRAKE;
             }
         }
-        mem->have_sub = found_via && best.m.via;
-        if (mem->have_sub) {
-            mem->sub = best.m.sub;
-            mem->switch_at = now + best.m.t_switch;
-        }
-    } else {
-        mem->have_sub = false;
     }
+    mem->have_sub = out->result != ACT_PLAN_BRAKE && via_wins && best.m.via;
+    if (mem->have_sub) {
+        mem->sub = best.m.sub;
+        mem->switch_at = now + best.m.t_switch;
+    }
+done:
     out->motion = best.m;
     out->check = best.c;
     act_xy_t p, v;

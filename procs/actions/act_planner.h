@@ -4,8 +4,9 @@
  * sampled (a ring around the robot, points beside the obstacle hit, random
  * points around the way, and last frame's choice) and the motion "toward the
  * sub-goal, then to the goal" that arrives first without collision wins.
- * If nothing is free, the candidate that collides latest wins, and braking
- * to a stop competes with it.  Re-planned every frame from the tracked state;
+ * If nothing is free, the sub-goals are tried again at the robot's
+ * emergency acceleration; failing that, the candidate that digs least into
+ * the clearances wins, and braking to a stop (normal and hard) competes.  Re-planned every frame from the tracked state;
  * the command is the chosen motion's velocity `lookahead` seconds ahead (the
  * firmware's dynamics controller ramps to it), and the heading follows its
  * own bang-bang profile.  The goal is first moved out of the zones and out
@@ -24,6 +25,7 @@ typedef struct {
     double lookahead;         /* s */
     double horizon;           /* s checked at most */
     int random_samples;       /* random sub-goals per plan */
+    double emergency;         /* nothing free: try again with amax times this (1 = never) */
 } act_planner_params_t;
 
 typedef struct {

@@ -32,7 +32,9 @@ int act_world_from_objects(act_world_t *w, const xb_objects_t *m, char *why, siz
         if (r->track_state == XB_ROBOT_STATE_T_TRACK_INVISIBLE)
             continue;
         act_body_t *b = &w->robot[r->team][r->id];
-        *b = (act_body_t){true, r->x, r->y, r->phi, r->vx, r->vy, r->omega};
+        *b = (act_body_t){true, r->x, r->y, r->phi, r->vx, r->vy, r->omega, 0, 0};
+        if (isfinite(r->ax) && isfinite(r->ay) && hypot(r->ax, r->ay) < 50)
+            b->ax = r->ax, b->ay = r->ay;
     }
     const xb_ball_state_t *bs = &m->ball;
     if (bs->valid) {

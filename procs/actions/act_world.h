@@ -19,6 +19,7 @@
 typedef struct {
     bool valid;
     double x, y, phi, vx, vy, omega;
+    double ax, ay; /* field frame, m/s^2 (the tracker's low-passed estimate) */
 } act_body_t;
 
 typedef struct {

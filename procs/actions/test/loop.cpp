@@ -81,7 +81,7 @@ struct Loop::Sink : sim::Sink {
     }
 };
 
-Loop::Loop(const std::vector<LoopRobot> &robots, uint64_t seed, double ball_x, double ball_y)
+Loop::Loop(const std::vector<LoopRobot> &robots, uint64_t seed, double ball_x, double ball_y, double misread)
 {
     sim::Scenario s;
     char err[512];
@@ -92,6 +92,8 @@ Loop::Loop(const std::vector<LoopRobot> &robots, uint64_t seed, double ball_x, d
     for (const LoopRobot &r : robots)
         s.robots.push_back({r.team, r.id, r.x, r.y, r.phi, sim::Drive::FIRMWARE});
     s.ball_pos = sim::Vec2(ball_x, ball_y);
+    if (misread >= 0)
+        s.noise.misread = misread;
     xb_camera_model_t cam;
     xb_camera_overhead(&cam, s.camera.width, s.camera.height, s.camera.height_above_field, &s.field);
     sim::RunnerOptions o;

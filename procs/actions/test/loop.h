@@ -34,7 +34,9 @@ class Loop {
 public:
     // robots: every robot of the scene, each with firmware.  seed: camera noise.
     // The ball starts inside the +x goal (out of the way) unless placed.
-    Loop(const std::vector<LoopRobot> &robots, uint64_t seed, double ball_x = 3.12, double ball_y = 0);
+    // misread: probability per robot and frame of an ID bit read wrong (< 0: the camera model's).
+    Loop(const std::vector<LoopRobot> &robots, uint64_t seed, double ball_x = 3.12, double ball_y = 0,
+         double misread = -1);
     ~Loop();
 
     // An actions core for team over ids, with cfg (default: config/actions.cfg).

@@ -160,7 +160,7 @@ END_TEST
 static act_planner_params_t params(void)
 {
     act_planner_params_t p = {.vmax = 2, .amax = 3, .wmax = 6, .alpha_max = 15, .lookahead = 0.02, .horizon = 4,
-                              .random_samples = 12};
+                              .random_samples = 12, .emergency = 1.6};
     return p;
 }
 

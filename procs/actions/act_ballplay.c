@@ -41,14 +41,16 @@ static bool ball_at_plate(const act_ctx_t *c, double slack)
     return fx > front - 0.01 && fx < front + br + 0.015 + slack && fabs(fy) < 0.035 + slack;
 }
 
-/* The ball is ours: held by our dribbler (tracker) or lying at our plate and moving with us. */
+/* The ball is ours: touching our plate (within the camera's noise) and
+ * moving with us, or held by our dribbler as the tracker says. */
 static bool ball_held(const act_ctx_t *c)
 {
     const act_ball_t *b = &c->w->ball;
     if (!b->valid)
         return false;
     const double rel = hypot(b->vx - c->me->vx, b->vy - c->me->vy);
-    return ball_at_plate(c, 0.01) && (rel < 0.3 || (b->held && b->touch_team == c->team && b->touch_id == c->id));
+    const bool touching = ball_at_plate(c, -0.007); /* ball centre within 8 mm of the plate contact */
+    return touching && (rel < 0.3 || (b->held && b->touch_team == c->team && b->touch_id == c->id));
 }
 
 /* Earliest point of the moving ball's path where the robot, placed by
@@ -84,6 +86,49 @@ static act_xy_t stage_for(const act_ctx_t *c, act_xy_t ball_at, const void *arg)
     return act_sub(ball_at, act_scale(act_unit(act_sub(aim, ball_at), (act_xy_t){1, 0}), STAGE));
 }
 
+static void go_get_ball(const act_ctx_t *c, act_slot_t *s, act_out_t *o, int approach, int grab);
+static act_xy_t wall_approach(const act_ctx_t *c, act_xy_t B, bool *near);
+
+/* A ball the robot cannot get behind: fetched with the dribbler (phases 4,
+ * 5), pulled away from the wall (6), turned toward the aim and kicked out of
+ * the dribbler (7). */
+static void wall_shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, double ball_speed)
+{
+    const act_config_t *cfg = c->cfg;
+    if (!(ball_held(c) || (s->phase >= 6 && ball_at_plate(c, 0.03)))) {
+        go_get_ball(c, s, o, 4, 5);
+        return;
+    }
+    o->dribbler = XB_ROBOT_COMMAND_T_DRIBBLER_ON;
+    o->near_field = false;
+    bool at_wall;
+    const act_xy_t n = wall_approach(c, ball_xy(c), &at_wall);
+    const act_xy_t me = me_xy(c);
+    if (at_wall && s->phase != 7) {
+        if (s->phase != 6)
+            s->latch_goal = act_sub(me, act_scale(n, 0.35));
+        plan_to(o, s->latch_goal, c->me->phi, cfg->dribble_speed);
+        o->amax = cfg->dribble_accel;
+        act_phase(s, c->w->t, 6, "pulling out", RUNNING);
+        return;
+    }
+    const act_xy_t d = act_sub(aim, ball_xy(c));
+    const double h = atan2(d.y, d.x), herr = remainder(h - c->me->phi, 2 * PI);
+    if (s->phase != 7)
+        s->latch_goal = me;
+    plan_to(o, s->latch_goal, h, cfg->dribble_speed);
+    o->amax = cfg->dribble_accel;
+    o->wmax = cfg->dribble_omega; /* turning with the ball: slowly, or it comes loose */
+    if (fabs(herr) < 0.05) {
+        /* the dribbler lets go as the kicker fires (the simulator's dribbler
+         * would catch the kicked ball again) */
+        o->dribbler = XB_ROBOT_COMMAND_T_DRIBBLER_OFF;
+        o->kick_mode = XB_ROBOT_COMMAND_T_KICK_ON_BARRIER;
+        o->kick_speed = fmin(ball_speed, cfg->kick_speed_max);
+    }
+    act_phase(s, c->w->t, 7, "turn and kick", RUNNING);
+}
+
 /* Tab. 4.5 "gezielter Ballschuss": a moving ball is met where a linear
  * prediction puts it, else the robot gets behind the ball in the shot
  * direction; standing there it arms the light barrier and drives through
@@ -107,9 +152,11 @@ static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, 
     const bool ours = b->touch_team == c->team && b->touch_id == c->id;
     const act_xy_t bv = ball_v(c);
     const double speed = act_norm(bv);
-    if (s->phase == 2 && ((b->kick_utime > s->kick_seen && ours) ||
-                          (speed > 0.8 && act_dot(bv, act_unit(act_sub(aim, ball_xy(c)), (act_xy_t){1, 0})) > 0.7 * speed &&
-                           act_norm(act_sub(ball_xy(c), me_xy(c))) > 0.13))) {
+    /* kicked: the ball leaves us fast toward the aim (the tracker's kick
+     * flag alone also fires when a dribbled ball comes loose) */
+    const act_xy_t to_aim = act_unit(act_sub(aim, ball_xy(c)), (act_xy_t){1, 0});
+    if ((s->phase == 2 || s->phase == 7) && speed > 0.8 && act_dot(bv, to_aim) > 0.8 * speed &&
+        act_norm(act_sub(ball_xy(c), me_xy(c))) > 0.12 && (ours || b->touch_team < 0)) {
         s->latched = false;
         o->mode = ACT_OUT_BRAKE;
         act_phase(s, c->w->t, 3, "kicked", DONE);
@@ -123,13 +170,26 @@ static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, 
         S = stage_for(c, P, &aim);
     const act_xy_t u = act_unit(act_sub(aim, P), (act_xy_t){1, 0});
     const double h = atan2(u.y, u.x);
+    if (s->phase >= 4 || (!moving && act_zone_clearance(c->zones, S) < 0)) {
+        /* no room behind the ball (a wall): take it, pull it out, turn, kick */
+        wall_shot(c, s, o, aim, ball_speed);
+        return;
+    }
     const act_xy_t rel = act_sub(me_xy(c), P);
     const double along = act_dot(rel, u), lateral = act_cross(u, rel);
     const double herr = remainder(h - c->me->phi, 2 * PI);
-    /* the kicked ball leaves at robot speed + kick speed */
-    const double kick = fmin(fmax(ball_speed - cfg->shot_approach, 0.3), cfg->kick_speed_max);
+    /* the kicked ball leaves at robot speed + kick speed: the robot comes in
+     * faster when the kicker alone is not enough */
+    const double approach = fmin(fmax(ball_speed - cfg->kick_speed_max, cfg->shot_approach), cfg->shot_approach_max);
+    const double kick = fmin(fmax(ball_speed - approach, 0.3), cfg->kick_speed_max);
     if (s->phase < 2) {
-        if (along < -0.12 && along > -0.4 && fabs(lateral) < 0.025 && fabs(herr) < 0.07) {
+        const act_xy_t ub0 = act_unit(act_sub(aim, ball_xy(c)), u);
+        const act_xy_t tb = act_sub(ball_xy(c), me_xy(c));
+        const double ahead0 = act_dot(tb, ub0), off0 = act_cross(ub0, tb);
+        const bool lined = moving ? (ahead0 > 0.1 && ahead0 < 0.45 && fabs(off0) < 0.03 &&
+                                     fabs(remainder(atan2(ub0.y, ub0.x) - c->me->phi, 2 * PI)) < 0.1)
+                                  : (along < -0.12 && along > -0.4 && fabs(lateral) < 0.025 && fabs(herr) < 0.07);
+        if (lined) {
             act_phase(s, c->w->t, 2, "kick", RUNNING);
             s->latched = false;
         } else {
@@ -140,8 +200,16 @@ static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, 
             return;
         }
     }
-    /* phase 2: through the ball, kicker armed for the barrier */
-    const bool lost = fabs(lateral) > 0.06 || along > 0.05 || along < -0.6 || fabs(herr) > 0.25;
+    /* phase 2: through the ball, kicker armed for the barrier.  Measured
+     * against the ball where it is now: the robot keeps it centred on its
+     * plate (lateral offset and the ball's own lateral speed) and closes in
+     * along the shot line, so a rolling ball meets the light barrier. */
+    const act_xy_t B = ball_xy(c);
+    const act_xy_t ub = act_unit(act_sub(aim, B), u), nb = {-ub.y, ub.x};
+    const act_xy_t to_ball = act_sub(B, me_xy(c));
+    const double ahead = act_dot(to_ball, ub), off = act_dot(to_ball, nb);
+    const double hb = atan2(ub.y, ub.x), herr_b = remainder(hb - c->me->phi, 2 * PI);
+    const bool lost = fabs(off) > 0.07 || ahead < 0.03 || ahead > 0.6 || fabs(herr_b) > 0.25;
     if (lost && !(s->latched && c->w->t - s->latch_t < (int64_t)(1e6 * (s->latch_T + 0.3)))) {
         s->latched = false;
         plan_to(o, S, h, 0);
@@ -163,7 +231,7 @@ static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, 
             el.length = act_norm(d);
             el.direction = remainder(atan2(d.y, d.x) - c->me->phi, 2 * PI);
             el.end_phi = herr;
-            el.speed = cfg->shot_approach;
+            el.speed = approach;
             s->latch = el;
             s->latched = true;
             s->latch_t = c->w->t;
@@ -174,21 +242,28 @@ static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, 
         return;
     }
     s->latched = false;
-    const double v_along = fmax(act_dot(bv, u) + cfg->shot_approach, 0.2);
-    const act_xy_t nrm = {-u.y, u.x};
+    const double v_along = fmax(act_dot(bv, ub) + approach, 0.2);
+    const double v_lat = act_dot(bv, nb) + 5.0 * off;
     o->mode = ACT_OUT_VELOCITY;
-    o->vx = v_along * u.x - 4.0 * lateral * nrm.x;
-    o->vy = v_along * u.y - 4.0 * lateral * nrm.y;
-    o->omega = fmin(fmax(5.0 * herr, -cfg->plan.wmax), cfg->plan.wmax);
-    o->gx = P.x;
-    o->gy = P.y;
-    o->gphi = h;
+    o->vx = v_along * ub.x + v_lat * nb.x;
+    o->vy = v_along * ub.y + v_lat * nb.y;
+    o->omega = fmin(fmax(5.0 * herr_b, -cfg->plan.wmax), cfg->plan.wmax);
+    o->gx = B.x;
+    o->gy = B.y;
+    o->gphi = hb;
 }
 
 void act_run_shoot(const act_ctx_t *c, act_slot_t *s, act_out_t *o)
 {
     const act_xy_t aim = {s->a.tx, s->a.ty};
-    shot(c, s, o, aim, act_param(&s->a, 0, c->cfg->kick_speed_max + c->cfg->shot_approach));
+    /* default: strong enough to arrive with 1 m/s, at least the kicker's full shot */
+    double want = act_param(&s->a, 0, 0);
+    if (want <= 0) {
+        const double d = c->w->ball.valid ? act_norm(act_sub(aim, ball_xy(c))) : 0;
+        want = fmax(act_kick_speed_for(d, 1.0, c->cfg->ball_slide_decel, c->cfg->ball_roll_decel),
+                    c->cfg->kick_speed_max + c->cfg->shot_approach);
+    }
+    shot(c, s, o, aim, want);
 }
 
 /* A pass: a shot at the receive point, the kick chosen so that the ball
@@ -211,9 +286,9 @@ void act_run_pass(const act_ctx_t *c, act_slot_t *s, act_out_t *o)
     const double want = act_param(a, 0, c->cfg->pass_speed);
     const double v0 = act_kick_speed_for(d, want, c->cfg->ball_slide_decel, c->cfg->ball_roll_decel);
     shot(c, s, o, to, v0);
-    if (s->status == RUNNING && v0 > c->cfg->kick_speed_max + c->cfg->shot_approach)
+    if (s->status == RUNNING && v0 > c->cfg->kick_speed_max + c->cfg->shot_approach_max)
         snprintf(s->reason, sizeof s->reason, "out of range: %.2f m/s needed, %.2f possible", v0,
-                 c->cfg->kick_speed_max + c->cfg->shot_approach);
+                 c->cfg->kick_speed_max + c->cfg->shot_approach_max);
 }
 
 /* ---------------- RECEIVE_PASS ---------------- */
@@ -386,6 +461,53 @@ static act_xy_t wall_approach(const act_ctx_t *c, act_xy_t B, bool *near)
     return act_unit(n, (act_xy_t){1, 0});
 }
 
+/* To the ball with the dribbler: from the field side when it lies at a wall
+ * (the walls' normals), else straight from the robot; lined up behind it, in
+ * slowly with the dribbler on until the light barrier stops the robot.
+ * Phases `approach` and `grab` are the caller's numbers. */
+static void go_get_ball(const act_ctx_t *c, act_slot_t *s, act_out_t *o, int approach, int grab)
+{
+    const act_config_t *cfg = c->cfg;
+    const act_ball_t *b = &c->w->ball;
+    const act_xy_t B = ball_xy(c), me = me_xy(c);
+    bool at_wall;
+    act_xy_t u = wall_approach(c, B, &at_wall);
+    if (!at_wall)
+        u = act_unit(act_sub(B, me), (act_xy_t){1, 0});
+    /* a moving ball: go to where it will be */
+    act_xy_t P = B, bv;
+    if (act_norm(ball_v(c)) > 0.2)
+        act_ball_predict(b, cfg->ball_roll_decel, fmin(act_time_to(c, B), 1.5), &P, &bv);
+    const double h = atan2(u.y, u.x);
+    const act_xy_t rel = act_sub(me, P);
+    const double along = act_dot(rel, u), lateral = act_cross(u, rel);
+    const double herr = remainder(h - c->me->phi, 2 * PI);
+    o->near_field = false;
+    o->dribbler = XB_ROBOT_COMMAND_T_DRIBBLER_ON;
+    const bool lined_up = along < -0.1 && along > -0.45 && fabs(lateral) < 0.03 && fabs(herr) < 0.12;
+    if (s->phase == grab ? (fabs(lateral) < 0.07 && fabs(herr) < 0.3 && along < 0.02) : lined_up) {
+        o->mode = ACT_OUT_VELOCITY;
+        const act_xy_t nrm = {-u.y, u.x};
+        const double v = 0.4;
+        o->vx = v * u.x - 4.0 * lateral * nrm.x;
+        o->vy = v * u.y - 4.0 * lateral * nrm.y;
+        o->omega = fmin(fmax(5.0 * herr, -cfg->plan.wmax), cfg->plan.wmax);
+        o->stop_on_ball = true;
+        o->wall_margin = 0.002;
+        o->gx = P.x;
+        o->gy = P.y;
+        o->gphi = h;
+        act_phase(s, c->w->t, grab, "grab", RUNNING);
+        return;
+    }
+    const act_xy_t S = act_sub(P, act_scale(u, 0.25));
+    plan_to(o, S, h, 0);
+    o->avoid_ball = true;
+    o->ball_margin = 0.04;
+    o->dribbler = XB_ROBOT_COMMAND_T_DRIBBLER_AUTO;
+    act_phase(s, c->w->t, approach, "approach", RUNNING);
+}
+
 /* Tab. 4.5 "Ballholen": with the ball on the robot's side of the
  * demarcation line, go to the ball with the dribbler (light barrier and
  * dribbler automatic), facing it; a ball behind the line: wait at the line
@@ -438,40 +560,5 @@ void act_run_fetch_ball(const act_ctx_t *c, act_slot_t *s, act_out_t *o)
             return;
         }
     }
-    bool at_wall;
-    act_xy_t u = wall_approach(c, B, &at_wall);
-    if (!at_wall)
-        u = act_unit(act_sub(B, me), (act_xy_t){1, 0});
-    /* a moving ball: go to where it will be */
-    act_xy_t P = B, bv;
-    if (act_norm(ball_v(c)) > 0.2)
-        act_ball_predict(b, cfg->ball_roll_decel, fmin(act_time_to(c, B), 1.5), &P, &bv);
-    const double h = atan2(u.y, u.x);
-    const act_xy_t rel = act_sub(me, P);
-    const double along = act_dot(rel, u), lateral = act_cross(u, rel);
-    const double herr = remainder(h - c->me->phi, 2 * PI);
-    o->near_field = false;
-    o->dribbler = XB_ROBOT_COMMAND_T_DRIBBLER_ON;
-    const bool lined_up = along < -0.1 && along > -0.45 && fabs(lateral) < 0.03 && fabs(herr) < 0.12;
-    if (s->phase == 2 ? (fabs(lateral) < 0.07 && fabs(herr) < 0.3 && along < 0.02) : lined_up) {
-        o->mode = ACT_OUT_VELOCITY;
-        const act_xy_t nrm = {-u.y, u.x};
-        const double v = 0.4;
-        o->vx = v * u.x - 4.0 * lateral * nrm.x;
-        o->vy = v * u.y - 4.0 * lateral * nrm.y;
-        o->omega = fmin(fmax(5.0 * herr, -cfg->plan.wmax), cfg->plan.wmax);
-        o->stop_on_ball = true;
-        o->wall_margin = 0.002;
-        o->gx = P.x;
-        o->gy = P.y;
-        o->gphi = h;
-        act_phase(s, c->w->t, 2, "grab", RUNNING);
-        return;
-    }
-    const act_xy_t S = act_sub(P, act_scale(u, 0.25));
-    plan_to(o, S, h, 0);
-    o->avoid_ball = true;
-    o->ball_margin = 0.04;
-    o->dribbler = XB_ROBOT_COMMAND_T_DRIBBLER_AUTO;
-    act_phase(s, c->w->t, 1, "approach", RUNNING);
+    go_get_ball(c, s, o, 1, 2);
 }

@@ -41,7 +41,9 @@ void act_config_defaults(act_config_t *c)
     c->pass_speed = 1.0;
     c->dribble_speed = 1.0;
     c->dribble_accel = 1.5;
+    c->dribble_omega = 2.0;
     c->shot_approach = 0.5;
+    c->shot_approach_max = 1.2;
     c->kicker_front = 0.07;
     c->shot_element = true;
     c->paths_every = 5;
@@ -104,7 +106,8 @@ static int check_values(const act_config_t *c, const char *path, char *err, size
           p->random_samples >= 0 && p->random_samples <= 200 && p->emergency >= 1 && c->margin >= 0 && c->opponent_decel > 0 &&
           c->cat.reach > 0.1 && c->cat.speed > 0 && c->paths_every > 0 && c->max_path_points >= 2 &&
           c->max_path_points <= 100000 && c->kick_speed_max >= 0 && c->ball_roll_decel > 0 &&
-          c->dribble_speed > 0 && c->dribble_accel > 0 && c->shot_approach > 0)) {
+          c->dribble_speed > 0 && c->dribble_accel > 0 && c->shot_approach > 0 &&
+          c->shot_approach_max >= c->shot_approach)) {
         snprintf(err, errlen, "%s: a setting is out of range (speeds, accelerations and counts must be > 0)",
                  path ? path : "actions defaults");
         return -1;
@@ -142,7 +145,7 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"stop_speed", 0, &c->stop_speed, 0}, {"kick_speed_max", 0, &c->kick_speed_max, 0},
             {"ball_roll_decel", 0, &c->ball_roll_decel, 0}, {"ball_slide_decel", 0, &c->ball_slide_decel, 0},
             {"pass_speed", 0, &c->pass_speed, 0}, {"dribble_speed", 0, &c->dribble_speed, 0},
-            {"dribble_accel", 0, &c->dribble_accel, 0}, {"shot_approach", 0, &c->shot_approach, 0},
+            {"dribble_accel", 0, &c->dribble_accel, 0}, {"dribble_omega", 0, &c->dribble_omega, 0}, {"shot_approach", 0, &c->shot_approach, 0}, {"shot_approach_max", 0, &c->shot_approach_max, 0},
             {"kicker_front", 0, &c->kicker_front, 0},
             {"shot_element", 2, &c->shot_element, 0}, {"paths_every", 1, &c->paths_every, 0},
             {"max_path_points", 1, &c->max_path_points, 0}, {"path_lateral_gain", 0, &c->path_lateral_gain, 0},

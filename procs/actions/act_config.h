@@ -53,7 +53,9 @@ typedef struct {
     double pass_speed;           /* m/s wanted at the receiver (PASS default) */
     double dribble_speed;        /* m/s carrying the ball */
     double dribble_accel;        /* m/s^2 carrying the ball */
-    double shot_approach;        /* m/s the robot meets the ball with in SHOOT / PASS */
+    double dribble_omega;        /* rad/s turning with the ball */
+    double shot_approach;        /* m/s the robot meets the ball with in SHOOT / PASS ... */
+    double shot_approach_max;    /* ... up to this when the kicker alone is too weak */
     double kicker_front;         /* m from the robot centre to the kicker plate (the simulator's: 0.07) */
     bool shot_element;           /* use the firmware's aimed-shot element for a ball at rest */
     int paths_every;             /* PATHS (planned) every n-th frame */

@@ -57,7 +57,7 @@ enum { ACT_OUT_NONE = 0, ACT_OUT_PLAN, ACT_OUT_VELOCITY, ACT_OUT_TRACK, ACT_OUT_
 typedef struct {
     int mode;
     double gx, gy, gphi;      /* PLAN: goal pose */
-    double vmax, amax;        /* PLAN: limits (0 = the configured ones) */
+    double vmax, amax, wmax;  /* PLAN: limits (0 = the configured ones) */
     double vx, vy, omega;     /* VELOCITY: field frame */
     xb_track_element_t track; /* TRACK: one element (sent unchanged while it runs) */
     bool avoid_ball;          /* the ball is an obstacle ... */

@@ -258,6 +258,8 @@ static void plan_command(act_core_t *c, int id, const act_body_t *me, const act_
         pp.vmax = fmin(pp.vmax, o->vmax);
     if (o->amax > 0)
         pp.amax = fmin(pp.amax, o->amax);
+    if (o->wmax > 0)
+        pp.wmax = fmin(pp.wmax, o->wmax);
     /* The plan starts from the reference, not from the tracked state: the
      * last plan evaluated now (TIGERs and Thunderbots do the same).  The
      * tracked velocity lags the command by the loop's latency (camera,

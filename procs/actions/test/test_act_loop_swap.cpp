@@ -78,7 +78,7 @@ START_TEST(antipodal_swap_8)
 END_TEST
 
 // Opponents patrol across the field at fixed x, blind to everybody, turning
-// near the side lines (y = +-1.85; ours cross between y = -1.3 and 1.3).
+// at the side lines (y = +-2.0; ours cross between y = -1.3 and 1.3).
 struct Patrol {
     int id;
     double x, y0, y1, speed;
@@ -97,7 +97,7 @@ START_TEST(crossing_6_through_6)
         for (int i = 0; i < 6; i++)
             robots.push_back({0, i, -2.4, -1.25 + 0.5 * i + 0.05 * u(rng), 0});
         for (int i = 0; i < 6; i++) {
-            Patrol p = {i, -1.25 + 0.5 * i + 0.05 * u(rng), -1.85, 1.85, 0.75 + 0.25 * u(rng), u(rng) > 0};
+            Patrol p = {i, -1.25 + 0.5 * i + 0.05 * u(rng), -2.0, 2.0, 0.75 + 0.25 * u(rng), u(rng) > 0};
             const double y = 1.5 * u(rng);
             robots.push_back({1, i, p.x, y, p.up ? M_PI / 2 : -M_PI / 2});
             pat.push_back(p);

@@ -70,16 +70,21 @@ static double clearance_of(const act_obstacle_t *o, double robot_radius, double 
 static bool element_free(const act_catalogue_params_t *cp, const act_obstacle_t *obs, int n, const act_zones_t *z,
                          double rr, double x, double y, double phi, const xb_track_element_t *el, double T)
 {
+    const double zone0 = act_zone_clearance(z, (act_xy_t){x, y});
     for (int i = 1; i <= SAMPLES; i++) {
         const double u = (double)i / SAMPLES;
         const act_xy_t p = act_catalogue_point(el, x, y, phi, u);
-        if (act_zone_clearance(z, p) < 0)
+        const double zc = act_zone_clearance(z, p);
+        if (zc < 0 && zc < zone0 - 0.005)
             return false;
         for (int j = 0; j < n; j++) {
             act_xy_t later;
             act_obstacle_at(&obs[j], u * T, &later);
             const double r = clearance_of(&obs[j], rr, cp->margin * 0.5);
-            if (hypot(p.x - obs[j].p.x, p.y - obs[j].p.y) < r || hypot(p.x - later.x, p.y - later.y) < r)
+            const double d = fmin(hypot(p.x - obs[j].p.x, p.y - obs[j].p.y), hypot(p.x - later.x, p.y - later.y));
+            /* an obstacle the robot is already close to may be left, not approached */
+            const double d0 = hypot(x - obs[j].p.x, y - obs[j].p.y);
+            if (d < r && !(d0 < r && d >= d0 - 0.005))
                 return false;
         }
     }
@@ -146,9 +151,9 @@ void act_catalogue_plan(const act_catalogue_params_t *cp, double accel, const ac
     if (d < 0.01 && fabs(dphi) < 0.02)
         return;
     const double dir = atan2(gy - y, gx - x);
-    static const double turn[] = {0, 0.52, -0.52, 1.05, -1.05};
-    static const double shorten[] = {1.0, 0.7, 0.7, 0.5, 0.5};
-    for (int k = 0; k < 5; k++) {
+    static const double turn[] = {0, 0.52, -0.52, 1.05, -1.05, 0.26, -0.26, 1.57, -1.57, 2.1, -2.1};
+    static const double shorten[] = {1.0, 0.7, 0.7, 0.5, 0.5, 0.4, 0.4, 0.4, 0.4, 0.3, 0.3};
+    for (int k = 0; k < (int)(sizeof turn / sizeof *turn); k++) {
         const double reach = fmin(d, cp->reach) * shorten[k];
         if (k > 0 && reach < 0.1)
             break;

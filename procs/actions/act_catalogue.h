@@ -11,7 +11,7 @@
  *    from 25 % to 75 %) between; the side away from the obstacle, the
  *    width so that the bulge clears it by both radii plus `margin`.
  *  - An obstacle in the arc drops the target: the action plans anew with
- *    intermediate targets turned aside (±30°, ±60°, shorter); if none is
+ *    intermediate targets turned aside (±15° .. ±120°, shorter); if none is
  *    free the result is BLOCKED (the robot holds).
  * The shapes are the firmware's own (rc_track_point), so what is checked
  * is what the robot drives.  Obstacles count where they are now and where

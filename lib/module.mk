@@ -10,6 +10,16 @@ $(BUILD)/libxbcore.a: $(XBCORE_OBJS)
 $(BUILD)/libxb.a: $(XBHOST_OBJS) $(GEN_C_OBJS)
 	@rm -f $@; ar rcs $@ $^
 
+# The checked decoder and the generated C types built for libFuzzer targets
+# (clang, ASan + UBSan, coverage): every fuzz target that decodes LCM links it.
+FUZZ_MSG_LIB := $(BUILD)/fuzz/libxbmsg.a
+$(FUZZ_MSG_LIB): lib/xb_msg.c lib/xb_msg.h $(GEN_STAMP)
+	@mkdir -p $(@D)/xbmsg-obj && rm -f $(@D)/xbmsg-obj/*.o
+	cd $(@D)/xbmsg-obj && for f in $(abspath lib/xb_msg.c $(GEN_C_SRCS)); do \
+	    clang-14 -std=c11 -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=nonnull-attribute \
+	        -w -I$(abspath lib) -I$(abspath $(GEN)/c) -c $$f || exit 1; done
+	@rm -f $@ && ar rcs $@ $(@D)/xbmsg-obj/*.o
+
 # Link order: callers put their own objects first, then $(XB_LIBS) $(XB_LDLIBS).
 XB_LIBS := $(BUILD)/libxb.a $(BUILD)/libxbcore.a
 XB_LDLIBS = $(LCM_LIBS) $(CONFIG_LIBS) -lm

@@ -13,9 +13,9 @@ $(BUILD)/fuzz/fuzz_deframer: test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) lib/*.h
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ test/fuzz/fuzz_deframer.c $(XBCORE_SRCS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_deframer
-$(BUILD)/fuzz/fuzz_msg: test/fuzz/fuzz_msg.c lib/xb_msg.c lib/xb_msg.h $(GEN_STAMP)
+$(BUILD)/fuzz/fuzz_msg: test/fuzz/fuzz_msg.c $(FUZZ_MSG_LIB)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=nonnull-attribute -I$(GEN)/c -w -o $@ test/fuzz/fuzz_msg.c lib/xb_msg.c $(GEN_C_SRCS) $(LCM_LIBS)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -I$(GEN)/c -o $@ test/fuzz/fuzz_msg.c $(FUZZ_MSG_LIB) $(LCM_LIBS)
 FUZZERS += $(BUILD)/fuzz/fuzz_msg
 .PHONY: fuzzers
 fuzzers: $(FUZZERS)

@@ -68,13 +68,13 @@ INTEG_TESTS += procs/ssl/test/integ_ssl_peers.sh
 SSL_FUZZ_SRCS := $(filter-out %_main.cpp procs/ssl/bridge.cpp procs/ssl/bridge_config.cpp procs/ssl/geometry_options.cpp \
                    procs/ssl/ssl_udp.c,$(wildcard procs/ssl/*.cpp procs/ssl/*.c))
 define ssl_fuzzer
-$(BUILD)/fuzz/$(1): procs/ssl/test/$(1).cpp $(SSL_FUZZ_SRCS) $(wildcard procs/ssl/*.h) $(SSL_PB_STAMP) $(GEN_STAMP)
+$(BUILD)/fuzz/$(1): procs/ssl/test/$(1).cpp $(SSL_FUZZ_SRCS) $(wildcard procs/ssl/*.h) $(SSL_PB_STAMP) $(FUZZ_MSG_LIB)
 	@mkdir -p $$(@D) $$@-obj
 	cd $$@-obj && for f in $(abspath $(filter %.c,$(SSL_FUZZ_SRCS)) lib/xb_params.c); do \
 	    clang-14 -std=c11 -g -O1 -fsanitize=fuzzer-no-link,address,undefined -I$(abspath procs/ssl) -I$(abspath lib) -c $$$$f || exit 1; done
 	clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -w \
 	    -Ilib -Iprocs/ssl -Iprocs/sim/render -I$(SSL_PB_DIR) -I$(GEN)/cpp -I$(GEN)/c $(OPENCV_CFLAGS) -o $$@ $$< \
-	    $(filter %.cpp,$(SSL_FUZZ_SRCS)) $(SSL_PB_SRCS) $$@-obj/*.o $(PROTO_LIBS) $(CONFIG_LIBS) $(LCM_LIBS) -lz -lm
+	    $(filter %.cpp,$(SSL_FUZZ_SRCS)) $(SSL_PB_SRCS) $$@-obj/*.o $(FUZZ_MSG_LIB) $(PROTO_LIBS) $(CONFIG_LIBS) $(LCM_LIBS) -lz -lm
 	@rm -rf $$@-obj
 FUZZERS += $(BUILD)/fuzz/$(1)
 endef

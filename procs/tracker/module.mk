@@ -38,10 +38,11 @@ INTEG_TESTS += procs/tracker/test/integ_tracker_replay.sh procs/tracker/test/int
 # libFuzzer target: decoded DETECTIONS / COMMANDS of any bytes into the tracker
 # (clang with ASan + UBSan, built from the sources like test/fuzz).
 TRACKER_FUZZ_SRCS := $(filter-out procs/tracker/main.cpp procs/tracker/log_replay.cpp,$(wildcard procs/tracker/*.cpp))
-$(BUILD)/fuzz/fuzz_tracker: procs/tracker/test/fuzz_tracker.cpp $(TRACKER_FUZZ_SRCS) $(wildcard procs/tracker/*.h) lib/xb_geom.c $(GEN_STAMP)
+$(BUILD)/fuzz/fuzz_tracker: procs/tracker/test/fuzz_tracker.cpp $(TRACKER_FUZZ_SRCS) $(wildcard procs/tracker/*.h) lib/xb_geom.c $(FUZZ_MSG_LIB)
 	@mkdir -p $(@D)
 	clang-14 -std=c11 -g -O1 -fsanitize=fuzzer-no-link,address,undefined -Ilib -c lib/xb_geom.c -o $@-geom.o
 	clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Ilib -I$(GEN)/cpp \
-	    $(EIGEN_CFLAGS) -o $@ procs/tracker/test/fuzz_tracker.cpp $(TRACKER_FUZZ_SRCS) $@-geom.o $(CONFIG_LIBS) -lm
+	    $(EIGEN_CFLAGS) -o $@ procs/tracker/test/fuzz_tracker.cpp $(TRACKER_FUZZ_SRCS) $@-geom.o $(FUZZ_MSG_LIB) \
+	    $(LCM_LIBS) $(CONFIG_LIBS) -lm
 	@rm -f $@-geom.o
 FUZZERS += $(BUILD)/fuzz/fuzz_tracker

@@ -28,11 +28,26 @@ if [ -z "$missing" ]; then
     exit 0
 fi
 
-echo "deps: installing:$missing"
+n=$(echo $missing | wc -w)
+echo "deps: installing $n packages:$missing"
 SUDO=""
 [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
+# apt prints ~1 400 lines for a fresh machine: they go to a log, named on failure.
+log=${XB_DEPS_LOG:-${TMPDIR:-/tmp}/xb-deps.log}
+: >"$log"
+step() { # what, command...
+    echo "deps: $1"
+    shift
+    if ! "$@" >>"$log" 2>&1; then
+        echo "deps: failed: $*" >&2
+        echo "deps: the full apt output is in $log; its end:" >&2
+        tail -n 15 "$log" | sed 's/^/    /' >&2
+        exit 1
+    fi
+}
+step "updating the package lists" $SUDO apt-get update
 # shellcheck disable=SC2086
-$SUDO apt-get install -y -qq --no-install-recommends $missing
-echo "deps: done"
+step "downloading and installing (this takes a few minutes on a fresh machine)" \
+    $SUDO apt-get install -y --no-install-recommends $missing
+echo "deps: done ($n packages installed; apt's output: $log)"

@@ -1,0 +1,56 @@
+/* Where a field point appears on the screen, for the two views of the field
+ * window: the field view (a ViewTransform of the field plane) and the pixel
+ * view (the camera image fitted into the window, field points projected
+ * through the camera model, lens distortion included).  Painters and the
+ * mouse go through this one interface, so every layer and every gesture
+ * works in both views.  z is the height above the floor (robot tops are at
+ * 0.15 m: in the pixel view they appear displaced from their floor point). */
+#ifndef VIEWER_PROJECTOR_HPP
+#define VIEWER_PROJECTOR_HPP
+#include "../sim/render/render.h"
+#include "transform.hpp"
+
+namespace viewer {
+
+class Projector {
+  public:
+    virtual ~Projector() = default;
+    /* Screen point of a field point; false where it cannot be shown. */
+    virtual bool map(double x, double y, double z, Vec2 *s) const = 0;
+    /* Field point on the plane at height z under a screen point; false if none. */
+    virtual bool unmap(Vec2 s, double z, double *x, double *y) const = 0;
+    Vec2 map(double x, double y, double z = 0) const;
+    /* Screen pixels per metre near a field point. */
+    double px_per_m(double x, double y, double z = 0) const;
+    /* Screen angle (counter-clockwise on screen, 0 = +u) of field heading phi at a point. */
+    double screen_angle(double x, double y, double z, double phi) const;
+};
+
+class FieldProjector : public Projector {
+  public:
+    explicit FieldProjector(const ViewTransform &t) : t_(t) {}
+    bool map(double x, double y, double z, Vec2 *s) const override;
+    bool unmap(Vec2 s, double z, double *x, double *y) const override;
+    using Projector::map;
+
+  private:
+    const ViewTransform &t_;
+};
+
+/* image_view maps image pixels (u, v) given as the plane point (u, -v) to the screen. */
+class CameraProjector : public Projector {
+  public:
+    CameraProjector(const xb_camera_model_t &cam, const ViewTransform &image_view) : cam_(cam), t_(image_view) {}
+    bool map(double x, double y, double z, Vec2 *s) const override;
+    bool unmap(Vec2 s, double z, double *x, double *y) const override;
+    using Projector::map;
+    /* Screen point of an image pixel. */
+    Vec2 pixel(double u, double v) const { return t_.to_screen(Vec2{u, -v}); }
+
+  private:
+    const xb_camera_model_t &cam_;
+    const ViewTransform &t_;
+};
+
+} // namespace viewer
+#endif

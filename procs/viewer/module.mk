@@ -4,7 +4,7 @@
 QT_CFLAGS = $(shell pkg-config --cflags Qt6Widgets 2>/dev/null)
 QT_LIBS = $(shell pkg-config --libs Qt6Widgets 2>/dev/null)
 
-VIEWER_CORE := transform world names log_index log_player interaction projector
+VIEWER_CORE := transform world names log_index log_player interaction projector info
 VIEWER_CORE_OBJS := $(VIEWER_CORE:%=$(BUILD)/obj/procs/viewer/%.o)
 VIEWER_QT_OBJS := $(filter-out $(VIEWER_CORE_OBJS) $(BUILD)/obj/procs/viewer/main.o,$(call objs,procs/viewer))
 # Qt is built position-independent with reduced relocations: its users must be -fPIC.
@@ -14,7 +14,7 @@ $(BUILD)/libxbviewer.a: $(VIEWER_CORE_OBJS)
 	@rm -f $@; ar rcs $@ $^
 $(BUILD)/libxbviewerqt.a: $(VIEWER_QT_OBJS)
 	@rm -f $@; ar rcs $@ $^
-VIEWER_LIBS = $(BUILD)/libxbviewerqt.a $(BUILD)/libxbviewer.a $(BUILD)/libxbvision.a $(BUILD)/libxbcamera.a
+VIEWER_LIBS = $(BUILD)/libxbviewerqt.a $(BUILD)/libxbviewer.a $(BUILD)/libxbvision.a $(BUILD)/libsimrender.a
 VIEWER_LDLIBS = $(QT_LIBS) $(OPENCV_LIBS) -pthread
 
 $(BUILD)/bin/viewer: $(BUILD)/obj/procs/viewer/main.o $(VIEWER_LIBS) $(XB_LIBS)
@@ -30,3 +30,10 @@ $(VIEWER_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/viewer/test/%.o $(BUIL
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/viewer/test/logs.o $(VIEWER_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
 	    $(VIEWER_LDLIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(VIEWER_UNIT_TESTS)
+
+# Test and benchmark logs.
+$(BUILD)/test/viewer-testlog: $(BUILD)/obj/procs/viewer/test/testlog_main.o $(BUILD)/obj/procs/viewer/test/logs.o \
+                              $(BUILD)/libsimrender.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS) $(OPENCV_LIBS)
+BINS += $(BUILD)/test/viewer-testlog

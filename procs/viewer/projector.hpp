@@ -24,6 +24,8 @@ class Projector {
     double px_per_m(double x, double y, double z = 0) const;
     /* Screen angle (counter-clockwise on screen, 0 = +u) of field heading phi at a point. */
     double screen_angle(double x, double y, double z, double phi) const;
+    /* Straight field lines stay straight (no lens model). */
+    virtual bool affine() const { return false; }
 };
 
 class FieldProjector : public Projector {
@@ -31,6 +33,7 @@ class FieldProjector : public Projector {
     explicit FieldProjector(const ViewTransform &t) : t_(t) {}
     bool map(double x, double y, double z, Vec2 *s) const override;
     bool unmap(Vec2 s, double z, double *x, double *y) const override;
+    bool affine() const override { return true; }
     using Projector::map;
 
   private:

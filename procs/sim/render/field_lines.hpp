@@ -11,13 +11,17 @@ class xb_field_lines {
     explicit xb_field_lines(const xb_field_params_t &f);
     double distance(double x, double y) const;
 
-  private:
     struct Seg {
         double x0, y0, x1, y1;
     };
     struct Arc {
         double cx, cy, r, a0, a1; /* counter-clockwise from a0 to a1, radians */
     };
+    /* The markings themselves (the viewer draws them). */
+    const std::vector<Seg> &segments() const { return segs_; }
+    const std::vector<Arc> &arcs() const { return arcs_; }
+
+  private:
     std::vector<Seg> segs_;
     std::vector<Arc> arcs_;
 };

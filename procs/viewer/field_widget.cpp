@@ -6,6 +6,7 @@
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QThread>
 #include <QWheelEvent>
 #include <cmath>
 
@@ -38,6 +39,8 @@ void FieldWidget::paintEvent(QPaintEvent *)
     QPainter p(this);
     scene_.paint(p, world_, &ui_);
     p.end();
+    if (slow_draw_ms > 0)
+        QThread::msleep(slow_draw_ms);
     if (on_drawn)
         on_drawn(t.nsecsElapsed() * 1e-9);
 }

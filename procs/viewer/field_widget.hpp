@@ -27,6 +27,8 @@ class FieldWidget : public QWidget {
     /* The team the regie menu addresses when nothing is selected (-1: none). */
     int default_team = -1;
     bool referee_menu = false;
+    /* Testing: milliseconds to sleep after each drawing (a viewer on a slow machine). */
+    int slow_draw_ms = 0;
     Interaction &interaction() { return ui_; }
 
   protected:

@@ -38,9 +38,12 @@ class LabelsLayer : public Layer {
                 continue;
             QPointF s = qp(c.proj.map(r.x, r.y, kRobotHeight));
             double rad = kRobotRadius * c.proj.px_per_m(r.x, r.y, kRobotHeight);
-            draw_label(c.p, s + QPointF(-rad, rad + 11), text, QColor(230, 230, 230));
+            labels_.draw(c.p, s + QPointF(-rad, rad + 11), text, QColor(230, 230, 230));
         }
     }
+
+  private:
+    Labels labels_;
 };
 
 QString clock(int64_t us)
@@ -70,10 +73,10 @@ class RefereeLayer : public Layer {
                                .arg(QString::fromStdString(referee_command_name(r.command)));
             if (r.next_command >= 0)
                 line += QString::fromStdString(" → " + referee_command_name(r.next_command));
-            draw_label(c.p, QPointF(8, y), line, Qt::white);
+            labels_.draw(c.p, QPointF(8, y), line, Qt::white);
             y += fm.height();
             if (!r.reason.empty()) {
-                draw_label(c.p, QPointF(8, y), QString::fromStdString(r.reason), QColor(255, 220, 160));
+                labels_.draw(c.p, QPointF(8, y), QString::fromStdString(r.reason), QColor(255, 220, 160));
                 y += fm.height();
             }
             if (r.designated_valid) {
@@ -96,10 +99,13 @@ class RefereeLayer : public Layer {
                                    .arg(QString::fromStdString(g.play))
                                    .arg(g.pinned ? " [pinned]" : "")
                                    .arg(QString::fromStdString(g.why));
-                draw_label(c.p, QPointF(8, y), line, team_fill(t).lighter(130));
+                labels_.draw(c.p, QPointF(8, y), line, team_fill(t).lighter(130));
                 y += QFontMetrics(font).height();
             }
     }
+
+  private:
+    Labels labels_;
 };
 
 } // namespace

@@ -72,9 +72,12 @@ class FormationsLayer : public Layer {
             c.p.setBrush(QColor(col.red(), col.green(), col.blue(), 80));
             c.p.drawPolygon(d);
             c.p.drawLine(v, v + QPointF(std::cos(a), -std::sin(a)) * 16);
-            draw_label(c.p, v + QPointF(10, 14), QString::fromStdString(f.name), col);
+            labels_.draw(c.p, v + QPointF(10, 14), QString::fromStdString(f.name), col);
         }
     }
+
+  private:
+    Labels labels_;
 };
 
 class TargetsLayer : public Layer {

@@ -43,7 +43,7 @@ class RobotsLayer : public Layer {
             double vx = r.x + r.vx * kVelocityHorizon, vy = r.y + r.vy * kVelocityHorizon;
             c.p.setPen(QPen(QColor(255, 255, 255, 200), 1.5));
             draw_arrow(c.p, s, qp(c.proj.map(vx, vy, kRobotHeight)), 6);
-            draw_label(c.p, s + QPointF(rad * 0.8, -rad * 0.8), QString::number(r.id), team_fill(r.team).lighter(130));
+            labels_.draw(c.p, s + QPointF(rad * 0.8, -rad * 0.8), QString::number(r.id), team_fill(r.team).lighter(130));
         }
         const auto &b = o.ball;
         if (b.valid) {
@@ -63,7 +63,7 @@ class RobotsLayer : public Layer {
                 c.p.setPen(QPen(QColor(255, 60, 0), 2));
                 c.p.setBrush(Qt::NoBrush);
                 c.p.drawEllipse(s, rad + 12 * k, rad + 12 * k);
-                draw_label(c.p, s + QPointF(rad + 4, rad + 12), QString("kick %1 m/s").arg(b.kick_speed, 0, 'f', 1),
+                labels_.draw(c.p, s + QPointF(rad + 4, rad + 12), QString("kick %1 m/s").arg(b.kick_speed, 0, 'f', 1),
                            QColor(255, 160, 80));
             }
             if (b.held) {
@@ -72,6 +72,9 @@ class RobotsLayer : public Layer {
             }
         }
     }
+
+  private:
+    Labels labels_;
 };
 
 class TruthLayer : public Layer {

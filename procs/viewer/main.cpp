@@ -25,7 +25,7 @@ struct Options {
                                                                   image = "camera";
     bool referee = false, bare = false, paused = false;
     double fps = 25, from = -1, to = -1, at = -1, seek = -1, speed = 1;
-    int width = 1280, height = 800;
+    int width = 1280, height = 800, slow_draw_ms = 0;
 };
 
 void usage(FILE *f)
@@ -53,6 +53,7 @@ void usage(FILE *f)
             "  --fps N              render: pictures per second of log time (default 25)\n"
             "  --from S, --to S     render: the span, seconds from the log's start\n"
             "  --at S               render: one picture at S seconds into OUT.png\n"
+            "  --slow-draw MS       testing: sleep MS after each drawing (a viewer on a slow machine)\n"
             "  --help               this text\n");
 }
 
@@ -66,7 +67,7 @@ bool number(const char *s, double *v)
 int parse(int argc, char **argv, Options *o)
 {
     enum { URL = 256, LOG, RENDER, OUT, CALIB, LUT, STEER, REFEREE, PLAYS, LAYERS, VIEW, IMAGE, SIZE, BARE, SEEK,
-           PAUSED, SPEED, FPS, FROM, TO, AT };
+           PAUSED, SPEED, FPS, FROM, TO, AT, SLOW };
     static const struct option opts[] = {
         {"help", no_argument, 0, 'h'},          {"lcm-url", required_argument, 0, URL},
         {"config", required_argument, 0, 'c'},  {"log", required_argument, 0, LOG},
@@ -79,7 +80,8 @@ int parse(int argc, char **argv, Options *o)
         {"seek", required_argument, 0, SEEK},   {"paused", no_argument, 0, PAUSED},
         {"speed", required_argument, 0, SPEED}, {"fps", required_argument, 0, FPS},
         {"from", required_argument, 0, FROM},   {"to", required_argument, 0, TO},
-        {"at", required_argument, 0, AT},       {0, 0, 0, 0}};
+        {"at", required_argument, 0, AT},       {"slow-draw", required_argument, 0, SLOW},
+        {0, 0, 0, 0}};
     int c;
     double v;
     while ((c = getopt_long(argc, argv, "hc:", opts, nullptr)) != -1) {
@@ -114,10 +116,15 @@ int parse(int argc, char **argv, Options *o)
         case FROM: bad_number = !number(optarg, &o->from) || o->from < 0; break;
         case TO: bad_number = !number(optarg, &o->to) || o->to < 0; break;
         case AT: bad_number = !number(optarg, &v) || v < 0, o->at = v; break;
+        case SLOW: bad_number = !number(optarg, &v) || v < 0 || v > 10000, o->slow_draw_ms = (int)v; break;
         default: usage(stderr); return -1;
         }
         if (bad_number) {
-            fprintf(stderr, "viewer: --%s wants a positive number, not '%s'\n", opts[0].name, optarg);
+            const char *name = "?";
+            for (const struct option *op = opts; op->name; op++)
+                if (op->val == c)
+                    name = op->name;
+            fprintf(stderr, "viewer: --%s wants a number in range, not '%s'\n", name, optarg);
             return -1;
         }
     }
@@ -208,10 +215,11 @@ int run_render(const Options &o, Scene &scene)
         fprintf(stderr, "viewer: %s\n", err.c_str());
         return 1;
     }
-    printf("viewer: rendered %d frames at %.0f fps (%.2f s of log) in %.2f s: %.1fx real time; "
-           "painting %.2f ms/frame, index %.3f s, lost events %lld, bad input %lld\n",
-           st.frames, r.fps, st.log_seconds, st.wall_seconds,
-           st.wall_seconds > 0 ? st.log_seconds / st.wall_seconds : 0.0, st.frames ? st.paint_seconds / st.frames * 1e3 : 0,
+    printf("viewer: rendered %d frames at %.0f fps (%.2f s of log) in %.2f s wall, %.2f s cpu: %.1fx real time "
+           "(%.1fx by cpu time); painting %.2f ms/frame, index %.3f s, lost events %lld, bad input %lld\n",
+           st.frames, r.fps, st.log_seconds, st.wall_seconds, st.cpu_seconds,
+           st.wall_seconds > 0 ? st.log_seconds / st.wall_seconds : 0.0,
+           st.cpu_seconds > 0 ? st.log_seconds / st.cpu_seconds : 0.0, st.frames ? st.paint_seconds / st.frames * 1e3 : 0,
            st.index_seconds, (long long)st.lost_events, (long long)st.bad_input);
     return 0;
 }
@@ -288,6 +296,7 @@ int main(int argc, char **argv)
     wo.seek = o.seek;
     wo.paused = o.paused;
     wo.speed = o.speed;
+    wo.slow_draw_ms = o.slow_draw_ms;
     MainWindow win(wo, scene, steering, live ? &io : nullptr, o.log.empty() ? nullptr : &log);
     win.resize(o.width, o.height);
     win.show();

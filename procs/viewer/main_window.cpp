@@ -20,6 +20,7 @@ MainWindow::MainWindow(const WindowOptions &o, Scene &scene, Steering &steering,
     field_ = new FieldWidget(scene_, world_);
     field_->plays = o.plays;
     field_->referee_menu = steering_.referee;
+    field_->slow_draw_ms = o.slow_draw_ms;
     field_->default_team = steering_.teams.size() == 1 ? *steering_.teams.begin() : -1;
     field_->on_intent = [this](const Intent &i) { send(i); };
     field_->on_drawn = [this](double s) {

@@ -27,6 +27,7 @@ struct WindowOptions {
     double seek = -1;      /* log: start here (seconds from the log's start) */
     bool paused = false;   /* log: do not start playing */
     double speed = 1;
+    int slow_draw_ms = 0;
 };
 
 class MainWindow : public QMainWindow {

@@ -37,3 +37,15 @@ $(BUILD)/test/viewer-testlog: $(BUILD)/obj/procs/viewer/test/testlog_main.o $(BU
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS) $(OPENCV_LIBS)
 BINS += $(BUILD)/test/viewer-testlog
+
+# Benchmarks: drawing, seeking, rendering (the script makes the logs).
+$(BUILD)/bench/bench_viewer: $(BUILD)/obj/procs/viewer/bench/bench_viewer.o $(VIEWER_LIBS) $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(VIEWER_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(VIEWER_LDLIBS)
+BINS += $(BUILD)/bench/bench_viewer
+BENCHES += procs/viewer/bench/bench_viewer.sh
+$(BUILD)/test/viewer-probe: $(BUILD)/obj/procs/viewer/test/probe_main.o
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $^ $(OPENCV_LIBS)
+BINS += $(BUILD)/test/viewer-probe
+INTEG_TESTS += procs/viewer/test/integ_viewer_gui.sh

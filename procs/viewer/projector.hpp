@@ -40,10 +40,16 @@ class FieldProjector : public Projector {
     const ViewTransform &t_;
 };
 
-/* image_view maps image pixels (u, v) given as the plane point (u, -v) to the screen. */
+/* image_view maps image pixels (u, v) given as the plane point (u, -v) to the screen.
+ * The projection is OpenCV's camera model (cv::projectPoints: pinhole, k1 k2 p1 p2
+ * k3), evaluated here with the rotation computed once: painters project thousands
+ * of points per frame, and projectPoints costs microseconds per call.  The unit
+ * test holds it to xb_camera_project within 1e-9 px. */
 class CameraProjector : public Projector {
   public:
-    CameraProjector(const xb_camera_model_t &cam, const ViewTransform &image_view) : cam_(cam), t_(image_view) {}
+    CameraProjector(const xb_camera_model_t &cam, const ViewTransform &image_view);
+    /* Field point -> image pixel (distortion applied); false behind the camera. */
+    bool project(double x, double y, double z, double *u, double *v) const;
     bool map(double x, double y, double z, Vec2 *s) const override;
     bool unmap(Vec2 s, double z, double *x, double *y) const override;
     using Projector::map;
@@ -53,6 +59,7 @@ class CameraProjector : public Projector {
   private:
     const xb_camera_model_t &cam_;
     const ViewTransform &t_;
+    double R_[9];
 };
 
 } // namespace viewer

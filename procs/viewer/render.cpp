@@ -22,6 +22,14 @@ double secs_since(std::chrono::steady_clock::time_point t0)
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/* CPU time of the process (all threads), seconds: on a shared machine the honest cost. */
+double cpu_now()
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 bool ends_with(const std::string &s, const std::string &e)
 {
     return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
@@ -42,6 +50,7 @@ double paint(Scene &scene, const World &w, QImage &img)
 int render_log(const RenderOptions &o, Scene &scene, RenderStats *st, std::string *err)
 {
     auto t_start = std::chrono::steady_clock::now();
+    double cpu_start = cpu_now();
     LogIndex log;
     if (log.open(o.log, err) != 0)
         return -1;
@@ -113,6 +122,7 @@ int render_log(const RenderOptions &o, Scene &scene, RenderStats *st, std::strin
     writer.release();
     st->bad_input = world.bad_input();
     st->wall_seconds = secs_since(t_start);
+    st->cpu_seconds = cpu_now() - cpu_start;
     return 0;
 }
 

@@ -22,7 +22,7 @@ struct RenderOptions {
 
 struct RenderStats {
     int frames = 0;
-    double log_seconds = 0, wall_seconds = 0, paint_seconds = 0, index_seconds = 0;
+    double log_seconds = 0, wall_seconds = 0, cpu_seconds = 0, paint_seconds = 0, index_seconds = 0;
     int64_t lost_events = 0, bad_input = 0;
 };
 

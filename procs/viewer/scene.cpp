@@ -96,7 +96,7 @@ int Scene::image_mode() const { return image_layer_mode(layer("image")); }
 
 void Scene::paint(QPainter &p, const World &w, const Interaction *ui) const
 {
-    p.fillRect(QRectF(0, 0, width_, height_), QColor(15, 25, 15));
+    p.fillRect(QRectF(0, 0, width_, height_), kBackground);
     p.setRenderHint(QPainter::Antialiasing, true);
     PaintContext c{p, w, projector(), cfg_, mode_, ui ? &ui->selection : nullptr, (double)width_, (double)height_};
     for (const auto &l : layers_)

@@ -40,26 +40,20 @@ void draw_arrow(QPainter &p, QPointF a, QPointF b, double head)
     p.drawLine(b, r);
 }
 
-void draw_label(QPainter &p, QPointF at, const QString &text, const QColor &colour)
+void Labels::draw(QPainter &p, QPointF at, const QString &text, const QColor &colour)
 {
-    p.setPen(QColor(0, 0, 0, 200));
-    for (int dx = -1; dx <= 1; dx += 2)
-        for (int dy = -1; dy <= 1; dy += 2)
-            p.drawText(at + QPointF(dx, dy), text);
-    p.setPen(colour);
-    p.drawText(at, text);
-}
-
-void draw_field_line(QPainter &p, const Projector &proj, Vec2 a, Vec2 b, double z)
-{
-    /* Straight in the field view; the pixel view may bend it (lens distortion): sample it. */
-    const int n = proj.affine() ? 1 : 16;
-    QPointF prev = qp(proj.map(a.x, a.y, z));
-    for (int k = 1; k <= n; k++) {
-        QPointF q = qp(proj.map(a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n, z));
-        p.drawLine(prev, q);
-        prev = q;
+    if (cache_.size() > 2000) /* names come and go (phases, reasons): keep the cache bounded */
+        cache_.clear();
+    auto it = cache_.find(text);
+    if (it == cache_.end()) {
+        it = cache_.insert(text, QStaticText(text));
+        it->setPerformanceHint(QStaticText::AggressiveCaching);
     }
+    QPointF top = at - QPointF(0, p.fontMetrics().ascent());
+    p.setPen(QColor(0, 0, 0, 220));
+    p.drawStaticText(top + QPointF(1, 1), *it);
+    p.setPen(colour);
+    p.drawStaticText(top, *it);
 }
 
 } // namespace viewer

@@ -4,8 +4,10 @@
 #ifndef VIEWER_STYLE_HPP
 #define VIEWER_STYLE_HPP
 #include <QColor>
+#include <QHash>
 #include <QPainter>
 #include <QPointF>
+#include <QStaticText>
 
 #include "projector.hpp"
 
@@ -13,6 +15,7 @@ namespace viewer {
 
 constexpr double kRobotRadius = 0.09; /* m, the Ø180 mm top */
 constexpr double kRobotHeight = 0.15; /* m above the floor */
+const QColor kBackground(15, 25, 15);  /* beyond the walls */
 
 QColor team_fill(int team);
 QColor team_dark(int team);
@@ -22,10 +25,15 @@ inline QPointF qp(Vec2 v) { return QPointF(v.x, v.y); }
 void draw_robot(QPainter &p, QPointF c, double radius_px, double screen_angle, const QColor &fill, const QPen &outline);
 /* An arrow from a to b (screen). */
 void draw_arrow(QPainter &p, QPointF a, QPointF b, double head_px);
-/* Text with a dark halo, readable on carpet and image alike. */
-void draw_label(QPainter &p, QPointF at, const QString &text, const QColor &colour);
-/* A field polyline through the projector (straight lines in the field view, curves under distortion). */
-void draw_field_line(QPainter &p, const Projector &proj, Vec2 a, Vec2 b, double z = 0);
+/* Text with a dark shadow, readable on carpet and image alike; at = left end of the
+ * baseline.  Laid out once per string (QStaticText): labels repeat every frame. */
+class Labels {
+  public:
+    void draw(QPainter &p, QPointF at, const QString &text, const QColor &colour);
+
+  private:
+    QHash<QString, QStaticText> cache_;
+};
 
 } // namespace viewer
 #endif

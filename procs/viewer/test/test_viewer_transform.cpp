@@ -99,7 +99,13 @@ START_TEST(camera_projector_matches_the_camera_model)
     field.boundary = 0.675;
     xb_camera_model_t cam;
     xb_camera_overhead(&cam, 768, 576, 4.0, &field);
-    cam.dist[0] = -0.12; /* barrel distortion: the projector must follow it */
+    cam.dist[0] = -0.12; /* barrel distortion and the rest of the model: the projector must follow it */
+    cam.dist[1] = 0.03;
+    cam.dist[2] = 0.001;
+    cam.dist[3] = -0.002;
+    cam.dist[4] = 0.004;
+    cam.rvec[0] += 0.05; /* a slightly tilted camera */
+    cam.rvec[1] -= 0.03;
     ViewTransform iv; /* the image view: plane point (u, -v), the image fitted at 2x */
     iv.set_viewport(1536, 1152);
     iv.fit_rect({0, -576}, {768, 0});
@@ -109,8 +115,8 @@ START_TEST(camera_projector_matches_the_camera_model)
             double u, v;
             xb_camera_project(&cam, x, y, 0.15, &u, &v);
             Vec2 s = cp.map(x, y, 0.15);
-            ck_assert_double_eq_tol(s.x, 768 + 2 * (u - 384), 1e-6);
-            ck_assert_double_eq_tol(s.y, 576 + 2 * (v - 288), 1e-6);
+            ck_assert_double_eq_tol(s.x, 768 + 2 * (u - 384), 2e-9);
+            ck_assert_double_eq_tol(s.y, 576 + 2 * (v - 288), 2e-9);
             double bx, by;
             ck_assert(cp.unmap(s, 0.15, &bx, &by));
             ck_assert_double_eq_tol(bx, x, 1e-3); /* the camera model's iterative undistortion */

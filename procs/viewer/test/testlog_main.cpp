@@ -33,7 +33,7 @@ struct Opt {
     bool still = false;
 };
 
-const int64_t T0 = 1767225600000000LL; /* 2026-01-01 */
+const int64_t T0 = 1735689600000000LL; /* 2025-01-01: in the past, so no message is "a day ahead" when played live */
 
 xb::objects_t objects(const Opt &o, int64_t t, int64_t k)
 {

@@ -11,7 +11,8 @@ libeigen3-dev libopencv-dev
 libserialport-dev
 clang-14 libclang-rt-14-dev
 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
-socat iproute2 util-linux python3"
+socat iproute2 util-linux python3
+qt6-base-dev qt6-qpa-plugins fonts-dejavu-core xvfb xdotool x11-apps"
 
 missing=""
 for p in $PKGS; do

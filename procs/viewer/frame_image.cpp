@@ -17,7 +17,7 @@ cv::Mat frame_to_rgb(const xb::frame_t &f, std::string *why)
     cv::Mat out;
     switch (f.pixel_format) {
     case F::PIXEL_RGB8:
-        cv::Mat(f.height, f.width, CV_8UC3, data, f.stride).copyTo(out);
+        out = cv::Mat(f.height, f.width, CV_8UC3, data, f.stride);
         break;
     case F::PIXEL_BGR8:
         cv::cvtColor(cv::Mat(f.height, f.width, CV_8UC3, data, f.stride), out, cv::COLOR_BGR2RGB);

@@ -13,7 +13,8 @@
 
 namespace viewer {
 
-/* RGB8 picture of a frame (a copy), or an empty Mat with the reason in *why. */
+/* RGB8 picture of a frame, or an empty Mat with the reason in *why.  An RGB8 frame
+ * is not copied: the Mat points into f.data and lives as long as f does. */
 cv::Mat frame_to_rgb(const xb::frame_t &f, std::string *why);
 
 /* The display colour of a colour class (segment_t.CLASS_*; anything else: the "none" grey). */

@@ -48,4 +48,4 @@ $(BUILD)/test/viewer-probe: $(BUILD)/obj/procs/viewer/test/probe_main.o
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(OPENCV_LIBS)
 BINS += $(BUILD)/test/viewer-probe
-INTEG_TESTS += procs/viewer/test/integ_viewer_gui.sh
+INTEG_TESTS += procs/viewer/test/integ_viewer_gui.sh procs/viewer/test/integ_viewer_render.sh

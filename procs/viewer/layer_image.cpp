@@ -180,6 +180,24 @@ class ImageLayer : public Layer {
     bool classifier_tried_ = false;
 };
 
+/* Which plane a region lies in, for drawing it in the field view: markers on the
+ * robot tops, the ball and the lines on the floor.  White is both (ID markers and
+ * field lines): a white region larger than a marker is a line. */
+double segment_height(const xb::segment_t &s)
+{
+    using S = xb::segment_t;
+    const int kMarkerPx = 14; /* a Ø40 mm marker is ~5 px at 4 m; blur and merging make it larger */
+    switch (s.color_class) {
+    case S::CLASS_YELLOW:
+    case S::CLASS_BLUE:
+    case S::CLASS_GREEN:
+    case S::CLASS_BLACK: return kRobotHeight;
+    case S::CLASS_WHITE: return s.x1 - s.x0 < kMarkerPx && s.y1 - s.y0 < kMarkerPx ? kRobotHeight : 0;
+    case S::CLASS_ORANGE: return 0.0215;
+    default: return 0;
+    }
+}
+
 class SegmentsLayer : public Layer {
   public:
     SegmentsLayer() : Layer("segments", "colour regions of the vision (SEGMENTS)") {}
@@ -193,8 +211,7 @@ class SegmentsLayer : public Layer {
                 continue;
             for (const auto &s : cam.second.msg.segments) {
                 Vec2 a, b, m;
-                /* markers sit on the robot tops, the ball on the floor: boxes are drawn at robot height */
-                double z = s.color_class == xb::segment_t::CLASS_ORANGE ? 0.02 : kRobotHeight;
+                double z = segment_height(s);
                 if (!pixel_on_screen(c, s.x0, s.y0, z, &a) || !pixel_on_screen(c, s.x1 + 1, s.y1 + 1, z, &b) ||
                     !pixel_on_screen(c, s.cx, s.cy, z, &m))
                     continue;

@@ -3,12 +3,12 @@
  *   image       the camera FRAME (or its colour classes) under everything (§4.5)
  *   field       carpet, lines, goals, defence areas from the field config
  *   segments    SEGMENTS boxes and centroids (vision, pixel coordinates)
- *   detections  DETECTIONS: the measured poses, small crosses with a heading tick
  *   truth       SIM_TRUTH: the simulator's exact poses, outlines
  *   paths       PATHS: recorded (solid) and planned (dashed)
  *   formations  FORMATION_<team>: virtual object, bonds, member masks
  *   targets     ACTION_STATE_<team>: each robot's target pose
  *   robots      OBJECTS: predicted robots (team colour, id, heading, velocity), the ball
+ *   detections  DETECTIONS: the measured poses, small crosses with a heading tick
  *   labels      action, phase and role per robot (ACTION_STATE, REGIE_STATE)
  *   referee     score, stage, command, plays, designated position (REFEREE, REGIE_STATE) */
 #ifndef VIEWER_LAYERS_HPP

@@ -24,7 +24,8 @@ struct Options {
     std::string url, log, render, out, config, calibration, lut, steer = "none", plays, layers, view = "field",
                                                                   image = "camera";
     bool referee = false, bare = false, paused = false;
-    double fps = 25, from = -1, to = -1, at = -1, seek = -1, speed = 1;
+    double fps = 25, from = -1, to = -1, at = 0, seek = -1, speed = 1;
+    bool one = false;
     int width = 1280, height = 800, slow_draw_ms = 0;
 };
 
@@ -44,7 +45,7 @@ void usage(FILE *f)
             "  --referee            may give referee commands (USER_REFEREE)\n"
             "  --plays DIR          regie plays offered in the menu (default config/plays)\n"
             "  --layers SPEC        layers on: 'field,robots' exactly those, '+truth,-labels' changes\n"
-            "                       (image field segments detections truth paths formations targets robots labels referee)\n"
+            "                       (image field segments truth paths formations targets robots detections labels referee)\n"
             "  --view field|pixel   field plane or camera pixels (default field)\n"
             "  --image off|camera|classes   what the image layer shows (default camera)\n"
             "  --size WxH           window or picture size (default 1280x800)\n"
@@ -52,7 +53,7 @@ void usage(FILE *f)
             "  --seek S, --paused, --speed X   log: start at S seconds, paused, at X times real time\n"
             "  --fps N              render: pictures per second of log time (default 25)\n"
             "  --from S, --to S     render: the span, seconds from the log's start\n"
-            "  --at S               render: one picture at S seconds into OUT.png\n"
+            "  --at S               render: one picture at S seconds into OUT.png (negative: S before the end)\n"
             "  --slow-draw MS       testing: sleep MS after each drawing (a viewer on a slow machine)\n"
             "  --help               this text\n");
 }
@@ -115,7 +116,7 @@ int parse(int argc, char **argv, Options *o)
         case FPS: bad_number = !number(optarg, &o->fps) || o->fps <= 0 || o->fps > 1000; break;
         case FROM: bad_number = !number(optarg, &o->from) || o->from < 0; break;
         case TO: bad_number = !number(optarg, &o->to) || o->to < 0; break;
-        case AT: bad_number = !number(optarg, &v) || v < 0, o->at = v; break;
+        case AT: bad_number = !number(optarg, &o->at), o->one = true; break;
         case SLOW: bad_number = !number(optarg, &v) || v < 0 || v > 10000, o->slow_draw_ms = (int)v; break;
         default: usage(stderr); return -1;
         }
@@ -209,11 +210,16 @@ int run_render(const Options &o, Scene &scene)
     r.from = o.from;
     r.to = o.to;
     r.at = o.at;
+    r.one = o.one;
     RenderStats st;
     std::string err;
     if (render_log(r, scene, &st, &err) != 0) {
         fprintf(stderr, "viewer: %s\n", err.c_str());
         return 1;
+    }
+    if (r.one) {
+        printf("viewer: %s: the log at %.2f s, painted in %.1f ms\n", r.out.c_str(), r.at, st.paint_seconds * 1e3);
+        return 0;
     }
     printf("viewer: rendered %d frames at %.0f fps (%.2f s of log) in %.2f s wall, %.2f s cpu: %.1fx real time "
            "(%.1fx by cpu time); painting %.2f ms/frame, index %.3f s, lost events %lld, bad input %lld\n",

@@ -63,8 +63,8 @@ int render_log(const RenderOptions &o, Scene &scene, RenderStats *st, std::strin
     QImage img(o.width, o.height, QImage::Format_RGB32);
     cv::Mat bgr;
 
-    if (o.at >= 0) {
-        player.seek(log.start_utime() + (int64_t)(o.at * 1e6));
+    if (o.one) {
+        player.seek((o.at < 0 ? log.end_utime() : log.start_utime()) + (int64_t)(o.at * 1e6));
         st->paint_seconds = paint(scene, world, img);
         st->frames = 1;
         st->bad_input = world.bad_input();

@@ -1,7 +1,7 @@
 /* Headless rendering of a log (viewer --render): the same Scene the window
  * shows, painted into images at a fixed rate of log time and written as a
  * video (OpenCV VideoWriter: .mp4 mp4v, .avi MJPG), as PNG files into a
- * directory, or as one PNG (--at).  Frame k shows the log at
+ * directory, or as one PNG (--at; negative counts from the end).  Frame k shows the log at
  * from + k / fps; a span of D seconds gives ceil(D * fps) frames, so the
  * video lasts as long as the log (to within one frame). */
 #ifndef VIEWER_RENDER_HPP
@@ -17,7 +17,8 @@ struct RenderOptions {
     double fps = 25;
     int width = 1280, height = 800;
     double from = -1, to = -1; /* seconds from the log's start; -1 = start / end */
-    double at = -1;            /* one picture at this time (out = FILE.png) */
+    bool one = false;          /* one picture (out = FILE.png) ... */
+    double at = 0;             /* ... at this time; negative: that long before the log's end */
 };
 
 struct RenderStats {

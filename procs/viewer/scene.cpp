@@ -16,12 +16,12 @@ Scene::Scene(const SceneConfig &cfg) : cfg_(cfg)
     layers_.push_back(make_image_layer());
     layers_.push_back(make_field_layer());
     layers_.push_back(make_segments_layer());
-    layers_.push_back(make_detections_layer());
     layers_.push_back(make_truth_layer());
     layers_.push_back(make_paths_layer());
     layers_.push_back(make_formations_layer());
     layers_.push_back(make_targets_layer());
     layers_.push_back(make_robots_layer());
+    layers_.push_back(make_detections_layer()); /* the measurement over the prediction */
     layers_.push_back(make_labels_layer());
     layers_.push_back(make_referee_layer());
     /* Measured and true poses are debugging views: off until asked for. */

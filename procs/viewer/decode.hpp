@@ -1,12 +1,13 @@
 /* The one place where the viewer turns LCM bytes into messages.  Every
  * message, live or from a log, passes through decode() before anything reads
- * it; the bytes are checked against the schema first (lib/xb_msg.h), so a
- * generated decoder never sees a negative length or an absurd count. */
+ * it: xb::checked_decode (lib/xb_msg.hpp) walks the bytes against the schema
+ * first, so a generated decoder never sees a negative length or an absurd count. */
 #ifndef VIEWER_DECODE_HPP
 #define VIEWER_DECODE_HPP
 #include <cstddef>
-#include <exception>
 #include <string>
+
+#include "xb_msg.hpp"
 
 namespace viewer {
 
@@ -17,13 +18,8 @@ template <class T> bool decode(const void *data, size_t len, T *out, std::string
         *why = "no data or over 2 GiB";
         return false;
     }
-    try {
-        if (out->decode(data, 0, (int)len) != (int)len) {
-            *why = std::string("does not decode as ") + T::getTypeName();
-            return false;
-        }
-    } catch (const std::exception &e) {
-        *why = std::string("does not decode as ") + T::getTypeName() + " (" + e.what() + ")";
+    if (!xb::checked_decode(data, (int)len, out, why)) {
+        *why = std::string(T::getTypeName()) + ": " + *why;
         return false;
     }
     return true;

@@ -2,6 +2,7 @@
  * bad values are counted and change nothing, seq gaps per sender. */
 #include <cmath>
 
+#include "../info.hpp"
 #include "../world.hpp"
 #include "logs.hpp"
 #include "xb/robot_cmd_t.hpp"
@@ -171,6 +172,53 @@ START_TEST(frames_checked)
 }
 END_TEST
 
+START_TEST(info_tables)
+{
+    World w;
+    xb::proc_status_t p{};
+    p.name = "vision";
+    p.rate = 49.5;
+    p.loop_time = 0.0021;
+    p.bad_input = 3;
+    p.last_error = "FRAME: truncated";
+    ck_assert(put(w, "PROC_STATUS", p, 1000000));
+    p.name = "tracker";
+    p.bad_input = 0;
+    p.last_error = "";
+    ck_assert(put(w, "PROC_STATUS", p, 5000000));
+    InfoTable t = process_table(w);
+    ck_assert_int_eq((int)t.rows.size(), 2);
+    /* map order: tracker, vision */
+    ck_assert_str_eq(t.rows[0].cells[0].c_str(), "tracker");
+    ck_assert(!t.rows[0].alarm);
+    ck_assert_str_eq(t.rows[1].cells[1].c_str(), "49.5");
+    ck_assert_str_eq(t.rows[1].cells[2].c_str(), "2.10");
+    ck_assert_str_eq(t.rows[1].cells[8].c_str(), "4.0 s"); /* silent for 4 s */
+    ck_assert(t.rows[1].alarm);
+    xb::objects_t o = viewer_test::objects_at(2, 5000000, 0); /* latency 2 ms */
+    ck_assert(put(w, "OBJECTS", o, 5000000));
+    xb::action_state_t a{};
+    a.frame_utime = 5000000;
+    a.utime = 5009000;
+    ck_assert(put(w, "ACTION_STATE_BLUE", a, 5009000));
+    InfoTable l = latency_table(w);
+    ck_assert_int_eq((int)l.rows.size(), 2);
+    ck_assert_str_eq(l.rows[0].cells[0].c_str(), "OBJECTS"); /* chain order */
+    ck_assert_str_eq(l.rows[1].cells[0].c_str(), "ACTION_STATE_BLUE");
+    ck_assert_str_eq(l.rows[1].cells[1].c_str(), "9.0");
+    xb::robot_status_t s{};
+    s.team = 0;
+    s.id = 3;
+    s.battery = 14.25;
+    s.watchdog = true;
+    ck_assert(put(w, "STATUS", s, 5009000));
+    InfoTable r = radio_table(w);
+    ck_assert_str_eq(r.rows[0].cells[0].c_str(), "YELLOW 3");
+    ck_assert_str_eq(r.rows[0].cells[4].c_str(), "14.25");
+    ck_assert(r.rows[0].alarm); /* the watchdog stopped it */
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("viewer_world");
@@ -180,6 +228,7 @@ int main(void)
     tcase_add_test(tc, team_channels);
     tcase_add_test(tc, proc_status_per_process_and_radio_rates);
     tcase_add_test(tc, frames_checked);
+    tcase_add_test(tc, info_tables);
     suite_add_tcase(s, tc);
     return xb_check_run(s);
 }

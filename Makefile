@@ -144,6 +144,8 @@ run: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(DURATION) \
 	    $(if $(filter 1,$(FRAMES)),,--no-frames)
+	@log=$$(ls -t logs/*.lcm 2>/dev/null | head -1); [ -z "$$log" ] || \
+	    echo "watch it: $(BUILD)/bin/viewer --log $$log   (a video: --render $$log --out run.mp4)"
 
 spy: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

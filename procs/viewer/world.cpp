@@ -220,14 +220,14 @@ bool World::apply(const std::string &ch, const void *d, size_t n, int64_t rx)
         Stamped<xb::detections_t> s{{}, rx};
         if (take(ch, d, n, &s.msg)) {
             seq(ch + "/" + std::to_string(s.msg.camera_id), s.msg.seq);
-            latency["DETECTIONS"].add((s.msg.utime - s.msg.frame_utime) * 1e-6);
+            stage("DETECTIONS", rx, s.msg.frame_utime);
             detections[s.msg.camera_id] = std::move(s);
         }
     } else if (ch == "SEGMENTS") {
         Stamped<xb::segments_t> s{{}, rx};
         if (take(ch, d, n, &s.msg)) {
             seq(ch + "/" + std::to_string(s.msg.camera_id), s.msg.seq);
-            latency["SEGMENTS"].add((s.msg.utime - s.msg.frame_utime) * 1e-6);
+            stage("SEGMENTS", rx, s.msg.frame_utime);
             segments[s.msg.camera_id] = std::move(s);
         }
     } else if (ch == "FRAME") {
@@ -249,22 +249,21 @@ bool World::apply(const std::string &ch, const void *d, size_t n, int64_t rx)
         xb::action_state_t m;
         if (take(ch, d, n, &m)) {
             seq(ch, m.seq);
-            latency[ch].add((m.utime - m.frame_utime) * 1e-6);
+            stage(ch, rx, m.frame_utime);
             on_action_state(team, m, rx);
         }
     } else if ((team = channel_team(ch, "REGIE_STATE_")) >= 0) {
         Stamped<xb::regie_state_t> s{{}, rx};
         if (take(ch, d, n, &s.msg)) {
             seq(ch, s.msg.seq);
-            if (s.msg.frame_utime > 0)
-                latency[ch].add((s.msg.utime - s.msg.frame_utime) * 1e-6);
+            stage(ch, rx, s.msg.frame_utime);
             regie_state[team] = std::move(s);
             has_regie_state[team] = true;
         }
     } else if ((team = channel_team(ch, "COMMANDS_")) >= 0) {
         xb::robot_cmd_t m; /* only for the latency of the agent stage */
-        if (take(ch, d, n, &m) && m.frame_utime > 0)
-            latency[ch].add((m.utime - m.frame_utime) * 1e-6);
+        if (take(ch, d, n, &m))
+            stage(ch, rx, m.frame_utime);
     } else if (ch == "REFEREE") {
         if (take(ch, d, n, &referee.msg)) {
             seq(ch, referee.msg.seq);
@@ -289,11 +288,21 @@ bool World::apply(const std::string &ch, const void *d, size_t n, int64_t rx)
     return bad_input_ == before;
 }
 
+void World::stage(const std::string &name, int64_t rx, int64_t frame_utime)
+{
+    /* Arrival here minus capture: what the chain took up to this stage, transport included.
+     * A message that answers no frame (0) or a clock that is not the wall's (a replay
+     * at another speed) gives nothing sensible: only 0..10 s count. */
+    int64_t d = rx - frame_utime;
+    if (frame_utime > 0 && d >= 0 && d < 10000000)
+        latency[name].add(d * 1e-6);
+}
+
 void World::on_objects(const xb::objects_t &m, int64_t rx)
 {
     objects = {m, rx};
     has_objects = true;
-    latency["OBJECTS"].add((m.utime - m.frame_utime) * 1e-6);
+    stage("OBJECTS", rx, m.frame_utime);
     for (const auto &r : m.robots)
         history[{r.team, r.id}].speed.add(m.frame_utime, std::hypot(r.vx, r.vy));
 }

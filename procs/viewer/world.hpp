@@ -58,7 +58,7 @@ struct RobotHistory {
     Series wheel[3];
 };
 
-/* Capture -> output latency of one stage (message utime - frame_utime), last samples. */
+/* Capture -> arrival latency of one stage (receive or log time - frame_utime), last samples. */
 struct StageLatency {
     std::deque<double> samples; /* seconds */
     double mean() const;
@@ -112,6 +112,7 @@ class World {
   private:
     void bad(const std::string &channel, const std::string &why);
     void seq(const std::string &key, int64_t seq);
+    void stage(const std::string &name, int64_t rx, int64_t frame_utime);
     template <class T> bool take(const std::string &ch, const void *d, size_t n, T *out);
     void on_objects(const xb::objects_t &m, int64_t rx);
     void on_truth(const xb::sim_truth_t &m, int64_t rx);

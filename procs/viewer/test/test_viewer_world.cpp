@@ -25,8 +25,8 @@ template <class T> static bool put(World &w, const std::string &ch, const T &m, 
 START_TEST(objects_and_history)
 {
     World w;
-    for (int k = 0; k < 10; k++)
-        ck_assert(put(w, "OBJECTS", viewer_test::objects_at(22, 1000000 + k * 20000, k), 1000000 + k * 20000));
+    for (int k = 0; k < 10; k++) /* arriving 2.5 ms after capture */
+        ck_assert(put(w, "OBJECTS", viewer_test::objects_at(22, 1000000 + k * 20000, k), 1002500 + k * 20000));
     ck_assert(w.has_objects);
     ck_assert_int_eq(w.objects.msg.num_robots, 22);
     ck_assert_int_eq((int)w.objects.msg.seq, 9);
@@ -36,7 +36,7 @@ START_TEST(objects_and_history)
     ck_assert_int_eq((int)h.speed.points.size(), 10);
     ck_assert_double_eq_tol(h.speed.points.back().second, std::hypot(w.objects.msg.robots[7].vx, w.objects.msg.robots[7].vy),
                             1e-12);
-    ck_assert_double_eq_tol(w.latency["OBJECTS"].mean(), 0.002, 1e-12);
+    ck_assert_double_eq_tol(w.latency["OBJECTS"].mean(), 0.0025, 1e-12);
     /* a gap of 5 */
     ck_assert(put(w, "OBJECTS", viewer_test::objects_at(22, 2000000, 15), 2000000));
     ck_assert_int_eq((int)w.seq_gaps(), 5);
@@ -102,7 +102,7 @@ START_TEST(team_channels)
     a.robots[0].id = 2;
     a.robots[0].error = 0.25;
     a.robots[0].phase_name = "approach";
-    ck_assert(put(w, "ACTION_STATE_YELLOW", a, 6));
+    ck_assert(put(w, "ACTION_STATE_YELLOW", a, 4000));
     ck_assert(w.has_action_state[0] && !w.has_action_state[1]);
     RobotKey k02{0, 2};
     ck_assert_double_eq(w.history[k02].error.points.back().second, 0.25);
@@ -111,7 +111,7 @@ START_TEST(team_channels)
     c.team = 1;
     c.frame_utime = 1000;
     c.utime = 6000;
-    ck_assert(put(w, "COMMANDS_BLUE", c, 7));
+    ck_assert(put(w, "COMMANDS_BLUE", c, 6000));
     ck_assert_double_eq_tol(w.latency["COMMANDS_BLUE"].max(), 0.005, 1e-12);
 }
 END_TEST
@@ -195,7 +195,7 @@ START_TEST(info_tables)
     ck_assert_str_eq(t.rows[1].cells[2].c_str(), "2.10");
     ck_assert_str_eq(t.rows[1].cells[8].c_str(), "4.0 s"); /* silent for 4 s */
     ck_assert(t.rows[1].alarm);
-    xb::objects_t o = viewer_test::objects_at(2, 5000000, 0); /* latency 2 ms */
+    xb::objects_t o = viewer_test::objects_at(2, 4998000, 0); /* arrives 2 ms after capture */
     ck_assert(put(w, "OBJECTS", o, 5000000));
     xb::action_state_t a{};
     a.frame_utime = 5000000;

@@ -50,13 +50,11 @@ $(BUILD)/test/viewer-probe: $(BUILD)/obj/procs/viewer/test/probe_main.o
 BINS += $(BUILD)/test/viewer-probe
 INTEG_TESTS += procs/viewer/test/integ_viewer_gui.sh procs/viewer/test/integ_viewer_render.sh
 
-# libFuzzer: log files and single messages through the index, player and world model.
+# libFuzzer: log files and single messages through the index, player and world model
+# (the checked decoder: the shared fuzz-instrumented $(FUZZ_MSG_LIB)).
 VIEWER_FUZZ_SRCS := procs/viewer/test/fuzz_viewer.cpp $(addprefix procs/viewer/,world.cpp names.cpp log_index.cpp log_player.cpp)
-$(BUILD)/fuzz/fuzz_viewer: $(VIEWER_FUZZ_SRCS) procs/viewer/*.hpp lib/xb_msg.c lib/xb_msg.h lib/xb_msg.hpp $(GEN_STAMP)
-	@mkdir -p $(@D) $(BUILD)/fuzz/viewer-c
-	$(Q)for f in lib/xb_msg.c $(GEN_C_SRCS); do \
-	    $(FUZZ_CC) $(FUZZ_FLAGS) -fno-sanitize=nonnull-attribute -I$(GEN)/c -w -c $$f \
-	        -o $(BUILD)/fuzz/viewer-c/$$(basename $$f .c).o || exit 1; done
+$(BUILD)/fuzz/fuzz_viewer: $(VIEWER_FUZZ_SRCS) procs/viewer/*.hpp lib/xb_msg.hpp $(FUZZ_MSG_LIB)
+	@mkdir -p $(@D)
 	$(Q)clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-	    -Ilib $(INCLUDES) -o $@ $(VIEWER_FUZZ_SRCS) $(BUILD)/fuzz/viewer-c/*.o $(LCM_LIBS)
+	    -Ilib $(INCLUDES) -o $@ $(VIEWER_FUZZ_SRCS) $(FUZZ_MSG_LIB) $(LCM_LIBS)
 FUZZERS += $(BUILD)/fuzz/fuzz_viewer

@@ -124,11 +124,8 @@ void LcmIo::run()
     int lfd = lcm_get_fileno(proc_.lcm);
     int64_t status_due = xb_now_utime() + 1000000;
     while (!quit_) {
-        if (xb_proc_stopping()) {
-            if (on_stop)
-                on_stop();
+        if (xb_proc_stopping())
             break;
-        }
         struct pollfd fds[2] = {{lfd, POLLIN, 0}, {wake_fd_, POLLIN, 0}};
         int rc = poll(fds, 2, 100);
         if (rc > 0 && (fds[0].revents & POLLIN))

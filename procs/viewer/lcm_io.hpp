@@ -8,13 +8,12 @@
  * dropped and counted.  Publishing from the GUI goes through an outbox the
  * thread sends from.  The thread also publishes the viewer's PROC_STATUS
  * once a second (rate = frames drawn per second, loop time = drawing time)
- * and, on SIGINT/SIGTERM, calls on_stop. */
+ * and ends on SIGINT/SIGTERM (the window polls the same flag, xb_proc_stopping). */
 #ifndef VIEWER_LCM_IO_HPP
 #define VIEWER_LCM_IO_HPP
 #include <atomic>
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -57,7 +56,6 @@ class LcmIo {
     int64_t received() const { return received_; }
     int64_t frames_dropped() const { return frames_dropped_; }
     int64_t dropped() const { return dropped_; }
-    std::function<void()> on_stop;
 
   private:
     static void on_message(const lcm_recv_buf_t *rbuf, const char *channel, void *ctx);

@@ -2,6 +2,7 @@
  * headless into a video or images (--render).  A thin main: options, config,
  * and the choice of mode; everything else is in the libraries. */
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QGuiApplication>
 #include <algorithm>
 #include <cstdio>
@@ -306,15 +307,12 @@ int main(int argc, char **argv)
     MainWindow win(wo, scene, steering, live ? &io : nullptr, o.log.empty() ? nullptr : &log);
     win.resize(o.width, o.height);
     win.show();
-    io.on_stop = [] { QMetaObject::invokeMethod(qApp, &QCoreApplication::quit, Qt::QueuedConnection); };
-    QTimer stop_poll; /* without LCM the harness's flag is polled here */
-    if (!live) {
-        QObject::connect(&stop_poll, &QTimer::timeout, [] {
-            if (xb_proc_stopping())
-                QCoreApplication::quit();
-        });
-        stop_poll.start(100);
-    }
+    QTimer stop_poll; /* SIGINT/SIGTERM set the harness's flag (the LCM thread stops on it too) */
+    QObject::connect(&stop_poll, &QTimer::timeout, [] {
+        if (xb_proc_stopping())
+            QCoreApplication::quit();
+    });
+    stop_poll.start(100);
     printf("viewer: %s, steering %s%s\n", live ? "live" : "log", o.steer.c_str(), o.referee ? " + referee" : "");
     fflush(stdout);
     int rc = app->exec();

@@ -2,9 +2,9 @@
  * headless into a video or images (--render).  A thin main: options, config,
  * and the choice of mode; everything else is in the libraries. */
 #include <QApplication>
-#include <QElapsedTimer>
 #include <QGuiApplication>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <dirent.h>
@@ -245,12 +245,36 @@ int main(int argc, char **argv)
     if (headless && !getenv("QT_QPA_PLATFORM"))
         setenv("QT_QPA_PLATFORM", "offscreen", 1);
 
+    Steering steering;
+    if (!steering.parse(o.steer)) {
+        fprintf(stderr, "viewer: --steer is YELLOW, BLUE, YELLOW,BLUE, both or none, not '%s'\n", o.steer.c_str());
+        return 2;
+    }
+    steering.referee = o.referee;
+    std::string err;
+    LogIndex log;
+    if (!o.log.empty()) {
+        auto t0 = std::chrono::steady_clock::now();
+        if (log.open(o.log, &err) != 0) {
+            fprintf(stderr, "viewer: %s\n", err.c_str());
+            return 1;
+        }
+        printf("viewer: %s: %zu events, %.1f s, indexed in %.3f s, %lld lost, %zu marks\n", o.log.c_str(), log.size(),
+               (log.end_utime() - log.start_utime()) * 1e-6,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               (long long)log.lost_events(), log.marks().size());
+    }
+
+    if (!headless && !getenv("QT_QPA_PLATFORM") && !getenv("DISPLAY") && !getenv("WAYLAND_DISPLAY")) {
+        fprintf(stderr, "viewer: no display (DISPLAY is not set); pictures without one: --render LOG --out FILE\n");
+        return 1;
+    }
+
     /* Live, the LCM thread gets the signals through the harness; a log or a
      * render has no network, but takes the same harness for its clean stop. */
     LcmIo io;
     xb_proc_t quiet{};
     bool live = !headless && o.log.empty();
-    std::string err;
     if (live) {
         if (io.start(o.url, &err) != 0) {
             fprintf(stderr, "viewer: %s\n", err.c_str());
@@ -279,24 +303,6 @@ int main(int argc, char **argv)
         return rc;
     }
 
-    Steering steering;
-    if (!steering.parse(o.steer)) {
-        fprintf(stderr, "viewer: --steer is YELLOW, BLUE, YELLOW,BLUE, both or none, not '%s'\n", o.steer.c_str());
-        return 2;
-    }
-    steering.referee = o.referee;
-    LogIndex log;
-    if (!o.log.empty()) {
-        QElapsedTimer t;
-        t.start();
-        if (log.open(o.log, &err) != 0) {
-            fprintf(stderr, "viewer: %s\n", err.c_str());
-            return 1;
-        }
-        printf("viewer: %s: %zu events, %.1f s, indexed in %.3f s, %lld lost, %zu marks\n", o.log.c_str(), log.size(),
-               (log.end_utime() - log.start_utime()) * 1e-6, t.nsecsElapsed() * 1e-9, (long long)log.lost_events(),
-               log.marks().size());
-    }
     WindowOptions wo;
     wo.bare = o.bare;
     wo.plays = list_plays(o);

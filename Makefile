@@ -136,14 +136,16 @@ bench: $(DEPS_STAMP)
 
 # The closed loop in simulation, recorded to logs/: DURATION seconds (default
 # 60) of the demo profile; ISOLATE=0 joins the machine's LCM network; FRAMES=1
-# records the camera frames too (66 MB/s at 768x576, 50 Hz).
+# records the camera frames too (66 MB/s at 768x576, 50 Hz); SPEED=N|max runs
+# it in lockstep, N times real time or as fast as possible (DURATION is then
+# simulated seconds).
 DURATION ?= 60
 ISOLATE ?= 1
 FRAMES ?= 0
 run: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(DURATION) \
-	    $(if $(filter 1,$(FRAMES)),,--no-frames)
+	    $(if $(filter 1,$(FRAMES)),,--no-frames) $(if $(SPEED),--speed $(SPEED))
 
 spy: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

@@ -1,3 +1,7 @@
+/* The harness core: init, checked subscriptions, publishing, bad-input and
+ * seq counting, PROC_STATUS and the loop (xb_proc.h).  The clock, lockstep
+ * and input recording live in xb_proc_clock.c, xb_proc_lockstep.c and
+ * xb_proc_inputs.c. */
 #define _GNU_SOURCE
 #include "xb_proc.h"
 
@@ -11,8 +15,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "xb_lockstep_t.h"
 #include "xb_msg_types.h"
+#include "xb_proc_internal.h"
 #include "xb_proc_status_t.h"
 
 /* The one piece of global state: a signal handler can reach nothing else. */
@@ -34,11 +38,19 @@ int64_t xb_now_utime(void)
     return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
-static int64_t mono_utime(void)
+int64_t xb_mono_utime(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+}
+
+static void status_tick(void *ctx, int64_t now)
+{
+    xb_proc_t *p = ctx;
+    xb_proc_publish_status(p, now);
+    /* A simulator or radio that started after us learns of us within a second. */
+    xb_proc_lockstep_send_join(p);
 }
 
 int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
@@ -57,13 +69,19 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
-    const char *ls = getenv("XB_LOCKSTEP");
-    p->lockstep = ls && !strcmp(ls, "1");
+    if (xb_proc_clock_init(p)) {
+        xb_proc_destroy(p);
+        return -1;
+    }
+    xb_proc_lockstep_init(p);
+    p->status_timer = xb_proc_add_timer(p, 1.0, status_tick, p);
     return 0;
 }
 
 void xb_proc_destroy(xb_proc_t *p)
 {
+    if (p->lcm)
+        xb_proc_lockstep_leave(p);
     /* Released here, never from inside a handler (DESIGN.md §7). */
     for (int i = 0; i < p->num_subs; i++)
         if (p->subs[i].lcm_sub)
@@ -72,6 +90,23 @@ void xb_proc_destroy(xb_proc_t *p)
     if (p->lcm)
         lcm_destroy(p->lcm);
     p->lcm = NULL;
+    xb_proc_inputs_free(p);
+}
+
+int xb_proc_time_option(int c, const char *arg)
+{
+    if (c == XB_OPT_LOCKSTEP) {
+        setenv("XB_LOCKSTEP", "1", 1);
+        return 1;
+    }
+    if (c != XB_OPT_CLOCK)
+        return 0;
+    if (strcmp(arg, "wall") && strcmp(arg, "sim")) {
+        fprintf(stderr, "--clock: '%s' is neither wall nor sim\n", arg);
+        return -1;
+    }
+    setenv("XB_CLOCK", arg, 1);
+    return 1;
 }
 
 void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...)
@@ -84,7 +119,7 @@ void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...)
     fprintf(stderr, "%s: %s\n", p->name, p->last_error);
 }
 
-int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq)
+static int64_t count_gaps(xb_proc_t *p, xb_seq_t *s, int64_t seq)
 {
     int64_t missed = 0;
     if (s->seen && seq > s->last + 1)
@@ -93,9 +128,14 @@ int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq)
     s->last = seq;
     s->seen = true;
     p->seq_gaps += missed;
+    return missed;
+}
+
+int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq)
+{
     p->messages_in++;
     p->window_in++;
-    return missed;
+    return count_gaps(p, s, seq);
 }
 
 /* The seq record of one sender on one channel; a full table recycles its
@@ -120,22 +160,23 @@ static xb_seq_t *seq_of(xb_proc_t *p, const char *channel, const char *source)
 }
 
 /* Checks, counts and times one message; false if it must not be used. */
-static bool accept_message(xb_proc_t *p, const xb_msg_type_t *t, const char *channel, const void *data, int len)
+static bool accept_message(xb_proc_t *p, const xb_proc_sub_t *s, const char *channel, const void *data, int len)
 {
+    const xb_msg_type_t *t = s->type;
     char why[256];
     if (xb_msg_check(t, data, len, why, sizeof why) < 0) {
         xb_proc_bad_input(p, "%s: %s", channel, why);
         return false;
     }
+    p->messages_in++;
+    if (!s->internal)
+        p->window_in++;
     if (t->seq_at >= 0) {
         char source[64];
         xb_msg_sender(t, data, len, source, sizeof source);
-        xb_proc_seq(p, seq_of(p, channel, source), xb_msg_peek_i64(data, len, t->seq_at));
-    } else {
-        p->messages_in++;
-        p->window_in++;
+        count_gaps(p, seq_of(p, channel, source), xb_msg_peek_i64(data, len, t->seq_at));
     }
-    if (p->max_skew_us > 0 && t->utime_at >= 0) {
+    if (p->max_skew_us > 0 && t->utime_at >= 0 && xb_proc_clock_running(p)) {
         int64_t skew = xb_msg_peek_i64(data, len, t->utime_at) - xb_proc_now(p);
         if (skew > p->max_skew_us || skew < -p->max_skew_us) {
             xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel, (double)skew * 1e-6,
@@ -150,8 +191,10 @@ static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *
 {
     xb_proc_sub_t *s = user;
     xb_proc_t *p = s->proc;
-    if (!accept_message(p, s->type, channel, rb->data, (int)rb->data_size))
+    if (!accept_message(p, s, channel, rb->data, (int)rb->data_size))
         return;
+    if (s->record)
+        xb_proc_inputs_note(p, channel, rb->data, (int)rb->data_size);
     if (s->raw) {
         s->raw(s->ctx, channel, rb->data, (int)rb->data_size, rb->recv_utime);
         return;
@@ -170,31 +213,34 @@ static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *
     free(msg);
 }
 
-static int add_sub(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_msg_fn fn, xb_raw_fn raw, void *ctx)
+int xb_proc_add_sub(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_msg_fn fn, xb_raw_fn raw,
+                    void *ctx, bool internal)
 {
     if (p->num_subs >= XB_MAX_SUBS) {
         fprintf(stderr, "%s: more than %d subscriptions\n", p->name, XB_MAX_SUBS);
         return -1;
     }
     xb_proc_sub_t *s = &p->subs[p->num_subs];
-    *s = (xb_proc_sub_t){p, t, fn, raw, ctx, NULL};
+    *s = (xb_proc_sub_t){p, t, fn, raw, ctx, NULL, internal, false};
     s->lcm_sub = lcm_subscribe(p->lcm, channel, on_lcm_message, s);
     if (!s->lcm_sub) {
         fprintf(stderr, "%s: cannot subscribe to %s\n", p->name, channel);
         return -1;
     }
-    p->num_subs++;
-    return 0;
+    /* LCM's default of 30 queued messages loses input whenever the machine
+     * holds a process back for a few ms at full speed; frames set 1-2. */
+    lcm_subscription_set_queue_capacity(s->lcm_sub, XB_QUEUE_DEFAULT);
+    return p->num_subs++;
 }
 
 int xb_proc_subscribe(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_msg_fn fn, void *ctx)
 {
-    return add_sub(p, channel, t, fn, NULL, ctx);
+    return xb_proc_add_sub(p, channel, t, fn, NULL, ctx, false) < 0 ? -1 : 0;
 }
 
 int xb_proc_subscribe_raw(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, xb_raw_fn fn, void *ctx)
 {
-    return add_sub(p, channel, t, NULL, fn, ctx);
+    return xb_proc_add_sub(p, channel, t, NULL, fn, ctx, false) < 0 ? -1 : 0;
 }
 
 void xb_proc_queue_capacity(xb_proc_t *p, int n)
@@ -203,46 +249,27 @@ void xb_proc_queue_capacity(xb_proc_t *p, int n)
         lcm_subscription_set_queue_capacity(p->subs[p->num_subs - 1].lcm_sub, n);
 }
 
+int xb_proc_publish_raw(xb_proc_t *p, const char *channel, const void *data, int len)
+{
+    int rc = lcm_publish(p->lcm, channel, data, (unsigned)len);
+    if (rc == 0)
+        p->messages_out++;
+    else
+        fprintf(stderr, "%s: cannot publish %d bytes on %s\n", p->name, len, channel);
+    return rc;
+}
+
 int xb_proc_publish(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, const void *msg)
 {
     int n = t->c_encoded_size(msg);
     void *buf = malloc((size_t)n);
     int rc = -1;
     if (buf && t->c_encode(buf, 0, n, msg) == n)
-        rc = lcm_publish(p->lcm, channel, buf, (unsigned)n);
-    free(buf);
-    if (rc == 0)
-        p->messages_out++;
+        rc = xb_proc_publish_raw(p, channel, buf, n);
     else
-        fprintf(stderr, "%s: cannot publish a %s on %s\n", p->name, t->name, channel);
+        fprintf(stderr, "%s: cannot encode a %s for %s\n", p->name, t->name, channel);
+    free(buf);
     return rc;
-}
-
-int64_t xb_proc_now(const xb_proc_t *p)
-{
-    (void)p;
-    return xb_now_utime();
-}
-
-void xb_proc_answered(xb_proc_t *p, int64_t frame_utime)
-{
-    if (!p->lockstep)
-        return;
-    xb_lockstep_t m = {.utime = xb_proc_now(p), .seq = p->lockstep_seq++, .name = p->name,
-                       .kind = XB_LOCKSTEP_T_KIND_ANSWER, .frame_utime = frame_utime};
-    xb_proc_publish(p, "LOCKSTEP", XB_MSG(lockstep_t), &m);
-}
-
-int xb_proc_add_timer(xb_proc_t *p, double period_s, xb_timer_fn fn, void *ctx)
-{
-    if (p->num_timers >= XB_MAX_TIMERS || period_s <= 0)
-        return -1;
-    xb_timer_t *t = &p->timers[p->num_timers++];
-    t->period_us = (int64_t)(period_s * 1e6);
-    t->next_utime = mono_utime() + t->period_us;
-    t->fn = fn;
-    t->ctx = ctx;
-    return 0;
 }
 
 void xb_proc_publish_status(xb_proc_t *p, int64_t now)
@@ -262,7 +289,7 @@ void xb_proc_publish_status(xb_proc_t *p, int64_t now)
     st.bad_input = p->bad_input;
     st.seq_gaps = p->seq_gaps;
     st.last_error = p->last_error;
-    xb_proc_status_t_publish(p->lcm, "PROC_STATUS", &st);
+    xb_proc_publish(p, "PROC_STATUS", XB_MSG(proc_status_t), &st);
     p->busy_sum = p->busy_max = 0;
     p->window_in = 0;
     p->last_status_utime = now;
@@ -275,74 +302,95 @@ void xb_proc_watch_fd(xb_proc_t *p, int fd, xb_fd_fn fn, void *ctx)
     p->extra_ctx = ctx;
 }
 
-static int64_t next_deadline(const xb_proc_t *p, int64_t status_due)
+/* Wall microseconds until the next timer falls due; -1 = none foreseeable. */
+static int64_t next_wait(const xb_proc_t *p)
 {
-    int64_t d = status_due;
-    for (int i = 0; i < p->num_timers; i++)
-        if (p->timers[i].next_utime < d)
-            d = p->timers[i].next_utime;
-    return d;
+    int64_t best = -1;
+    for (int i = 0; i < p->num_timers; i++) {
+        if (!p->timers[i].armed)
+            continue;
+        int64_t w = xb_proc_clock_wait(p, p->timers[i].next_utime);
+        if (w >= 0 && (best < 0 || w < best))
+            best = w;
+    }
+    return best;
 }
 
-static void run_due_timers(xb_proc_t *p, int64_t mono)
+static void run_due_timers(xb_proc_t *p)
 {
+    if (!xb_proc_clock_running(p))
+        return; /* before the first CLOCK nothing time-driven runs */
     for (int i = 0; i < p->num_timers; i++) {
         xb_timer_t *t = &p->timers[i];
-        if (mono < t->next_utime)
+        int64_t tnow = xb_proc_timer_now(p);
+        if (!t->armed || tnow < t->next_utime)
             continue;
-        t->fn(t->ctx, xb_now_utime());
-        /* Keep the phase; skip missed ticks rather than bursting. */
-        t->next_utime += t->period_us;
-        if (t->next_utime <= mono)
-            t->next_utime = mono + t->period_us;
+        if (t->period_us > 0) {
+            /* Keep the phase; skip missed ticks rather than bursting. */
+            t->next_utime += t->period_us;
+            if (t->next_utime <= tnow)
+                t->next_utime = tnow + t->period_us;
+        } else {
+            t->armed = false;
+        }
+        t->fn(t->ctx, xb_proc_now(p));
     }
 }
 
 static void handle_lcm(xb_proc_t *p)
 {
-    int64_t t0 = mono_utime();
+    int64_t t0 = xb_mono_utime();
     lcm_handle(p->lcm);
-    double busy = (double)(mono_utime() - t0) * 1e-6;
+    double busy = (double)(xb_mono_utime() - t0) * 1e-6;
     p->busy_sum += busy;
     if (busy > p->busy_max)
         p->busy_max = busy;
 }
 
+/* Before the set's clock runs, a process still wakes now and then: signals,
+ * and the JOIN it repeats until a simulator hears it. */
+#define XB_IDLE_WAIT_US 500000
+
+int xb_proc_poll(xb_proc_t *p, int64_t max_wait_us)
+{
+    if (!p->started) {
+        p->started = true;
+        xb_proc_lockstep_send_join(p);
+    }
+    int fd = lcm_get_fileno(p->lcm);
+    int64_t wait = next_wait(p);
+    if (wait < 0 || wait > XB_IDLE_WAIT_US)
+        wait = XB_IDLE_WAIT_US;
+    if (max_wait_us >= 0 && wait > max_wait_us)
+        wait = max_wait_us;
+    fd_set fds;
+    FD_ZERO(&fds);
+    FD_SET(fd, &fds);
+    int maxfd = fd;
+    if (p->extra_fd >= 0) {
+        FD_SET(p->extra_fd, &fds);
+        maxfd = p->extra_fd > fd ? p->extra_fd : fd;
+    }
+    struct timeval tv = {(time_t)(wait / 1000000), (suseconds_t)(wait % 1000000)};
+    int rc = select(maxfd + 1, &fds, NULL, NULL, &tv);
+    if (rc < 0 && errno != EINTR) {
+        fprintf(stderr, "%s: select: %s\n", p->name, strerror(errno));
+        return -1;
+    }
+    bool handled = rc > 0 && FD_ISSET(fd, &fds);
+    if (handled)
+        handle_lcm(p);
+    if (rc > 0 && p->extra_fd >= 0 && FD_ISSET(p->extra_fd, &fds))
+        p->extra_fn(p->extra_ctx, p->extra_fd);
+    xb_proc_clock_settle(p);
+    run_due_timers(p);
+    return handled ? 1 : 0;
+}
+
 int xb_proc_run(xb_proc_t *p)
 {
-    int fd = lcm_get_fileno(p->lcm);
-    int64_t status_due = mono_utime() + 1000000;
-    while (!g_stop) {
-        int64_t now = mono_utime();
-        int64_t wait = next_deadline(p, status_due) - now;
-        if (wait < 0)
-            wait = 0;
-        fd_set fds;
-        FD_ZERO(&fds);
-        FD_SET(fd, &fds);
-        int maxfd = fd;
-        if (p->extra_fd >= 0) {
-            FD_SET(p->extra_fd, &fds);
-            maxfd = p->extra_fd > fd ? p->extra_fd : fd;
-        }
-        struct timeval tv = {(time_t)(wait / 1000000), (suseconds_t)(wait % 1000000)};
-        int rc = select(maxfd + 1, &fds, NULL, NULL, &tv);
-        if (rc < 0 && errno != EINTR) {
-            fprintf(stderr, "%s: select: %s\n", p->name, strerror(errno));
+    while (!g_stop)
+        if (xb_proc_poll(p, -1) < 0)
             return -1;
-        }
-        if (rc > 0 && FD_ISSET(fd, &fds))
-            handle_lcm(p);
-        if (rc > 0 && p->extra_fd >= 0 && FD_ISSET(p->extra_fd, &fds))
-            p->extra_fn(p->extra_ctx, p->extra_fd);
-        now = mono_utime();
-        run_due_timers(p, now);
-        if (now >= status_due) {
-            xb_proc_publish_status(p, xb_now_utime());
-            status_due += 1000000;
-            if (status_due <= now)
-                status_due = now + 1000000;
-        }
-    }
     return 0;
 }

@@ -26,6 +26,9 @@ typedef struct {
     teleop_t teleop;
     int use_teleop;
     int64_t end_utime;    /* 0 = none */
+    double duration;      /* teleop: seconds from the first tick */
+    double period_s;      /* the fallback timer's period */
+    int64_t last_frame;   /* xb_proc_now of the newest OBJECTS, 0 = none yet */
     char last_step[160];
 } control_t;
 
@@ -48,50 +51,41 @@ static void usage(FILE *f)
             "Options:\n"
             "  --team YELLOW|BLUE   team (default YELLOW)\n"
             "  --id N               robot id 0..15 (default 0)\n"
-            "  --rate HZ            publication rate (default 50)\n"
+            "  --rate HZ            publication rate while no OBJECTS arrive (default 50); with\n"
+            "                       OBJECTS it answers each frame at once, stamped with its frame_utime\n"
             "  --duration S         hold a single command S seconds (default until Ctrl-C);\n"
             "                       with poses: the timeout (default 60)\n"
             "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
+            XB_PROC_TIME_USAGE
             "  --help\n");
 }
 
-static void publish(control_t *c, const xb_robot_command_t *cmd, int64_t now)
+static void publish(control_t *c, const xb_robot_command_t *cmd, int64_t now, int64_t frame_utime)
 {
     xb_robot_command_t one = *cmd;
     one.id = (int8_t)c->id;
     xb_robot_cmd_t msg = {.utime = now, .seq = c->seq++, .team = (int8_t)c->team, .source = c->source,
-                          .num_commands = 1, .commands = &one};
+                          .frame_utime = frame_utime, .num_commands = 1, .commands = &one};
     xb_proc_publish(&c->proc, c->channel, XB_MSG(robot_cmd_t), &msg);
 }
 
-static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
+/* One command for time now, answering frame_utime (0: from the timer). */
+static void command(control_t *c, int64_t now, int64_t frame_utime)
 {
-    (void)channel, (void)recv_utime;
-    control_t *c = user;
-    const xb_objects_t *msg = m;
-    for (int i = 0; i < msg->num_robots; i++) {
-        const xb_robot_state_t *r = &msg->robots[i];
-        if (r->team == c->team && r->id == c->id)
-            control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, xb_now_utime());
-    }
-}
-
-static void on_tick(void *ctx, int64_t now)
-{
-    control_t *c = ctx;
     xb_robot_command_t cmd;
     if (c->use_teleop) {
+        if (c->duration > 0 && !c->end_utime)
+            c->end_utime = now + (int64_t)(c->duration * 1e6);
         teleop_command(&c->teleop, &cmd);
-        publish(c, &cmd, now);
-        if (c->teleop.quit)
+        publish(c, &cmd, now, frame_utime);
+        if (c->teleop.quit || (c->end_utime && now >= c->end_utime))
             xb_proc_stop();
         return;
     }
-    bool running = control_run_tick(&c->run, now, &cmd) && !(c->end_utime && now >= c->end_utime);
-    if (!running) {
+    if (!control_run_tick(&c->run, now, &cmd)) {
         memset(&cmd, 0, sizeof cmd);
         cmd.level = XB_ROBOT_COMMAND_T_LEVEL_STOP;
-        publish(c, &cmd, now);
+        publish(c, &cmd, now, frame_utime);
         xb_proc_stop();
         return;
     }
@@ -100,7 +94,35 @@ static void on_tick(void *ctx, int64_t now)
         fprintf(stderr, "control: %s %d: %s\n", c->team ? "BLUE" : "YELLOW", c->id, d);
         snprintf(c->last_step, sizeof c->last_step, "%s", d);
     }
-    publish(c, &cmd, now);
+    publish(c, &cmd, now, frame_utime);
+}
+
+/* Frame-driven (DESIGN.md §8): each OBJECTS is answered at once. */
+static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
+{
+    (void)channel, (void)recv_utime;
+    control_t *c = user;
+    const xb_objects_t *msg = m;
+    int64_t now = xb_proc_now(&c->proc);
+    for (int i = 0; i < msg->num_robots; i++) {
+        const xb_robot_state_t *r = &msg->robots[i];
+        if (r->team == c->team && r->id == c->id)
+            control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, now);
+    }
+    c->last_frame = now;
+    if (!xb_proc_stopping())
+        command(c, now, msg->frame_utime);
+    xb_proc_answered(&c->proc, msg->frame_utime);
+}
+
+/* The fallback: without OBJECTS for two periods, the timer commands. */
+static void on_tick(void *ctx, int64_t now)
+{
+    control_t *c = ctx;
+    if (c->last_frame && (double)(now - c->last_frame) < 2 * c->period_s * 1e6)
+        return;
+    if (!xb_proc_stopping())
+        command(c, now, 0);
 }
 
 static void on_key(void *ctx, int fd)
@@ -148,7 +170,8 @@ int main(int argc, char **argv)
     double rate = 50, duration = 0;
     static const struct option opts[] = {{"team", required_argument, 0, 't'}, {"id", required_argument, 0, 'i'},
                                          {"rate", required_argument, 0, 'r'}, {"duration", required_argument, 0, 'd'},
-                                         {"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'}, {0}};
+                                         {"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'},
+                                         XB_PROC_TIME_LONGOPTS, {0}};
     int o;
     while ((o = getopt_long(argc, argv, "+", opts, NULL)) != -1) {
         switch (o) {
@@ -158,7 +181,11 @@ int main(int argc, char **argv)
         case 'd': duration = atof(optarg); break;
         case 'u': url = optarg; break;
         case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(o, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     if (c.team < 0 || c.id < 0 || c.id > 15 || rate <= 0 || optind >= argc) {
@@ -170,20 +197,24 @@ int main(int argc, char **argv)
     if (!c.use_teleop && build_script(&c, argc - optind, argv + optind, duration))
         return 2;
     snprintf(c.channel, sizeof c.channel, "COMMANDS_%s", c.team ? "BLUE" : "YELLOW");
-    snprintf(c.source, sizeof c.source, "control-%d", (int)getpid());
+    /* The source is the process name, not a pid: a lockstep run's COMMANDS
+     * are then the same bytes every time. */
     char name[64];
     snprintf(name, sizeof name, "control-%s-%d", c.team ? "blue" : "yellow", c.id);
+    snprintf(c.source, sizeof c.source, "%s", name);
     if (xb_proc_init(&c.proc, name, url))
         return 1;
     control_run_init(&c.run, &c.script);
     teleop_init(&c.teleop);
-    if (c.use_teleop && duration > 0)
-        c.end_utime = xb_now_utime() + (int64_t)(duration * 1e6);
+    if (c.use_teleop)
+        c.duration = duration;
+    c.period_s = 1.0 / rate;
     if (xb_proc_subscribe(&c.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &c)) {
         xb_proc_destroy(&c.proc);
         return 1;
     }
-    xb_proc_add_timer(&c.proc, 1.0 / rate, on_tick, &c);
+    xb_proc_lockstep_join(&c.proc, "OBJECTS", c.channel);
+    xb_proc_add_timer(&c.proc, c.period_s, on_tick, &c);
     struct termios saved;
     int raw = c.use_teleop && isatty(0) && tcgetattr(0, &saved) == 0;
     if (raw) {
@@ -196,7 +227,7 @@ int main(int argc, char **argv)
         xb_proc_watch_fd(&c.proc, 0, on_key, &c);
     int rc = xb_proc_run(&c.proc);
     xb_robot_command_t stop = {.level = XB_ROBOT_COMMAND_T_LEVEL_STOP};
-    publish(&c, &stop, xb_now_utime()); /* never leave a robot driving */
+    publish(&c, &stop, xb_proc_now(&c.proc), 0); /* never leave a robot driving */
     if (raw)
         tcsetattr(0, TCSANOW, &saved);
     if (c.run.timeouts)

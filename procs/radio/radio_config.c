@@ -20,7 +20,9 @@ void radio_config_defaults(radio_config_t *c)
 {
     memset(c, 0, sizeof *c);
     c->cycle = 0.02;
+    c->max_age = 0.1;
     c->command_timeout = 0.25;
+    c->frame_deadline = 0.004;
     c->ack_timeout = 0.06;
     c->ack_retries = 3;
     c->aux_refresh = 1.0;
@@ -132,6 +134,8 @@ static int read_timing(const config_t *cfg, radio_config_t *c, const char *path,
     int ack_all = 0;
     if (opt_num(cfg, "radio.cycle", &c->cycle, path, err, errlen) ||
         opt_num(cfg, "radio.command_timeout", &c->command_timeout, path, err, errlen) ||
+        opt_num(cfg, "radio.max_age", &c->max_age, path, err, errlen) ||
+        opt_num(cfg, "radio.frame_deadline", &c->frame_deadline, path, err, errlen) ||
         opt_num(cfg, "radio.ack_timeout", &c->ack_timeout, path, err, errlen) ||
         opt_num(cfg, "radio.ack_retries", &retries, path, err, errlen) ||
         opt_num(cfg, "radio.aux_refresh", &c->aux_refresh, path, err, errlen) ||
@@ -143,10 +147,12 @@ static int read_timing(const config_t *cfg, radio_config_t *c, const char *path,
     c->ack_retries = (int)retries;
     c->polls_per_cycle = (int)polls;
     if (!(c->cycle >= 0.001 && c->cycle <= 1.0) || !(c->command_timeout > c->cycle) || !(c->ack_timeout > 0) ||
+        !(c->max_age > c->cycle) || !(c->frame_deadline >= 0 && c->frame_deadline < c->cycle) ||
         c->ack_retries < 0 || c->polls_per_cycle < 0 || c->polls_per_cycle > 4 || !(c->aux_refresh > 0) ||
         !(c->keepalive > 0)) {
         snprintf(err, errlen, "%s: radio timing out of range (need 1 ms <= cycle <= 1 s < ..., "
-                 "command_timeout > cycle, polls_per_cycle 0..4, positive times)", path);
+                 "command_timeout and max_age > cycle > frame_deadline >= 0, polls_per_cycle 0..4, positive times)",
+                 path);
         return -1;
     }
     return 0;

@@ -20,8 +20,10 @@ typedef struct {
 } radio_owner_t;
 
 typedef struct {
-    double cycle;           /* s, one push cycle */
-    double command_timeout; /* s without a command for a robot before it gets a STOP */
+    double cycle;           /* s, the keep-alive push cycle */
+    double max_age;         /* s: a velocity-type command older than this is never pushed; STOP instead */
+    double command_timeout; /* s without a command for a robot on a path level before it gets a STOP */
+    double frame_deadline;  /* s a frame's commands wait for the agents still expected (not in lockstep) */
     double ack_timeout;     /* s before an unacknowledged one-shot command is resent */
     int ack_retries;        /* resends before giving up */
     double aux_refresh;     /* s, AUX resent this often even when unchanged */

@@ -84,14 +84,18 @@ static bool put_msg(cycle_buf_t *b, const xb_msg_t *m)
     return k > 0;
 }
 
+/* A velocity-type command is repeated by the radio: never one older than
+ * max_age (the agent died or stalled), STOP instead.  A path runs on the
+ * robot by itself: command_timeout. */
 static void housekeeping(radio_core_t *c, radio_robot_t *r, int64_t now)
 {
     const radio_config_t *cfg = c->cfg;
-    if (r->active && (double)(now - r->last_cmd_utime) > cfg->command_timeout * 1e6) {
+    double limit = r->have_motion ? cfg->max_age : cfg->command_timeout;
+    if (r->active && (double)(now - r->last_cmd_utime) > limit * 1e6) {
         radio_robot_timeout(r);
         c->st.timeouts++;
         radio_core_report(c, 0, "%s robot %d: no command for %.0f ms: sending STOP",
-                          radio_team_name(xb_addr_team(r->addr)), xb_addr_id(r->addr), cfg->command_timeout * 1e3);
+                          radio_team_name(xb_addr_team(r->addr)), xb_addr_id(r->addr), limit * 1e3);
     }
     int lost = radio_robot_expire(r, now, cfg->ack_timeout, cfg->ack_retries);
     if (lost) {
@@ -147,41 +151,102 @@ static void polls(radio_core_t *c, cycle_buf_t *b, int64_t now)
     }
 }
 
-size_t radio_core_cycle(radio_core_t *c, int64_t now, uint8_t *buf)
+static void put_motion(radio_core_t *c, cycle_buf_t *b, radio_robot_t *r, int64_t now)
+{
+    xb_msg_t m = r->motion;
+    m.want_ack = c->cfg->ack_all;
+    if (!put_msg(b, &m))
+        return;
+    r->last_tx_utime = r->motion_tx_utime = now;
+    r->sent_motion = r->motion;
+    r->have_sent_motion = true;
+    r->fresh = false;
+}
+
+static bool motion_changed(const radio_robot_t *r)
+{
+    return !r->have_sent_motion || !radio_same_wire(&r->motion, &r->sent_motion);
+}
+
+/* Bytes the line can still take before the next cycle: what it carries in
+ * one cycle minus what is still on it.  Unlimited without a line rate. */
+static int64_t line_room(const radio_core_t *c, int64_t now)
+{
+    if (c->line_bps <= 0)
+        return INT64_MAX;
+    int64_t backlog = c->line_free_utime > now ? (c->line_free_utime - now) * c->line_bps / 1000000 : 0;
+    return (int64_t)(c->line_bps * c->cfg->cycle) - backlog;
+}
+
+/* One push.  Order (the line may not carry everything, so what changed goes
+ * first): motion packets whose wire bytes changed, due one-shots (STOP, path,
+ * AUX), then — as the line allows — unchanged motion of robots commanded
+ * since their last packet or silent for a cycle, keep-alives of robots on a
+ * path, status polls.  A frame push polls if the last poll is half a cycle
+ * old, the keep-alive cycle if one and a half. */
+static size_t build(radio_core_t *c, int64_t now, uint8_t *buf, bool frame)
 {
     cycle_buf_t b;
     b.n = 0;
+    /* The keep-alive cycle repeats what no push carried for 1.5 cycles: with
+     * frame pushes every cycle it stays silent, and never doubles a push. */
+    const int64_t cycle_us = (int64_t)(c->cfg->cycle * 1e6), gap_us = frame ? cycle_us : cycle_us * 3 / 2;
     for (int i = 0; i < RADIO_ROBOTS; i++)
         housekeeping(c, &c->robot[i], now);
-    /* Push: the motion packets first, so the whole team gets them back to back. */
     for (int i = 0; i < RADIO_ROBOTS; i++) {
         radio_robot_t *r = &c->robot[i];
-        if (!r->active || !r->have_motion)
-            continue;
-        xb_msg_t m = r->motion;
-        m.want_ack = c->cfg->ack_all;
-        if (put_msg(&b, &m))
-            r->last_tx_utime = now;
+        if (r->active && r->have_motion && r->fresh && motion_changed(r))
+            put_motion(c, &b, r, now);
     }
     for (int i = 0; i < RADIO_ROBOTS; i++) {
         radio_robot_t *r = &c->robot[i];
         emit_slot(c, &b, r, &r->stop, now);
         emit_slot(c, &b, r, &r->path, now);
         emit_slot(c, &b, r, &r->aux, now);
+    }
+    int64_t room = line_room(c, now);
+    for (int i = 0; i < RADIO_ROBOTS; i++) {
+        radio_robot_t *r = &c->robot[i];
+        if (!r->active || !r->have_motion || !(r->fresh || now - r->motion_tx_utime >= gap_us))
+            continue;
+        if ((int64_t)(b.n + 1) * XB_FRAME_LEN > room) {
+            c->st.deferred++;
+            continue;
+        }
+        put_motion(c, &b, r, now);
+    }
+    for (int i = 0; i < RADIO_ROBOTS; i++) {
+        radio_robot_t *r = &c->robot[i];
         /* A robot running a path hears nothing else: keep its radio watchdog fed. */
-        if (r->active && !r->have_motion && (double)(now - r->last_tx_utime) >= c->cfg->keepalive * 1e6)
+        if (r->active && !r->have_motion && (double)(now - r->last_tx_utime) >= c->cfg->keepalive * 1e6 &&
+            (int64_t)(b.n + 1) * XB_FRAME_LEN <= room)
             status_request(&b, r, XB_STATUS_PAGE_BASIC, now);
     }
-    polls(c, &b, now);
+    if (now - c->last_poll_utime >= (frame ? cycle_us / 2 : gap_us) &&
+        (int64_t)(b.n + 2 * c->cfg->polls_per_cycle) * XB_FRAME_LEN <= room) {
+        polls(c, &b, now);
+        c->last_poll_utime = now;
+    }
     for (int i = 0; i < b.n; i++) {
         xb_frame_packet(&b.p[i], buf + (size_t)i * XB_FRAME_LEN);
         c->st.sent[XB_CMD_CODE(b.p[i].cmd)]++;
     }
     size_t bytes = (size_t)b.n * XB_FRAME_LEN;
-    c->st.cycles++;
+    if (c->line_bps > 0 && bytes)
+        c->line_free_utime = (c->line_free_utime > now ? c->line_free_utime : now) +
+                             (int64_t)bytes * 1000000 / c->line_bps;
+    c->st.cycles += !frame;
+    c->st.pushes += frame;
     c->st.packets_out += b.n;
     c->st.bytes_out += (int64_t)bytes;
     if ((int64_t)bytes > c->st.max_cycle_bytes)
         c->st.max_cycle_bytes = (int64_t)bytes;
     return bytes;
 }
+
+size_t radio_core_cycle(radio_core_t *c, int64_t now, uint8_t *buf) { return build(c, now, buf, false); }
+
+size_t radio_core_push(radio_core_t *c, int64_t now, uint8_t *buf) { return build(c, now, buf, true); }
+
+void radio_core_set_line(radio_core_t *c, int baud) { c->line_bps = baud > 0 ? baud / 10 : 0; }
+

@@ -1,9 +1,12 @@
 /* The radio's logic, free of I/O (§3.5.1, §4.1): commands from agent
- * channels in (ownership checked), one cycle's framed bytes out (push mode:
- * every commanded robot's motion packet first, then the one-shot commands,
- * then the round-robin status polls), reply bytes in (deframed and decoded
- * exactly as on the serial line), robot_status_t out.  Times are passed in by
- * the caller (µs); nothing here reads a clock. */
+ * channels in (ownership checked), framed bytes out — a frame's push as soon
+ * as its commands are complete (radio_frames.h), and the periodic keep-alive
+ * cycle for whatever no push carried (push mode: motion packets that changed
+ * first, then the one-shot commands, the rest as the line allows, then the
+ * round-robin status polls) — reply bytes in (deframed and decoded exactly as
+ * on the serial line), robot_status_t out.  A velocity older than max_age is
+ * never pushed: STOP instead.  Times are passed in by the caller (µs, the
+ * set's clock); nothing here reads a clock. */
 #ifndef RADIO_CORE_H
 #define RADIO_CORE_H
 #include <stddef.h>
@@ -19,7 +22,7 @@
 #define RADIO_CODES (XB_CMD_LAST_MASTER + 1)
 
 typedef struct {
-    int64_t cycles, bytes_out, packets_out, max_cycle_bytes;
+    int64_t cycles, pushes, bytes_out, packets_out, max_cycle_bytes;
     int64_t sent[RADIO_CODES];  /* packets per command code */
     int64_t acked[RADIO_CODES]; /* ACKs per command code */
     int64_t nacked;             /* ACKs saying "not accepted" */
@@ -27,8 +30,9 @@ typedef struct {
     int64_t resent;             /* one-shot emissions after the first */
     int64_t refused;            /* commands refused by the ownership table */
     int64_t invalid;            /* commands with values the wire cannot hold */
-    int64_t timeouts;           /* robots stopped because their agent went quiet */
-    int64_t polls, status_out, replies, replies_bad, unexpected, deferred;
+    int64_t timeouts;           /* robots stopped because their agent went quiet (max_age, command_timeout) */
+    int64_t polls, status_out, replies, replies_bad, unexpected;
+    int64_t deferred;           /* packets left for a later push: the line was full (or the cycle buffer) */
     int64_t path_restarts;      /* paths resent because the firmware watchdog had stopped them */
 } radio_stats_t;
 
@@ -46,6 +50,9 @@ typedef struct {
     radio_stats_t st;
     radio_report_fn report;
     void *report_ctx;
+    int64_t line_bps;           /* bytes per second the line carries, 0 = no limit (PACKETS) */
+    int64_t line_free_utime;    /* when what was written has left the line */
+    int64_t last_poll_utime;
 } radio_core_t;
 
 void radio_core_init(radio_core_t *c, const radio_config_t *cfg, radio_report_fn report, void *ctx);
@@ -54,9 +61,15 @@ void radio_core_init(radio_core_t *c, const radio_config_t *cfg, radio_report_fn
  * (ownership or values), each reported. */
 int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd_t *m, int64_t now);
 
-/* Builds the bytes of the cycle at now into buf (RADIO_CYCLE_MAX_BYTES);
- * returns their count (a multiple of XB_FRAME_LEN). */
+/* The keep-alive cycle at now into buf (RADIO_CYCLE_MAX_BYTES): what no
+ * push carried (motion commanded since, or unsent for a cycle; due one-shots;
+ * keep-alives; polls).  Returns the byte count (a multiple of XB_FRAME_LEN). */
 size_t radio_core_cycle(radio_core_t *c, int64_t now, uint8_t *buf);
+/* A frame's push at now: the motion commanded since the last push (changed
+ * first), due one-shots, keep-alives and polls as the line allows. */
+size_t radio_core_push(radio_core_t *c, int64_t now, uint8_t *buf);
+/* A serial line of baud (8N1): pushes keep within what it carries per cycle. */
+void radio_core_set_line(radio_core_t *c, int baud);
 
 /* Reply bytes from the line.  Writes up to max decoded statuses to out and
  * returns how many. */

@@ -1,13 +1,15 @@
 /* radio: COMMANDS_<team> of any number of agents -> RoboCon packets on the
  * serial modem (libserialport) or on PACKETS for the simulator; robots'
- * replies (serial line or PACKETS_REPLY) -> STATUS.  Thin wiring around
- * radio_core; see docs/radio.md. */
+ * replies (serial line or PACKETS_REPLY) -> STATUS.  A frame's commands are
+ * pushed as soon as they are complete (radio_frames), the periodic cycle is
+ * the keep-alive.  Thin wiring around radio_core; see docs/radio.md. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "radio_core.h"
+#include "radio_frames.h"
 #include "radio_link.h"
 #include "xb_params.h"
 #include "xb_msg_types.h"
@@ -20,6 +22,8 @@ typedef struct {
     xb_proc_t proc;
     radio_config_t cfg;
     radio_core_t core;
+    radio_frames_t frames;
+    int deadline_alarm;
     bool sim;
     radio_link_t link;
     bool link_was_up;
@@ -42,6 +46,7 @@ static void usage(FILE *f)
             "  --config FILE    ownership and timing, default $XB_CONFIG_DIR/radio.cfg\n"
             "  --lcm-url URL    LCM provider, default $LCM_DEFAULT_URL\n"
             "  --stats-every S  print the counters to stderr every S seconds (0: at exit only)\n"
+            XB_PROC_TIME_USAGE
             "  --help\n");
 }
 
@@ -49,7 +54,7 @@ static void usage(FILE *f)
 static void on_report(void *ctx, int count, const char *msg)
 {
     radio_app_t *a = ctx;
-    int64_t now = xb_now_utime();
+    int64_t now = xb_proc_now(&a->proc);
     if (now - a->report_window_utime >= 1000000) {
         a->report_window_utime = now;
         a->report_lines = 0;
@@ -67,13 +72,6 @@ static void on_report(void *ctx, int count, const char *msg)
         snprintf(a->proc.last_error, sizeof a->proc.last_error, "%s", msg);
     }
     a->proc.bad_input += count;
-}
-
-static void on_commands(void *ctx, const char *channel, const void *msg, int64_t recv_utime)
-{
-    (void)recv_utime;
-    radio_app_t *a = ctx;
-    radio_core_commands(&a->core, channel, msg, xb_now_utime());
 }
 
 static void publish_statuses(radio_app_t *a, const uint8_t *bytes, size_t n, int64_t now)
@@ -94,7 +92,7 @@ static void on_reply(void *ctx, const char *channel, const void *msg, int64_t re
     if (m->num_bytes % XB_FRAME_LEN)
         xb_proc_bad_input(&a->proc, "PACKETS_REPLY: %d bytes, not a multiple of %d (decoding them anyway)",
                           m->num_bytes, XB_FRAME_LEN);
-    publish_statuses(a, m->bytes, (size_t)m->num_bytes, xb_now_utime());
+    publish_statuses(a, m->bytes, (size_t)m->num_bytes, xb_proc_now(&a->proc));
 }
 
 static void serial_cycle(radio_app_t *a, const uint8_t *buf, size_t n, int64_t now)
@@ -120,26 +118,70 @@ static void print_stats(radio_app_t *a)
 {
     char line[2048];
     radio_stats_format(&a->core.st, line, sizeof line);
-    fprintf(stderr, "radio: stats %s", line);
+    fprintf(stderr, "radio: stats %s frames_late=%lld", line, (long long)a->frames.late);
     if (!a->sim)
         fprintf(stderr, " link_opens=%lld link_losses=%lld bytes_dropped=%lld", (long long)a->link.opens,
                 (long long)a->link.losses, (long long)a->link.bytes_dropped);
     fprintf(stderr, "\n");
 }
 
-static void on_cycle(void *ctx, int64_t now)
+/* Bytes of a push or cycle onto the line (frame 0: the keep-alive cycle). */
+static void send_bytes(radio_app_t *a, const uint8_t *buf, size_t n, int64_t now, int64_t frame)
 {
-    radio_app_t *a = ctx;
-    uint8_t *buf = a->cycle_buf;
-    size_t n = radio_core_cycle(&a->core, now, buf);
     if (a->sim) {
         if (n) {
-            xb_radio_packet_t m = {.utime = now, .seq = a->packets_seq++, .num_bytes = (int32_t)n, .bytes = buf};
+            xb_radio_packet_t m = {.utime = now, .seq = a->packets_seq++, .frame_utime = frame,
+                                   .num_bytes = (int32_t)n, .bytes = (uint8_t *)buf};
             xb_proc_publish(&a->proc, "PACKETS", XB_MSG(radio_packet_t), &m);
         }
     } else {
         serial_cycle(a, buf, n, now);
     }
+}
+
+/* Pushes the frame whose commands are complete (if one is), then answers it. */
+static void push_if_due(radio_app_t *a)
+{
+    int64_t now = xb_proc_now(&a->proc);
+    int64_t frame = radio_frames_due(&a->frames, now);
+    if (frame) {
+        size_t n = radio_core_push(&a->core, now, a->cycle_buf);
+        send_bytes(a, a->cycle_buf, n, now, frame);
+        xb_proc_answered(&a->proc, frame);
+    }
+    xb_proc_alarm(&a->proc, a->deadline_alarm, radio_frames_deadline(&a->frames));
+}
+
+static void on_deadline(void *ctx, int64_t now)
+{
+    (void)now;
+    push_if_due(ctx);
+}
+
+static void on_commands(void *ctx, const char *channel, const void *msg, int64_t recv_utime)
+{
+    (void)recv_utime;
+    radio_app_t *a = ctx;
+    const xb_robot_cmd_t *m = msg;
+    int64_t now = xb_proc_now(&a->proc);
+    radio_core_commands(&a->core, channel, m, now);
+    radio_frames_command(&a->frames, m->source, m->frame_utime, now);
+    push_if_due(a);
+}
+
+static void on_lockstep(void *ctx, const char *channel, const void *msg, int64_t recv_utime)
+{
+    (void)channel, (void)recv_utime;
+    radio_app_t *a = ctx;
+    radio_frames_lockstep(&a->frames, msg);
+    push_if_due(a);
+}
+
+static void on_cycle(void *ctx, int64_t now)
+{
+    radio_app_t *a = ctx;
+    size_t n = radio_core_cycle(&a->core, now, a->cycle_buf);
+    send_bytes(a, a->cycle_buf, n, now, 0);
     if (a->stats_every > 0 && now >= a->next_stats_utime) {
         print_stats(a);
         a->next_stats_utime = now + (int64_t)(a->stats_every * 1e6);
@@ -184,7 +226,8 @@ static int parse_opts(int argc, char **argv, radio_opts_t *o)
         {"serial", required_argument, 0, 's'},  {"baud", required_argument, 0, 'b'},
         {"sim", no_argument, 0, 'S'},           {"tty-raw", required_argument, 0, 't'},
         {"config", required_argument, 0, 'c'},  {"lcm-url", required_argument, 0, 'l'},
-        {"stats-every", required_argument, 0, 'e'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0},
+        {"stats-every", required_argument, 0, 'e'}, {"help", no_argument, 0, 'h'}, XB_PROC_TIME_LONGOPTS,
+        {0, 0, 0, 0},
     };
     memset(o, 0, sizeof *o);
     o->baud = 115200;
@@ -199,7 +242,11 @@ static int parse_opts(int argc, char **argv, radio_opts_t *o)
         case 'l': o->lcm_url = optarg; break;
         case 'e': o->stats_every = atof(optarg); break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return -1;
         }
     }
     int backends = (o->serial != NULL) + (o->tty_raw != NULL) + o->sim;
@@ -224,6 +271,7 @@ static int setup(radio_app_t *a, const radio_opts_t *o)
     a->stats_every = o->stats_every;
     radio_core_init(&a->core, &a->cfg, on_report, a);
     if (!a->sim) {
+        radio_core_set_line(&a->core, o->baud);
         radio_link_init(&a->link, o->serial ? RADIO_LINK_SERIAL : RADIO_LINK_TTY_RAW, o->serial ? o->serial : o->tty_raw,
                         o->baud);
         if (radio_link_open(&a->link, xb_now_utime())) {
@@ -235,10 +283,14 @@ static int setup(radio_app_t *a, const radio_opts_t *o)
     }
     if (xb_proc_init(&a->proc, "radio", o->lcm_url))
         return -1;
+    radio_frames_init(&a->frames, xb_proc_lockstep(&a->proc), a->cfg.frame_deadline, a->cfg.max_age);
     if (xb_proc_subscribe(&a->proc, "COMMANDS_.*", XB_MSG(robot_cmd_t), on_commands, a) ||
-        (a->sim && xb_proc_subscribe(&a->proc, "PACKETS_REPLY", XB_MSG(radio_packet_t), on_reply, a)))
+        (a->sim && xb_proc_subscribe(&a->proc, "PACKETS_REPLY", XB_MSG(radio_packet_t), on_reply, a)) ||
+        (xb_proc_lockstep(&a->proc) && xb_proc_subscribe(&a->proc, "LOCKSTEP", XB_MSG(lockstep_t), on_lockstep, a)))
         return -1;
-    return xb_proc_add_timer(&a->proc, a->cfg.cycle, on_cycle, a);
+    xb_proc_lockstep_join(&a->proc, "COMMANDS_.*", a->sim ? "PACKETS" : "");
+    a->deadline_alarm = xb_proc_add_alarm(&a->proc, on_deadline, a);
+    return xb_proc_add_timer(&a->proc, a->cfg.cycle, on_cycle, a) < 0 || a->deadline_alarm < 0 ? -1 : 0;
 }
 
 int main(int argc, char **argv)

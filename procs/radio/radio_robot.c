@@ -10,7 +10,7 @@ void radio_robot_init(radio_robot_t *r, uint8_t addr)
 }
 
 /* Two messages are the same command when their wire bytes are. */
-static bool same_wire(const xb_msg_t *a, const xb_msg_t *b)
+bool radio_same_wire(const xb_msg_t *a, const xb_msg_t *b)
 {
     xb_packet_t pa[XB_MAX_PARTS], pb[XB_MAX_PARTS];
     int na = xb_encode(a, 0, pa), nb = xb_encode(b, 0, pb);
@@ -22,7 +22,7 @@ static bool same_path(const radio_slot_t *s, const radio_want_t *w)
     if (s->n != w->num_path)
         return false;
     for (int i = 0; i < s->n; i++)
-        if (!same_wire(&s->msg[i], &w->path[i]))
+        if (!radio_same_wire(&s->msg[i], &w->path[i]))
             return false;
     return true;
 }
@@ -44,13 +44,14 @@ void radio_robot_apply(radio_robot_t *r, const radio_want_t *w, int64_t now)
     r->have_motion = radio_level_is_motion(w->level);
     if (r->have_motion) {
         r->motion = w->motion;
+        r->fresh = true;
         r->path.state = RADIO_SLOT_IDLE;
     } else if (radio_level_is_path(w->level) && (fresh_level || !same_path(&r->path, w))) {
         /* The firmware runs a path by itself: send it once per change. */
         slot_load(&r->path, w->path, w->num_path);
     }
     r->level = w->level;
-    if (!r->have_aux || !same_wire(&r->want_aux, &w->aux)) {
+    if (!r->have_aux || !radio_same_wire(&r->want_aux, &w->aux)) {
         r->want_aux = w->aux;
         r->have_aux = true;
         slot_load(&r->aux, &w->aux, 1);
@@ -74,6 +75,8 @@ void radio_robot_timeout(radio_robot_t *r)
     stop.src = XB_ADDR_MASTER;
     r->active = false;
     r->have_motion = false;
+    r->fresh = false;
+    r->have_sent_motion = false;
     r->path.state = RADIO_SLOT_IDLE;
     r->aux.state = RADIO_SLOT_IDLE;
     r->have_aux = false;

@@ -30,14 +30,21 @@ typedef struct {
     bool active;  /* commanded and not timed out */
     int level;    /* last commanded level */
     int64_t last_cmd_utime, last_tx_utime, aux_sent_utime;
+    int64_t motion_tx_utime; /* the motion packet last went out */
     bool have_motion, have_aux;
+    bool fresh;              /* a motion command arrived since it last went out */
+    bool have_sent_motion;
     xb_msg_t motion, want_aux;
+    xb_msg_t sent_motion;    /* what the robot last got: "changed" is against it */
     radio_slot_t path, aux, stop;
     uint8_t next_tag;
     float wheel_speed[3]; /* from the last status page 1 */
 } radio_robot_t;
 
 void radio_robot_init(radio_robot_t *r, uint8_t addr);
+
+/* Two messages are the same command when their wire bytes are. */
+bool radio_same_wire(const xb_msg_t *a, const xb_msg_t *b);
 
 /* Takes a mapped command received at now. */
 void radio_robot_apply(radio_robot_t *r, const radio_want_t *w, int64_t now);

@@ -124,6 +124,7 @@ void radio_stats_format(const radio_stats_t *s, char *buf, size_t len)
     size_t at = 0;
     buf[0] = 0;
     at = put(buf, len, at, "cycles", s->cycles);
+    at = put(buf, len, at, "pushes", s->pushes);
     at = put(buf, len, at, "bytes", s->bytes_out);
     at = put(buf, len, at, "packets", s->packets_out);
     at = put(buf, len, at, "max_cycle_bytes", s->max_cycle_bytes);

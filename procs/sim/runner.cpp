@@ -55,7 +55,7 @@ xb::sim_truth_t Runner::make_truth() const
     return t;
 }
 
-void Runner::render_frame(Sink &sink)
+bool Runner::render_frame(Sink &sink)
 {
     const World &w = *world_;
     xb_render_scene_t scene = {};
@@ -77,30 +77,39 @@ void Runner::render_frame(Sink &sink)
     f.pixel_format = xb::frame_t::PIXEL_RGB8;
     f.size = f.stride * f.height;
     f.data.resize(f.size);
-    if (xb_renderer_render(renderer_, &scene, f.data.data(), f.stride) == 0)
-        sink.frame(f);
+    if (xb_renderer_render(renderer_, &scene, f.data.data(), f.stride) != 0)
+        return false;
+    sink.frame(f);
+    last_frame_utime_ = f.utime;
+    return true;
 }
 
-void Runner::advance(int64_t t_us, Sink &sink)
+bool Runner::advance(int64_t t_us, Sink &sink, bool stop_at_frame)
 {
     World &w = *world_;
     while (w.time_us() < t_us) {
         // The scene of a frame is the state at mid-exposure: the renderer
         // blurs it over the shutter around that instant.
         if (renderer_ && w.time_us() >= next_frame_us_) {
-            render_frame(sink);
             next_frame_us_ += frame_period_us_;
+            if (render_frame(sink) && stop_at_frame)
+                return true;
         }
         det_.observe(w);
         w.step();
+        bool frame_out = false;
         xb::detections_t d;
-        while (det_.pop_ready(w.time_us(), &d))
+        while (det_.pop_ready(w.time_us(), &d)) {
             sink.detections(d);
+            last_frame_utime_ = d.frame_utime;
+            frame_out = true;
+        }
         std::vector<uint8_t> rep = w.take_replies();
         if (!rep.empty()) {
             xb::radio_packet_t p;
             p.utime = opt_.epoch_us + w.time_us();
             p.seq = reply_seq_++;
+            p.frame_utime = 0;
             p.num_bytes = (int32_t)rep.size();
             p.bytes = std::move(rep);
             sink.replies(p);
@@ -111,7 +120,10 @@ void Runner::advance(int64_t t_us, Sink &sink)
             sink.truth(t);
             next_truth_us_ += truth_period_us_;
         }
+        if (frame_out && stop_at_frame)
+            return true;
     }
+    return false;
 }
 
 }  // namespace sim

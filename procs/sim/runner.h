@@ -44,8 +44,12 @@ public:
     Runner(const Runner &) = delete;
     Runner &operator=(const Runner &) = delete;
 
-    // Steps until simulated time t_us, handing due messages to sink.
-    void advance(int64_t t_us, Sink &sink);
+    // Steps until simulated time t_us, handing due messages to sink.  With
+    // stop_at_frame it returns true as soon as a camera frame (FRAME or
+    // DETECTIONS) went out, before the time moves on (lockstep: the world
+    // waits there for the answers); last_frame_utime() is its capture time.
+    bool advance(int64_t t_us, Sink &sink, bool stop_at_frame = false);
+    int64_t last_frame_utime() const { return last_frame_utime_; }
     void radio_input(const uint8_t *bytes, size_t n) { world_->radio_input(bytes, n); }
     World &world() { return *world_; }
     int64_t time_us() const { return world_->time_us(); }
@@ -61,7 +65,7 @@ public:
     xb::sim_truth_t make_truth() const;
 
 private:
-    void render_frame(Sink &sink);
+    bool render_frame(Sink &sink);
 
     RunnerOptions opt_;
     std::unique_ptr<World> world_;
@@ -70,7 +74,7 @@ private:
     xb_camera_model_t cam_;
     std::string render_error_;
     int64_t truth_period_us_, next_truth_us_ = 0, frame_period_us_, next_frame_us_ = 0;
-    int64_t truth_seq_ = 0, reply_seq_ = 0, frame_seq_ = 0;
+    int64_t truth_seq_ = 0, reply_seq_ = 0, frame_seq_ = 0, last_frame_utime_ = 0;
 };
 
 }  // namespace sim

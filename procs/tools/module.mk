@@ -24,3 +24,9 @@ $(BUILD)/bin/xb-monitor: $(BUILD)/obj/procs/tools/xb-monitor.o $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-monitor
+
+# The recorder of launch and the tests: lcm-logger without its losses.
+$(BUILD)/bin/xb-logger: $(BUILD)/obj/procs/tools/xb-logger.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-logger

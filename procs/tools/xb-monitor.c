@@ -1,9 +1,12 @@
-/* xb-monitor: one status line per second from PROC_STATUS (and OBJECTS for
- * the vision-to-tracker latency), for scripts/launch and for anyone watching
- * a running system:
+/* xb-monitor: one status line per second of the set's clock (the wall clock,
+ * or the simulator's with --clock sim) from PROC_STATUS (and OBJECTS for the
+ * vision-to-tracker latency), for scripts/launch and for anyone watching a
+ * running system:
  *   12:00:01 up 4/4 sim tracker vision radio | in/s tracker 50 vision 50 | latency 11.8 ms | gaps 0 bad 0
+ * On the simulator's clock the line starts with the simulated time and its
+ * speed over the last line (x9.8: 9.8 simulated seconds per wall second).
  * Options: --expect N (processes expected), --lcm-url URL, --once (print a
- * line after the first second and exit). */
+ * line after the first second and exit), --clock, --lockstep. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,6 +33,7 @@ typedef struct {
     int n, expect, once;
     double latency;
     int64_t objects_utime;
+    int64_t start_utime, last_line_utime, last_line_wall;
 } monitor_t;
 
 static seen_t *find(monitor_t *m, const char *name)
@@ -58,7 +62,7 @@ static void on_status(void *user, const char *ch, const void *msgp, int64_t recv
     s->rate = msg->rate;
     s->gaps = msg->seq_gaps;
     s->bad = msg->bad_input;
-    s->last_utime = xb_now_utime();
+    s->last_utime = xb_proc_now(&m->proc);
     snprintf(s->last_error, sizeof s->last_error, "%s", msg->last_error);
 }
 
@@ -68,7 +72,7 @@ static void on_objects(void *user, const char *ch, const void *msgp, int64_t rec
     monitor_t *m = user;
     const xb_objects_t *msg = msgp;
     m->latency = msg->latency;
-    m->objects_utime = xb_now_utime();
+    m->objects_utime = xb_proc_now(&m->proc);
 }
 
 static void print_line(void *ctx, int64_t now)
@@ -88,9 +92,21 @@ static void print_line(void *ctx, int64_t now)
         u += (size_t)snprintf(up + u, u < sizeof up ? sizeof up - u : 0, " %s", s->name);
         r += (size_t)snprintf(rates + r, r < sizeof rates ? sizeof rates - r : 0, " %s %.0f", s->name, s->rate);
     }
-    time_t t = (time_t)(now / 1000000);
-    char clock[16];
-    strftime(clock, sizeof clock, "%H:%M:%S", localtime(&t));
+    char clock[48];
+    if (m->proc.clock.mode == XB_CLOCK_WALL) {
+        time_t t = (time_t)(now / 1000000);
+        strftime(clock, sizeof clock, "%H:%M:%S", localtime(&t));
+    } else {
+        int64_t wall = xb_now_utime();
+        if (!m->start_utime)
+            m->start_utime = now - 1000000;
+        double ratio = m->last_line_wall && wall > m->last_line_wall
+                           ? (double)(now - m->last_line_utime) / (double)(wall - m->last_line_wall)
+                           : 0.0;
+        snprintf(clock, sizeof clock, "sim %.0f s x%.1f", (double)(now - m->start_utime) * 1e-6, ratio);
+        m->last_line_utime = now;
+        m->last_line_wall = wall;
+    }
     char lat[32] = "-";
     if (now - m->objects_utime < 2000000)
         snprintf(lat, sizeof lat, "%.1f ms", m->latency * 1e3);
@@ -106,7 +122,8 @@ int main(int argc, char **argv)
     static monitor_t m;
     const char *url = NULL;
     static const struct option opts[] = {{"expect", required_argument, 0, 'e'}, {"lcm-url", required_argument, 0, 'u'},
-                                         {"once", no_argument, 0, 'o'}, {"help", no_argument, 0, 'h'}, {0}};
+                                         {"once", no_argument, 0, 'o'}, {"help", no_argument, 0, 'h'},
+                                         XB_PROC_TIME_LONGOPTS, {0}};
     int o;
     while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         if (o == 'e')
@@ -115,10 +132,13 @@ int main(int argc, char **argv)
             url = optarg;
         else if (o == 'o')
             m.once = 1;
+        else if (xb_proc_time_option(o, optarg) > 0)
+            continue;
         else {
             FILE *f = o == 'h' ? stdout : stderr;
-            fprintf(f, "usage: xb-monitor [--expect N] [--once] [--lcm-url URL]\n"
-                       "One status line per second from PROC_STATUS and OBJECTS.\n");
+            fprintf(f, "usage: xb-monitor [--expect N] [--once] [--lcm-url URL] [--clock wall|sim]\n"
+                       "One status line per second of the set's clock from PROC_STATUS and OBJECTS.\n"
+                       XB_PROC_TIME_USAGE);
             return o == 'h' ? 0 : 2;
         }
     }

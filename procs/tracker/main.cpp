@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <type_traits>
 #include <string>
 
 #include "log_replay.h"
@@ -42,16 +44,24 @@ struct App {
         if (!a->decode(data, len, chan, &d))
             return;
         std::vector<std::string> problems;
+        std::vector<int64_t> answered;
         int64_t now = a->wall_clock ? xb_now_utime() : d.utime;
-        xbt::tracker_feed(a->tracker, d, now, &problems, [a](const char *channel, const auto &msg) {
+        xbt::tracker_feed(a->tracker, d, now, &problems, [a, &answered](const char *channel, const auto &msg) {
             std::vector<uint8_t> buf(msg.getEncodedSize());
             msg.encode(buf.data(), 0, (int)buf.size());
-            lcm_publish(a->proc.lcm, channel, buf.data(), (unsigned)buf.size());
-            a->proc.messages_out++;
+            xb_proc_publish_raw(&a->proc, channel, buf.data(), (int)buf.size());
+            if constexpr (std::is_same_v<std::decay_t<decltype(msg)>, xb::objects_t>)
+                answered.push_back(msg.frame_utime);
         });
         for (const std::string &p : problems)
             xb_proc_bad_input(&a->proc, "DETECTIONS %s", p.c_str());
+        /* What went into these OBJECTS, for an exact replay; then the lockstep answers. */
+        if (!answered.empty())
+            xb_proc_inputs_flush(&a->proc);
+        for (int64_t f : answered)
+            xb_proc_answered(&a->proc, f);
     }
+
 
     static void on_commands(void *ctx, const char *chan, const void *data, int len, int64_t)
     {
@@ -76,7 +86,9 @@ void usage(FILE *f)
             "  --lcm-url URL    LCM provider (default: LCM_DEFAULT_URL)\n"
             "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
             "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
-            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM\n"
+            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  Where the log\n"
+            "                   holds the live tracker's INPUTS, exactly the messages it consumed, in its order\n"
+            XB_PROC_TIME_USAGE
             "  --help           this text\n");
 }
 
@@ -90,6 +102,7 @@ int main(int argc, char **argv)
                                          {"replay", required_argument, nullptr, 'r'},
                                          {"out", required_argument, nullptr, 'o'},
                                          {"help", no_argument, nullptr, 'h'},
+                                         XB_PROC_TIME_LONGOPTS,
                                          {nullptr, 0, nullptr, 0}};
     const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
@@ -101,7 +114,11 @@ int main(int argc, char **argv)
         case 'r': replay_in = optarg; break;
         case 'o': replay_out = optarg; break;
         case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     if (optind < argc) {
@@ -135,10 +152,13 @@ int main(int argc, char **argv)
     app.tracker = &tracker;
     app.wall_clock = wall;
     if (xb_proc_subscribe_raw(&app.proc, "DETECTIONS", XB_MSG(detections_t), App::on_detections, &app) ||
-        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app)) {
+        xb_proc_record_inputs(&app.proc) ||
+        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app) ||
+        xb_proc_record_inputs(&app.proc)) {
         xb_proc_destroy(&app.proc);
         return 1;
     }
+    xb_proc_lockstep_join(&app.proc, "DETECTIONS", "OBJECTS,PATHS,INPUTS");
     int rc = xb_proc_run(&app.proc);
     xb_proc_destroy(&app.proc);
     return rc == 0 ? 0 : 1;

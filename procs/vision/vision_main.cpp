@@ -39,6 +39,7 @@ void usage(FILE *f)
                "  --no-segments         do not publish SEGMENTS\n"
                "  --camera-id N         only frames of this camera (one vision per calibrated camera; default all)\n"
                "  --lcm-url URL         LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
+               XB_PROC_TIME_USAGE
                "  --help\n");
 }
 
@@ -52,7 +53,7 @@ int parse(int argc, char **argv, Options &o)
         {"detections-channel", required_argument, 0, DET_CH}, {"no-segments", no_argument, 0, NO_SEG},
         {"camera-id", required_argument, 0, CAMERA},
         {"lcm-url", required_argument, 0, 'u'},     {"help", no_argument, 0, 'h'},
-        {0, 0, 0, 0}};
+        XB_PROC_TIME_LONGOPTS, {0, 0, 0, 0}};
     for (int c; (c = getopt_long(argc, argv, "", longopts, nullptr)) != -1;) {
         switch (c) {
         case 'l': o.lut = optarg; break;
@@ -66,7 +67,11 @@ int parse(int argc, char **argv, Options &o)
         case CAMERA: o.camera_id = atoi(optarg); break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return -1;
         }
     }
     if (o.lut.empty() || o.calibration.empty()) {
@@ -119,14 +124,17 @@ void on_frame(void *user, const char *, const void *m, int64_t)
 {
     Vision *v = static_cast<Vision *>(user);
     const xb_frame_t *msg = static_cast<const xb_frame_t *>(m);
-    if (v->opt.camera_id >= 0 && msg->camera_id != v->opt.camera_id)
-        return; /* another camera's frame: its own vision process handles it */
+    if (v->opt.camera_id >= 0 && msg->camera_id != v->opt.camera_id) {
+        xb_proc_answered(&v->proc, msg->utime); /* another camera's frame: nothing for us to do */
+        return;
+    }
     std::string err;
     if (!v->pipe->process_frame(*msg, err)) {
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
+        xb_proc_answered(&v->proc, msg->utime);
         return;
     }
-    int64_t now = xb_now_utime();
+    int64_t now = xb_proc_now(&v->proc);
     if (v->opt.segments) {
         xb_segments_t seg{};
         v->pipe->fill_segments(*msg, &seg);
@@ -139,6 +147,7 @@ void on_frame(void *user, const char *, const void *m, int64_t)
     det.utime = now;
     det.seq = v->det_seq++;
     xb_proc_publish(&v->proc, v->opt.det_ch.c_str(), XB_MSG(detections_t), &det);
+    xb_proc_answered(&v->proc, msg->utime);
 }
 } // namespace
 
@@ -178,6 +187,8 @@ int main(int argc, char **argv)
     }
     /* The newest frame wins: a slow moment drops old frames instead of queueing them. */
     xb_proc_queue_capacity(&v.proc, 2);
+    std::string outs = v.opt.det_ch + (v.opt.segments ? "," + v.opt.seg_ch : "");
+    xb_proc_lockstep_join(&v.proc, v.opt.frame_ch.c_str(), outs.c_str());
     int rc = xb_proc_run(&v.proc);
     xb_proc_destroy(&v.proc);
     return rc ? 1 : 0;

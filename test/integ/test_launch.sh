@@ -16,7 +16,7 @@ wait "$launch_pid"
 cat "$WORK/launch.out"
 grep -q "control exited (status 137), restarting" "$WORK/run.events"
 grep -q "^$WORK/run.lcm$" "$WORK/launch.out"
-grep -q " up 2/2 " "$WORK/launch.out"
+grep -q " up 3/3 " "$WORK/launch.out"   # the two agents and the logger
 "$BIN/lcm-dump" "$WORK/run.lcm" >"$WORK/dump.jsonl"
 python3 - "$WORK/dump.jsonl" <<'PY'
 import json, sys
@@ -24,9 +24,12 @@ ev = [json.loads(l) for l in open(sys.argv[1])]
 yellow = [e for e in ev if e["channel"] == "COMMANDS_YELLOW"]
 blue = [e for e in ev if e["channel"] == "COMMANDS_BLUE"]
 sources = sorted({e["msg"]["source"] for e in yellow})
+# the restarted agent (same name, so the same source) counts its seq from 0 again
+restarts = sum(1 for a, b in zip(yellow, yellow[1:]) if b["msg"]["seq"] < a["msg"]["seq"])
 status = {e["msg"]["name"] for e in ev if e["channel"] == "PROC_STATUS"}
-print("RESULT %d events, %d yellow, %d blue, yellow sources %s, status from %s" % (len(ev), len(yellow), len(blue), sources, sorted(status)))
-assert len(sources) == 2, "the restarted agent must appear as a second source"
+print("RESULT %d events, %d yellow, %d blue, yellow sources %s (%d restart), status from %s"
+      % (len(ev), len(yellow), len(blue), sources, restarts, sorted(status)))
+assert sources == ["control-yellow-1"] and restarts == 1, "the restarted agent must start a new seq"
 assert len(blue) > 150 and len(yellow) > 120
 assert all(e["msg"]["commands"][0]["level"] == 6 for e in blue[:-1])
 assert blue[-1]["msg"]["commands"][0]["level"] == 0

@@ -6,7 +6,8 @@ $(BUILD)/obj/procs/radio/test/%.o: CFLAGS += -Iprocs/radio
 $(BUILD)/test/test_radio_%: $(BUILD)/obj/procs/radio/test/test_radio_%.o $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS) -lutil
-UNIT_TESTS += $(BUILD)/test/test_radio_map $(BUILD)/test/test_radio_core $(BUILD)/test/test_radio_link
+UNIT_TESTS += $(BUILD)/test/test_radio_map $(BUILD)/test/test_radio_core $(BUILD)/test/test_radio_link \
+              $(BUILD)/test/test_radio_frames
 
 # Test tools: radio-cmd (an agent publishing COMMANDS_*), pty-relay (a lossy line).
 $(BUILD)/bin/radio-cmd: $(BUILD)/obj/procs/radio/test/radio_cmd.o $(BUILD)/obj/procs/radio/test/radio_cmd_parse.o $(XB_LIBS)
@@ -30,5 +31,5 @@ RADIO_FUZZ_SRCS := $(filter-out procs/radio/radio_main.c procs/radio/radio_link.
 $(BUILD)/fuzz/fuzz_radio_rx: procs/radio/test/fuzz_radio_rx.c $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) procs/radio/*.h | $(GEN_STAMP)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/radio -I$(GEN)/c -o $@ procs/radio/test/fuzz_radio_rx.c \
-	    $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) $(CONFIG_LIBS) -lm
+	    $(RADIO_FUZZ_SRCS) lib/xb_lockstep.c $(XBCORE_SRCS) $(CONFIG_LIBS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_radio_rx

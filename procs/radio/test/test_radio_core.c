@@ -185,18 +185,24 @@ START_TEST(one_shot_given_up_after_retries)
 }
 END_TEST
 
-START_TEST(timeout_sends_acknowledged_stop)
+/* issue #12: a robot whose agent dies stops within 200 ms: the radio never
+ * pushes a velocity older than max_age (100 ms), it sends STOP instead. */
+START_TEST(max_age_replaces_old_velocity_by_stop)
 {
     xb_robot_cmd_t m;
     xb_robot_command_t c[2];
     rt_cmd_init(&m, c, 2, 0, XB_ROBOT_COMMAND_T_LEVEL_WHEEL_SPEED);
     radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0);
-    ck_assert_int_eq(rt_count(cycle(T0 + 200 * MS), XB_CMD_WHEEL_SPEED, -1), 2);
+    ck_assert_int_eq(rt_count(cycle(T0 + 10 * MS), XB_CMD_WHEEL_SPEED, -1), 2);
+    /* No fresh command, but not yet max_age old: repeated each cycle. */
+    ck_assert_int_eq(rt_count(cycle(T0 + 25 * MS), XB_CMD_WHEEL_SPEED, -1), 0); /* sent 15 ms ago */
+    ck_assert_int_eq(rt_count(cycle(T0 + 40 * MS), XB_CMD_WHEEL_SPEED, -1), 2);
+    ck_assert_int_eq(rt_count(cycle(T0 + 90 * MS), XB_CMD_WHEEL_SPEED, -1), 2);
     /* Robot 1 keeps being commanded, robot 0 not. */
     m.num_commands = 1;
     c[0] = c[1];
-    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 240 * MS);
-    const rt_decoded_t *d = cycle(T0 + 260 * MS);
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 95 * MS);
+    const rt_decoded_t *d = cycle(T0 + 101 * MS);
     int k = rt_find(d, XB_CMD_STOP, 0);
     ck_assert_int_ge(k, 0);
     ck_assert(d->msg[k].want_ack);
@@ -205,9 +211,9 @@ START_TEST(timeout_sends_acknowledged_stop)
     ck_assert_int_eq(rt_count(d, XB_CMD_STOP, 1), 0);
     ck_assert_int_eq(core.st.timeouts, 1);
     /* Resent until acknowledged, then silence (but for status polls). */
-    ck_assert_int_eq(rt_count(cycle(T0 + 330 * MS), XB_CMD_STOP, 0), 1);
-    ack(0, XB_CMD_STOP, 0, T0 + 335 * MS);
-    for (int64_t t = T0 + 400 * MS; t < T0 + 800 * MS; t += 20 * MS) {
+    ck_assert_int_eq(rt_count(cycle(T0 + 170 * MS), XB_CMD_STOP, 0), 1);
+    ack(0, XB_CMD_STOP, 0, T0 + 175 * MS);
+    for (int64_t t = T0 + 200 * MS; t < T0 + 800 * MS; t += 20 * MS) {
         d = cycle(t);
         ck_assert_int_eq(rt_count(d, XB_CMD_STOP, 0), 0);
         ck_assert_int_eq(rt_count(d, XB_CMD_WHEEL_SPEED, 0), 0);
@@ -216,6 +222,90 @@ START_TEST(timeout_sends_acknowledged_stop)
     rt_cmd_init(&m, c, 1, 0, XB_ROBOT_COMMAND_T_LEVEL_VOLTAGE);
     radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 900 * MS);
     ck_assert_int_eq(rt_count(cycle(T0 + 910 * MS), XB_CMD_VOLTAGE, 0), 1);
+}
+END_TEST
+
+/* A path runs on the robot by itself: it is stopped after command_timeout. */
+START_TEST(path_stopped_after_command_timeout)
+{
+    send_lissajous(0.5, T0);
+    const rt_decoded_t *d = cycle(T0 + MS);
+    ck_assert_int_eq(rt_count(d, XB_CMD_LISSAJOUS, 0), 1);
+    ack(0, XB_CMD_LISSAJOUS, d->param[rt_find(d, XB_CMD_LISSAJOUS, 0)], T0 + 2 * MS);
+    ack(0, XB_CMD_AUX, 0, T0 + 2 * MS);
+    for (int64_t t = T0 + 21 * MS; t < T0 + 250 * MS; t += 20 * MS)
+        ck_assert_int_eq(rt_count(cycle(t), XB_CMD_STOP, 0), 0);
+    ck_assert_int_eq(rt_count(cycle(T0 + 261 * MS), XB_CMD_STOP, 0), 1);
+}
+END_TEST
+
+/* A frame's push: what changed goes first; the keep-alive cycle then sends
+ * nothing the push already carried. */
+START_TEST(push_sends_changes_first_and_cycle_only_the_rest)
+{
+    xb_robot_cmd_t m;
+    xb_robot_command_t c[3];
+    rt_cmd_init(&m, c, 3, 0, XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY);
+    for (int i = 0; i < 3; i++)
+        c[i].vx = 0.5;
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0);
+    size_t n = radio_core_push(&core, T0, buf);
+    rt_decode(buf, n, &dec);
+    ck_assert_int_eq(rt_count(&dec, XB_CMD_BODY_VELOCITY, -1), 3);
+    for (int i = 0; i < 3; i++)
+        ack(xb_robot_addr(0, i), XB_CMD_AUX, 0, T0 + MS);
+    /* Next frame: only robot 2's command changed. */
+    c[2].vx = 0.7;
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 20 * MS);
+    n = radio_core_push(&core, T0 + 20 * MS, buf);
+    rt_decode(buf, n, &dec);
+    ck_assert_int_eq(dec.n, 3 + 2); /* + one poll */
+    ck_assert_int_eq(dec.msg[0].code, XB_CMD_BODY_VELOCITY);
+    ck_assert_uint_eq(dec.msg[0].dst, 2);
+    ck_assert_float_eq_tol(dec.msg[0].u.vel.vx, 0.7f, 1e-3f);
+    ck_assert_uint_eq(dec.msg[1].dst, 0);
+    ck_assert_uint_eq(dec.msg[2].dst, 1);
+    /* The keep-alive cycle 5 ms later: everything went out with the push. */
+    ck_assert_int_eq(cycle(T0 + 25 * MS)->n, 0);
+    /* A frame nobody commanded (agent skipped it): the cycle repeats the
+     * velocities once they are 1.5 cycles old. */
+    ck_assert_int_eq(rt_count(cycle(T0 + 40 * MS), XB_CMD_BODY_VELOCITY, -1), 0);
+    ck_assert_int_eq(rt_count(cycle(T0 + 50 * MS), XB_CMD_BODY_VELOCITY, -1), 3);
+    ck_assert_int_eq(core.st.pushes, 2);
+}
+END_TEST
+
+/* 115 200 Bd carries 230 bytes per 20 ms cycle: a push keeps within what the
+ * line has room for, changes always included. */
+START_TEST(push_keeps_within_the_line_rate)
+{
+    xb_robot_cmd_t m;
+    xb_robot_command_t c[16];
+    rt_cmd_init(&m, c, 16, 0, XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY);
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 - 50 * MS);
+    radio_core_push(&core, T0 - 50 * MS, buf); /* no line limit yet: motion, AUX, a poll */
+    for (int i = 0; i < 16; i++)
+        ack(xb_robot_addr(0, i), XB_CMD_AUX, 0, T0 - 45 * MS);
+    radio_core_set_line(&core, 115200);
+    for (int i = 0; i < 16; i++)
+        c[i].vx = 0.1;
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0);
+    size_t n = radio_core_push(&core, T0, buf);
+    rt_decode(buf, n, &dec);
+/* 16 changed packets = 208 bytes; the poll (26 bytes) would not fit */
+    ck_assert_int_eq(dec.n, 16);
+    ck_assert_int_eq(rt_count(&dec, XB_CMD_STATUS_REQUEST, -1), 0);
+    /* 5 ms later the line is still busy for 13 ms (150 bytes): of the 16
+     * commanded robots the 2 that changed go, and what fits of the rest. */
+    c[3].vx = c[9].vx = 0.2;
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 5 * MS);
+    n = radio_core_push(&core, T0 + 5 * MS, buf);
+    rt_decode(buf, n, &dec);
+    ck_assert_uint_eq(dec.msg[0].dst, 3);
+    ck_assert_uint_eq(dec.msg[1].dst, 9);
+    ck_assert_int_le((int)n, 230 - 150 + XB_FRAME_LEN);
+    ck_assert_int_ge(dec.n, 2);
+    ck_assert_int_gt(core.st.deferred, 0);
 }
 END_TEST
 
@@ -347,7 +437,10 @@ int main(void)
         ownership_refuses_other_team_and_foreign_ids,
         lissajous_sent_once_resent_until_acked,
         one_shot_given_up_after_retries,
-        timeout_sends_acknowledged_stop,
+        max_age_replaces_old_velocity_by_stop,
+        path_stopped_after_command_timeout,
+        push_sends_changes_first_and_cycle_only_the_rest,
+        push_keeps_within_the_line_rate,
         status_pages_become_robot_status,
         watchdog_stopped_path_resent_once,
         corrupt_replies_counted_and_resynchronised,

@@ -5,18 +5,25 @@
 
 #include <cstdio>
 #include <cstring>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "tracker_io.h"
+#include "xb/inputs_t.hpp"
+
+extern "C" {
+#include "xb_proc.h"
+}
 
 namespace xbt {
 
 namespace {
 
-void bad(ReplayCounts *c, const lcm_eventlog_event_t *ev, const char *what)
+void bad(ReplayCounts *c, int64_t eventnum, const char *channel, const char *what)
 {
     c->bad++;
-    fprintf(stderr, "tracker: event %lld on %s: %s\n", (long long)ev->eventnum, ev->channel, what);
+    fprintf(stderr, "tracker: event %lld on %s: %s\n", (long long)eventnum, channel, what);
 }
 
 struct Writer {
@@ -25,54 +32,151 @@ struct Writer {
     bool ok;
 };
 
-void feed(Tracker *tr, Writer *w, const lcm_eventlog_event_t *ev, ReplayCounts *c)
+bool is_input(const char *channel)
 {
-    if (strcmp(ev->channel, "DETECTIONS") == 0) {
+    return strcmp(channel, "DETECTIONS") == 0 || strcmp(channel, "COMMANDS_YELLOW") == 0 ||
+           strcmp(channel, "COMMANDS_BLUE") == 0;
+}
+
+/* One input message through the tracker, exactly as the live process does. */
+void feed(Tracker *tr, Writer *w, int64_t eventnum, const char *channel, const void *data, int len, ReplayCounts *c)
+{
+    if (strcmp(channel, "DETECTIONS") == 0) {
         xb::detections_t d;
         std::string why;
-        if (!decode_input(ev->data, ev->datalen, &d, &why))
-            return bad(c, ev, why.c_str());
+        if (!decode_input(data, len, &d, &why))
+            return bad(c, eventnum, channel, why.c_str());
         c->detections++;
         std::vector<std::string> problems;
-        tracker_feed(tr, d, d.utime, &problems, [&](const char *channel, const auto &msg) {
-            w->ok = w->ok && log_write(w->log, &w->n, channel, msg);
-            (strcmp(channel, "OBJECTS") == 0 ? c->objects : c->paths)++;
+        tracker_feed(tr, d, d.utime, &problems, [&](const char *ch, const auto &msg) {
+            w->ok = w->ok && log_write(w->log, &w->n, ch, msg);
+            (strcmp(ch, "OBJECTS") == 0 ? c->objects : c->paths)++;
         });
         for (const std::string &p : problems)
-            bad(c, ev, p.c_str());
-    } else if (strcmp(ev->channel, "COMMANDS_YELLOW") == 0 || strcmp(ev->channel, "COMMANDS_BLUE") == 0) {
+            bad(c, eventnum, channel, p.c_str());
+    } else if (is_input(channel)) {
         xb::robot_cmd_t cmd;
         std::string problem;
-        if (!decode_input(ev->data, ev->datalen, &cmd, &problem))
-            return bad(c, ev, problem.c_str());
+        if (!decode_input(data, len, &cmd, &problem))
+            return bad(c, eventnum, channel, problem.c_str());
         c->commands++;
         if (!tr->add_commands(cmd, &problem))
-            bad(c, ev, problem.c_str());
+            bad(c, eventnum, channel, problem.c_str());
     }
 }
 
-} // namespace
+struct Event {
+    int64_t num;
+    std::string channel;
+    std::vector<uint8_t> data;
+};
 
-int replay_log(const char *in, const char *out, const Config &cfg, ReplayCounts *counts, std::string *err)
+/* What one live tracker (source, pid) consumed, in order. */
+struct Instance {
+    std::vector<std::pair<std::string, int64_t>> inputs; // channel, hash
+    int64_t last_seq = -1;
+};
+
+struct LogContents {
+    std::vector<Event> inputs;                            // input events in log order
+    std::map<std::pair<std::string, int64_t>, size_t> by_hash; // (channel, hash) -> index in inputs
+    std::vector<Instance> instances;                      // in the order they first appear
+};
+
+void take_inputs_record(LogContents *lc, std::map<int32_t, size_t> *by_pid, const ReplayOptions &opt,
+                        const lcm_eventlog_event_t *ev, ReplayCounts *c)
+{
+    xb::inputs_t m;
+    std::string why;
+    if (!xb::checked_decode(ev->data, ev->datalen, &m, &why))
+        return bad(c, ev->eventnum, ev->channel, why.c_str());
+    if (m.source != opt.inputs_of)
+        return;
+    auto it = by_pid->find(m.pid);
+    if (it == by_pid->end()) {
+        it = by_pid->emplace(m.pid, lc->instances.size()).first;
+        lc->instances.emplace_back();
+    }
+    Instance &in = lc->instances[it->second];
+    if (in.last_seq >= 0 && m.seq != in.last_seq + 1) {
+        c->inputs_lost += m.seq - in.last_seq - 1;
+        fprintf(stderr, "tracker: INPUTS of %s/%d: %lld record(s) missing before seq %lld\n", m.source.c_str(),
+                (int)m.pid, (long long)(m.seq - in.last_seq - 1), (long long)m.seq);
+    }
+    in.last_seq = m.seq;
+    for (int i = 0; i < m.num_inputs; i++)
+        in.inputs.emplace_back(m.channel[i], m.hash[i]);
+}
+
+int read_log(const char *in, const ReplayOptions &opt, LogContents *lc, ReplayCounts *c, std::string *err)
 {
     lcm_eventlog_t *src = lcm_eventlog_create(in, "r");
     if (!src) {
         *err = std::string("cannot read log file ") + in;
         return -1;
     }
-    lcm_eventlog_t *dst = lcm_eventlog_create(out, "w");
-    if (!dst) {
-        lcm_eventlog_destroy(src);
-        *err = std::string("cannot create log file ") + out;
-        return -1;
-    }
-    Tracker tracker(cfg);
-    Writer w{dst, 0, true};
-    for (lcm_eventlog_event_t *ev; w.ok && (ev = lcm_eventlog_read_next_event(src));) {
-        feed(&tracker, &w, ev, counts);
+    std::map<int32_t, size_t> by_pid;
+    for (lcm_eventlog_event_t *ev; (ev = lcm_eventlog_read_next_event(src));) {
+        if (is_input(ev->channel)) {
+            const uint8_t *d = static_cast<const uint8_t *>(ev->data);
+            lc->by_hash.emplace(std::make_pair(std::string(ev->channel), xb_input_hash(ev->data, ev->datalen)),
+                                lc->inputs.size());
+            lc->inputs.push_back({ev->eventnum, ev->channel, std::vector<uint8_t>(d, d + ev->datalen)});
+        } else if (opt.use_inputs && strcmp(ev->channel, "INPUTS") == 0) {
+            take_inputs_record(lc, &by_pid, opt, ev, c);
+        }
         lcm_eventlog_free_event(ev);
     }
     lcm_eventlog_destroy(src);
+    return 0;
+}
+
+void replay_in_log_order(const LogContents &lc, const Config &cfg, Writer *w, ReplayCounts *c)
+{
+    Tracker tracker(cfg);
+    for (size_t i = 0; i < lc.inputs.size() && w->ok; i++) {
+        const Event &e = lc.inputs[i];
+        feed(&tracker, w, e.num, e.channel.c_str(), e.data.data(), (int)e.data.size(), c);
+    }
+}
+
+void replay_instances(const LogContents &lc, const Config &cfg, Writer *w, ReplayCounts *c)
+{
+    for (const Instance &in : lc.instances) {
+        Tracker tracker(cfg);
+        c->instances++;
+        for (size_t i = 0; i < in.inputs.size() && w->ok; i++) {
+            auto it = lc.by_hash.find(in.inputs[i]);
+            if (it == lc.by_hash.end()) {
+                if (c->missing++ < 10)
+                    fprintf(stderr, "tracker: consumed input %zu of instance %ld (%s) is not in the log\n", i,
+                            c->instances, in.inputs[i].first.c_str());
+                continue;
+            }
+            const Event &e = lc.inputs[it->second];
+            feed(&tracker, w, e.num, e.channel.c_str(), e.data.data(), (int)e.data.size(), c);
+        }
+    }
+}
+
+} // namespace
+
+int replay_log(const char *in, const char *out, const Config &cfg, ReplayCounts *counts, std::string *err,
+               const ReplayOptions &opt)
+{
+    LogContents lc;
+    if (read_log(in, opt, &lc, counts, err))
+        return -1;
+    lcm_eventlog_t *dst = lcm_eventlog_create(out, "w");
+    if (!dst) {
+        *err = std::string("cannot create log file ") + out;
+        return -1;
+    }
+    Writer w{dst, 0, true};
+    if (lc.instances.empty())
+        replay_in_log_order(lc, cfg, &w, counts);
+    else
+        replay_instances(lc, cfg, &w, counts);
     lcm_eventlog_destroy(dst);
     if (!w.ok) {
         *err = std::string("writing ") + out + " failed";

@@ -1,7 +1,14 @@
-/* Offline replay: DETECTIONS and COMMANDS_* events of an LCM log file
- * through a fresh tracker, OBJECTS and PATHS written to another log file
- * (stamped with their publication utime).  No network, nothing lost: the
- * same input file always gives the same output file. */
+/* Offline replay: a log through a fresh tracker, OBJECTS and PATHS written
+ * to another log file (stamped with their publication utime).  No network,
+ * nothing lost: the same input file always gives the same output file.
+ *
+ * Which messages, in which order: where the log holds the live tracker's
+ * INPUTS (docs/DEVELOPING.md "Replay"), exactly the DETECTIONS and COMMANDS
+ * it consumed, in the order it consumed them — each live instance (a
+ * restarted tracker is a new pid) into a fresh tracker, one after another —
+ * so the output is the live OBJECTS even where the live tracker lost or
+ * reordered messages the logger saw.  Without INPUTS (or with
+ * use_inputs = false): the DETECTIONS and COMMANDS_* events in log order. */
 #ifndef TRACKER_LOG_REPLAY_H
 #define TRACKER_LOG_REPLAY_H
 #include <string>
@@ -12,12 +19,21 @@ namespace xbt {
 
 struct ReplayCounts {
     long detections = 0, commands = 0, objects = 0, paths = 0, bad = 0;
+    long instances = 0;       // live trackers replayed from their INPUTS (0: log order)
+    long missing = 0;         // consumed inputs the log does not hold
+    long inputs_lost = 0;     // INPUTS messages missing (seq gaps): the replay may differ there
+};
+
+struct ReplayOptions {
+    bool use_inputs = true;
+    std::string inputs_of = "tracker"; // the INPUTS source to follow
 };
 
 /* Returns 0, or -1 with a one-line reason in err (file not readable or
  * writable).  Malformed events are counted in counts->bad and reported on
- * stderr. */
-int replay_log(const char *in, const char *out, const Config &cfg, ReplayCounts *counts, std::string *err);
+ * stderr, as are missing inputs. */
+int replay_log(const char *in, const char *out, const Config &cfg, ReplayCounts *counts, std::string *err,
+               const ReplayOptions &opt = ReplayOptions());
 
 } // namespace xbt
 #endif

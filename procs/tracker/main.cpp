@@ -88,6 +88,7 @@ void usage(FILE *f)
             "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
             "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  Where the log\n"
             "                   holds the live tracker's INPUTS, exactly the messages it consumed, in its order\n"
+            "  --log-order      with --replay: ignore INPUTS, take the log's order\n"
             XB_PROC_TIME_USAGE
             "  --help           this text\n");
 }
@@ -101,11 +102,13 @@ int main(int argc, char **argv)
                                          {"wall-clock", no_argument, nullptr, 'w'},
                                          {"replay", required_argument, nullptr, 'r'},
                                          {"out", required_argument, nullptr, 'o'},
+                                         {"log-order", no_argument, nullptr, 'L'},
                                          {"help", no_argument, nullptr, 'h'},
                                          XB_PROC_TIME_LONGOPTS,
                                          {nullptr, 0, nullptr, 0}};
     const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
+    xbt::ReplayOptions ropt;
     for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
         switch (c) {
         case 'c': config_path = optarg; break;
@@ -113,6 +116,7 @@ int main(int argc, char **argv)
         case 'w': wall = true; break;
         case 'r': replay_in = optarg; break;
         case 'o': replay_out = optarg; break;
+        case 'L': ropt.use_inputs = false; break;
         case 'h': usage(stdout); return 0;
         default:
             if (xb_proc_time_option(c, optarg) > 0)
@@ -137,12 +141,17 @@ int main(int argc, char **argv)
             return 2;
         }
         xbt::ReplayCounts n;
-        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err) != 0) {
+        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err, ropt) != 0) {
             fprintf(stderr, "tracker: %s\n", err.c_str());
             return 1;
         }
-        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad\n", n.detections,
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad; ", n.detections,
                n.commands, n.objects, n.paths, n.bad);
+        if (n.instances)
+            printf("as consumed by %ld live tracker(s) (INPUTS): %ld input(s) not in the log, %ld INPUTS lost\n",
+                   n.instances, n.missing, n.inputs_lost);
+        else
+            printf("in log order\n");
         return 0;
     }
     App app{};

@@ -12,6 +12,10 @@
 #include "../tracker_core.h"
 #include "../tracker_io.h"
 #include "scene.h"
+#include "xb/inputs_t.hpp"
+extern "C" {
+#include "xb_proc.h"
+}
 
 /* Last: its macros (fail, ...) clash with the C++ library headers. */
 #include <check.h>
@@ -673,6 +677,116 @@ START_TEST(test_log_replay)
 }
 END_TEST
 
+template <typename T>
+static std::vector<uint8_t> encoded(const T &m)
+{
+    std::vector<uint8_t> b(m.getEncodedSize());
+    m.encode(b.data(), 0, (int)b.size());
+    return b;
+}
+
+/* Exact replay (docs/DEVELOPING.md "Replay"): the live tracker lost frame
+ * 40's DETECTIONS, got frame 60's COMMANDS after frame 61's DETECTIONS, and
+ * was restarted at frame 80 (a second pid); the logger saw everything in
+ * order.  From the INPUTS records the replay reproduces the live OBJECTS
+ * byte for byte; in log order it cannot. */
+START_TEST(test_log_replay_follows_inputs)
+{
+    char dir[] = "/tmp/tracker-inputs-XXXXXX";
+    ck_assert(mkdtemp(dir) != nullptr);
+    std::string in = std::string(dir) + "/in.lcm", out = std::string(dir) + "/out.lcm",
+                plain = std::string(dir) + "/plain.lcm";
+    scene::Scene s = scene::crowd(6);
+    std::mt19937_64 rng(5);
+    std::vector<xb::detections_t> det;
+    std::vector<xb::robot_cmd_t> cmd;
+    for (int f = 0; f < 100; f++) {
+        det.push_back(scene::detections(s, f, rng));
+        cmd.push_back(scene::commands(s, 1, f));
+    }
+    /* what the live trackers consumed: (is_detection, frame) per instance */
+    std::vector<std::vector<std::pair<bool, int>>> consumed(2);
+    for (int f = 0; f < 100; f++) {
+        auto &c = consumed[f >= 80];
+        if (f != 40 && f != 61)
+            c.push_back({true, f});
+        if (f == 61) { /* frame 60's commands late, after frame 61's detections */
+            c.push_back({true, 61});
+            c.push_back({false, 60});
+        }
+        if (f != 60)
+            c.push_back({false, f});
+    }
+    /* the live output, and the log: every message in order, INPUTS per frame */
+    std::vector<std::vector<uint8_t>> live;
+    lcm_eventlog_t *log = lcm_eventlog_create(in.c_str(), "w");
+    ck_assert(log != nullptr);
+    int64_t n = 0;
+    for (int f = 0; f < 100; f++) {
+        ck_assert(xbt::log_write(log, &n, "DETECTIONS", det[f]));
+        ck_assert(xbt::log_write(log, &n, "COMMANDS_BLUE", cmd[f]));
+    }
+    for (int k = 0; k < 2; k++) {
+        xbt::Tracker tr(xbt::tracker_config_defaults());
+        xb::inputs_t rec{};
+        rec.source = "tracker";
+        rec.pid = 100 + k;
+        for (auto [is_det, f] : consumed[k]) {
+            std::vector<uint8_t> b = is_det ? encoded(det[f]) : encoded(cmd[f]);
+            rec.channel.push_back(is_det ? "DETECTIONS" : "COMMANDS_BLUE");
+            rec.hash.push_back(xb_input_hash(b.data(), (int)b.size()));
+            if (!is_det) {
+                std::string why;
+                ck_assert(tr.add_commands(cmd[f], &why));
+                continue;
+            }
+            std::vector<std::string> problems;
+            xbt::tracker_feed(&tr, det[f], det[f].utime, &problems, [&](const char *ch, const auto &m) {
+                if (strcmp(ch, "OBJECTS") == 0)
+                    live.push_back(encoded(m));
+            });
+            rec.num_inputs = (int32_t)rec.hash.size();
+            rec.utime = det[f].utime;
+            ck_assert(xbt::log_write(log, &n, "INPUTS", rec));
+            rec.seq++;
+            rec.channel.clear();
+            rec.hash.clear();
+        }
+    }
+    lcm_eventlog_destroy(log);
+    xbt::Config cfg = xbt::tracker_config_defaults();
+    xbt::ReplayCounts c;
+    std::string err;
+    ck_assert_int_eq(xbt::replay_log(in.c_str(), out.c_str(), cfg, &c, &err), 0);
+    ck_assert_int_eq(c.instances, 2);
+    ck_assert_int_eq(c.missing, 0);
+    ck_assert_int_eq(c.inputs_lost, 0);
+    ck_assert_int_eq(c.detections, 99);
+    std::vector<std::vector<uint8_t>> replayed, in_order;
+    for (auto [path, dst] : {std::make_pair(out, &replayed), std::make_pair(plain, &in_order)}) {
+        if (dst == &in_order) {
+            xbt::ReplayOptions o;
+            o.use_inputs = false;
+            ck_assert_int_eq(xbt::replay_log(in.c_str(), plain.c_str(), cfg, &c, &err, o), 0);
+        }
+        lcm_eventlog_t *r = lcm_eventlog_create(path.c_str(), "r");
+        for (lcm_eventlog_event_t *ev; (ev = lcm_eventlog_read_next_event(r));) {
+            if (strcmp(ev->channel, "OBJECTS") == 0)
+                dst->emplace_back((uint8_t *)ev->data, (uint8_t *)ev->data + ev->datalen);
+            lcm_eventlog_free_event(ev);
+        }
+        lcm_eventlog_destroy(r);
+    }
+    ck_assert_uint_eq(live.size(), 99);
+    ck_assert(replayed == live);
+    ck_assert_uint_eq(in_order.size(), 100);
+    ck_assert(in_order != live);
+    for (const std::string &p : {in, out, plain})
+        unlink(p.c_str());
+    rmdir(dir);
+}
+END_TEST
+
 static std::string write_file(const char *text)
 {
     char path[] = "/tmp/tracker-cfg-XXXXXX";
@@ -739,6 +853,7 @@ Suite *tracker_suite()
     tcase_add_test(tc, test_latency_prediction);
     tcase_add_test(tc, test_determinism);
     tcase_add_test(tc, test_log_replay);
+    tcase_add_test(tc, test_log_replay_follows_inputs);
     tcase_add_test(tc, test_bad_input);
     tcase_add_test(tc, test_paths);
     tcase_add_test(tc, test_config);

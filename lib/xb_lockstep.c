@@ -39,7 +39,7 @@ static void take_missing(xb_ls_set_t *s, const xb_lockstep_t *msg)
         xb_ls_gone(s, msg->members[i]);
 }
 
-xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg)
+xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg, int64_t current)
 {
     if (msg->kind == XB_LOCKSTEP_T_KIND_MISSING) {
         take_missing(s, msg);
@@ -53,6 +53,8 @@ xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg)
     }
     if (!m && !(m = add(s, msg->source, msg->pid)))
         return NULL;
+    if (!m->present && m->answered < current)
+        m->answered = current;
     if (msg->kind == XB_LOCKSTEP_T_KIND_JOIN) {
         snprintf(m->answers, sizeof m->answers, "%s", msg->answers);
         snprintf(m->publishes, sizeof m->publishes, "%s", msg->publishes);

@@ -37,8 +37,10 @@ void xb_ls_init(xb_ls_set_t *s);
 /* Takes one LOCKSTEP message.  Returns the member it concerns (the sender;
  * NULL for MISSING or when the table is full).  JOIN or ANSWER of a gone
  * member makes it present again; an ANSWER of an unknown sender adds it as
- * answering "?" (it joined before we listened). */
-xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg);
+ * answering "?" (it joined before we listened).  A member that arrives (or
+ * comes back) while frame `current` is in hand never saw that frame: it
+ * counts as having answered it. */
+xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg, int64_t current);
 /* Members present (observers included). */
 int xb_ls_present(const xb_ls_set_t *s);
 /* Present members that answer frames, publish a channel starting with

@@ -110,7 +110,8 @@ static void on_objects(void *user, const char *channel, const void *m, int64_t r
             control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, now);
     }
     c->last_frame = now;
-    if (!xb_proc_stopping())
+    /* Without the set's time yet (no CLOCK) a command could carry no time. */
+    if (!xb_proc_stopping() && xb_proc_clock_running(&c->proc))
         command(c, now, msg->frame_utime);
     xb_proc_answered(&c->proc, msg->frame_utime);
 }

@@ -32,7 +32,7 @@ class Lockstep {
 public:
     explicit Lockstep(const LockstepOptions &o) : opt_(o) { xb_ls_init(&set_); }
 
-    void take(const xb_lockstep_t &m) { xb_ls_take(&set_, &m); }
+    void take(const xb_lockstep_t &m) { xb_ls_take(&set_, &m, state_ == State::IDLE ? 0 : frame_); }
     // True once the run may start; *report says who joined (and who not).
     bool ready(int64_t wall_us, std::string *report);
     // The frame with capture time frame_utime was published at wall_us.

@@ -188,18 +188,22 @@ struct App {
     std::unique_ptr<Lockstep> ls;
     uint64_t rx_dropped = 0;  // radio bytes the robots' receive rings had no room for
     int64_t clock_seq = 0, last_clock_utime = -1;
+    bool last_clock_paused = false;
     // Pacing: simulated time sim0_us was due at wall time wall0_us.
     int64_t wall0_us = 0, sim0_us = 0, slipped_us = 0;
 };
 
 void publish_clock(App *a, int64_t utime, bool paused)
 {
-    if (!paused && utime == a->last_clock_utime)
+    // One CLOCK per instant; the first of a running clock after the paused
+    // ones goes out even at the same time (a late joiner saw none before).
+    if (!paused && utime == a->last_clock_utime && !a->last_clock_paused)
         return;
     xb_clock_t c = {.utime = utime, .seq = a->clock_seq++, .speed = a->opt.speed, .lockstep = a->opt.lockstep,
                     .paused = paused};
     xb_proc_publish(&a->proc, "CLOCK", XB_MSG(clock_t), &c);
     a->last_clock_utime = utime;
+    a->last_clock_paused = paused;
     xb_proc_drive_clock(&a->proc, utime);
 }
 
@@ -436,9 +440,11 @@ int main(int argc, char **argv)
     Scenario sc;
     int rc = setup(&a, &sc);
     if (rc == 0) {
+        char speed[32] = "max";
+        if (a.opt.speed > 0)
+            snprintf(speed, sizeof speed, "%g", a.opt.speed);
         fprintf(stderr, "sim: %s, %d robots, speed %s%s%s\n", a.opt.scenario.c_str(), a.runner->world().num_robots(),
-                a.opt.speed > 0 ? std::to_string(a.opt.speed).c_str() : "max", a.opt.render ? ", rendering" : "",
-                a.opt.lockstep ? ", lockstep" : "");
+                speed, a.opt.render ? ", rendering" : "", a.opt.lockstep ? ", lockstep" : "");
         rc = run(&a) ? 1 : 0;
         if (a.slipped_us > 0)
             fprintf(stderr, "sim: fell behind the wall clock by %.3f s in all (slipped, not raced back)\n",

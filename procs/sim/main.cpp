@@ -445,7 +445,13 @@ int main(int argc, char **argv)
             snprintf(speed, sizeof speed, "%g", a.opt.speed);
         fprintf(stderr, "sim: %s, %d robots, speed %s%s%s\n", a.opt.scenario.c_str(), a.runner->world().num_robots(),
                 speed, a.opt.render ? ", rendering" : "", a.opt.lockstep ? ", lockstep" : "");
+        int64_t wall0 = mono_us();
         rc = run(&a) ? 1 : 0;
+        // From the start of the run (the members joined) to its end.
+        double wall = (double)(mono_us() - (a.wall0_us ? a.wall0_us : wall0)) * 1e-6,
+               simulated = (double)a.runner->time_us() * 1e-6;
+        fprintf(stderr, "sim: %.2f s simulated in %.2f s wall (x%.2f)\n", simulated, wall,
+                wall > 0 ? simulated / wall : 0.0);
         if (a.slipped_us > 0)
             fprintf(stderr, "sim: fell behind the wall clock by %.3f s in all (slipped, not raced back)\n",
                     (double)a.slipped_us * 1e-6);

@@ -30,3 +30,9 @@ $(BUILD)/bin/xb-logger: $(BUILD)/obj/procs/tools/xb-logger.o $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-logger
+
+# The bare LCM hop of the chain benchmark.
+$(BUILD)/bin/xb-lcm-hop: $(BUILD)/obj/procs/tools/xb-lcm-hop.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-lcm-hop

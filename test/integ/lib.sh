@@ -14,10 +14,11 @@ cleanup() {
 trap cleanup EXIT
 [ -n "${XB_IN_NETNS:-}" ] || { echo "integration tests must run inside scripts/netns-run" >&2; exit 1; }
 
-# start_logger LOG [lcm-logger options]: records every channel; waits until it listens.
+# start_logger LOG [--channel=REGEX]: records every channel (xb-logger: no
+# loss at LCM's queue, nothing dropped at exit); waits until it listens.
 start_logger() {
     local log=$1; shift
-    lcm-logger --quiet "$@" "$log" >"$WORK/logger.out" 2>&1 &
+    "$BIN/xb-logger" --quiet "$@" "$log" >"$WORK/logger.out" 2>&1 &
     LOGGER_PID=$!
     PIDS+=("$LOGGER_PID") # a test that fails before stop_logger must not wait for it forever
     sleep 0.5

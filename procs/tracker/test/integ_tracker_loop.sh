@@ -6,8 +6,12 @@
 # Against SIM_TRUTH: one CONFIRMED track YELLOW 0 throughout; the commands
 # make the estimate better overall (start and stop are predicted); while
 # driving, the velocity estimate is better with the commands.
+# In lockstep (every process on the simulator's CLOCK, the simulator waiting
+# for their answers each frame), so the machine's load cannot shift the
+# commands against the frames.
 source "$(dirname "$0")/../../../test/integ/lib.sh"
 LCMLOG="$TOP/procs/tracker/test/lcmlog.py"
+export XB_CLOCK=sim XB_LOCKSTEP=1
 start_logger "$WORK/loop.lcm" --channel='DETECTIONS|SIM_TRUTH|OBJECTS|COMMANDS_YELLOW|PROC_STATUS'
 "$BIN/tracker" 2>"$WORK/tracker.err" &
 PIDS+=($!)
@@ -15,13 +19,13 @@ tracker=$!
 "$BIN/radio" --sim 2>"$WORK/radio.err" &
 PIDS+=($!)
 radio=$!
-python3 "$LCMLOG" wait "$WORK/loop.lcm" PROC_STATUS tracker 20
-# No --epoch: the simulator's times are the wall clock, like the commands'.
-"$BIN/sim" --config "$TOP/config/scenarios/single.cfg" --speed 1 --duration 5 --seed 3 >"$WORK/sim.out" 2>&1 &
+"$BIN/control" --team YELLOW --id 0 --duration 3 velocity 0.8 0 1.0 >"$WORK/control.out" 2>&1 &
+PIDS+=($!)
+# The simulator starts once tracker, radio and control have joined.
+"$BIN/sim" --config "$TOP/config/scenarios/single.cfg" --speed max --duration 5 --seed 3 \
+    --lockstep tracker,radio,control-yellow-0 >"$WORK/sim.out" 2>&1 &
 sim=$!
 PIDS+=($sim)
-sleep 0.5
-"$BIN/control" --team YELLOW --id 0 --duration 3 velocity 0.8 0 1.0 >"$WORK/control.out" 2>&1
 wait "$sim"
 sleep 0.5
 kill -TERM "$tracker" "$radio"

@@ -97,6 +97,11 @@ static void on_clock(void *ctx, const char *channel, const void *msg, int64_t re
     xb_set_clock_t *c = &p->clock;
     if (c->mode != XB_CLOCK_SIM)
         return; /* the simulator hears its own CLOCK */
+    /* Times in (0, 2^62) us, a speed a simulator can have: else not a clock. */
+    if (m->utime <= 0 || m->utime >= ((int64_t)1 << 62) || !(m->speed >= 0 && m->speed <= 1e6)) {
+        xb_proc_bad_input(p, "CLOCK: utime %lld, speed %g: not a clock, ignored", (long long)m->utime, m->speed);
+        return;
+    }
     bool first = !c->have, again = restarted(c, m);
     int64_t before = first ? 0 : xb_proc_now(p);
     c->utime = m->utime;

@@ -128,6 +128,14 @@ START_TEST(sim_clock_runs_on_at_real_time_but_not_far)
     publish_clock(&p, t0 + 10000, 1, 1.0, false);
     drain(&p, 2);
     ck_assert_int_ge(xb_proc_now(&p), t0 + 25000);
+    /* garbage clocks are counted and ignored */
+    int64_t before = xb_proc_now(&p);
+    publish_clock(&p, -5, 2, 1.0, false);
+    publish_clock(&p, t0 + 40000, 3, 0.0 / 0.0, false);
+    drain(&p, 3);
+    ck_assert_int_eq(p.bad_input, 2);
+    ck_assert_int_ge(xb_proc_now(&p), before);
+    ck_assert(xb_proc_now(&p) < t0 + 40000);
     /* a new simulator (seq from 0, time far back): the time starts again */
     publish_clock(&p, t0 - 5000000, 0, 1.0, false);
     drain(&p, 2);

@@ -69,7 +69,8 @@ deps:
 # ---- generated LCM bindings (never committed) ----
 LCMTYPES := $(wildcard lcmtypes/*.lcm)
 $(GEN_STAMP): $(LCMTYPES) scripts/lcm-schema | $(DEPS_STAMP)
-	@rm -rf $(GEN) && mkdir -p $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java
+	@# only what lcm-gen writes: other generators (protobuf, robot defaults) keep their files in $(GEN) too
+	@rm -rf $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java && mkdir -p $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java
 	lcm-gen -c --c-cpath $(GEN)/c --c-hpath $(GEN)/c $(LCMTYPES)
 	lcm-gen -x --cpp-hpath $(GEN)/cpp $(LCMTYPES)
 	lcm-gen -p --ppath $(GEN)/py $(LCMTYPES)

@@ -69,7 +69,8 @@ deps:
 # ---- generated LCM bindings (never committed) ----
 LCMTYPES := $(wildcard lcmtypes/*.lcm)
 $(GEN_STAMP): $(LCMTYPES) scripts/lcm-schema | $(DEPS_STAMP)
-	@rm -rf $(GEN) && mkdir -p $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java
+	@# only what lcm-gen writes: other generators (protobuf, robot defaults) keep their files in $(GEN) too
+	@rm -rf $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java && mkdir -p $(GEN)/c $(GEN)/cpp $(GEN)/py $(GEN)/java
 	lcm-gen -c --c-cpath $(GEN)/c --c-hpath $(GEN)/c $(LCMTYPES)
 	lcm-gen -x --cpp-hpath $(GEN)/cpp $(LCMTYPES)
 	lcm-gen -p --ppath $(GEN)/py $(LCMTYPES)
@@ -136,14 +137,18 @@ bench: $(DEPS_STAMP)
 
 # The closed loop in simulation, recorded to logs/: DURATION seconds (default
 # 60) of the demo profile; ISOLATE=0 joins the machine's LCM network; FRAMES=1
-# records the camera frames too (66 MB/s at 768x576, 50 Hz).
+# records the camera frames too (66 MB/s at 768x576, 50 Hz); SPEED=N|max runs
+# it in lockstep, N times real time or as fast as possible (DURATION is then
+# simulated seconds).
 DURATION ?= 60
 ISOLATE ?= 1
 FRAMES ?= 0
 run: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(DURATION) \
-	    $(if $(filter 1,$(FRAMES)),,--no-frames)
+	    $(if $(filter 1,$(FRAMES)),,--no-frames) $(if $(SPEED),--speed $(SPEED))
+	@log=$$(ls -t logs/*.lcm 2>/dev/null | head -1); [ -z "$$log" ] || \
+	    echo "watch it: $(BUILD)/bin/viewer --log $$log   (a video: --render $$log --out run.mp4)"
 
 spy: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

@@ -3,12 +3,24 @@
 #   libxb.a      host only: config loading, process harness, checked decoding, generated LCM types
 XBCORE_SRCS := lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c lib/xb_geom.c lib/xb_kinematics.c
 XBCORE_OBJS := $(XBCORE_SRCS:%.c=$(BUILD)/obj/%.o)
-XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_msg.o
+XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_proc_clock.o \
+               $(BUILD)/obj/lib/xb_proc_lockstep.o $(BUILD)/obj/lib/xb_proc_inputs.o $(BUILD)/obj/lib/xb_lockstep.o \
+               $(BUILD)/obj/lib/xb_msg.o
 
 $(BUILD)/libxbcore.a: $(XBCORE_OBJS)
 	@rm -f $@; ar rcs $@ $^
 $(BUILD)/libxb.a: $(XBHOST_OBJS) $(GEN_C_OBJS)
 	@rm -f $@; ar rcs $@ $^
+
+# The checked decoder and the generated C types built for libFuzzer targets
+# (clang, ASan + UBSan, coverage): every fuzz target that decodes LCM links it.
+FUZZ_MSG_LIB := $(BUILD)/fuzz/libxbmsg.a
+$(FUZZ_MSG_LIB): lib/xb_msg.c lib/xb_msg.h $(GEN_STAMP)
+	@mkdir -p $(@D)/xbmsg-obj && rm -f $(@D)/xbmsg-obj/*.o
+	cd $(@D)/xbmsg-obj && for f in $(abspath lib/xb_msg.c $(GEN_C_SRCS)); do \
+	    clang-14 -std=c11 -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=nonnull-attribute \
+	        -w -I$(abspath lib) -I$(abspath $(GEN)/c) -c $$f || exit 1; done
+	@rm -f $@ && ar rcs $@ $(@D)/xbmsg-obj/*.o
 
 # Link order: callers put their own objects first, then $(XB_LIBS) $(XB_LDLIBS).
 XB_LIBS := $(BUILD)/libxb.a $(BUILD)/libxbcore.a

@@ -154,6 +154,18 @@ int act_cli_parse(int argc, char **argv, int team, int id, act_cli_action_t *out
         a->action = (int16_t)(code < 0 ? XB_ROBOT_ACTION_T_ACTION_FORMATION_MEMBER : code);
     }
     flags_at = act_flags_index(a->action);
+    /* words beyond what the action takes are a mistake (an option after the action?) */
+    static const int max_words[ACT_NUM_ACTIONS] = {0, 3, 1, 3, 1, 0, 3, 0, 1024, 1, 1};
+    const int most = !strcmp(verb, "raw") ? 1 : a->action >= 0 && a->action < ACT_NUM_ACTIONS ? max_words[a->action] : 1;
+    for (int i = 1 + np; i < argc; i++)
+        if (!strchr(argv[i], '=')) {
+            fail(&c, "unexpected '%s' after the key=value options (options go before the action)", argv[i]);
+            return -1;
+        }
+    if (np > most) {
+        fail(&c, "%s takes at most %d words before its key=value options, not '%s'", verb, most, pos[most]);
+        return -1;
+    }
     switch (strcmp(verb, "raw") ? a->action : -1) {
     case XB_ROBOT_ACTION_T_ACTION_STOP:
         break;

@@ -22,7 +22,7 @@ typedef struct {
     bool user;
     char channel[64], state_channel[64], source[64];
     act_cli_action_t act;
-    int64_t seq, start, wait_end, hold_end;
+    int64_t seq, start, wait_end, hold_end, first_sent;
     int status, last_status, last_phase;
     bool seen;
     int rc;
@@ -58,7 +58,9 @@ static void usage(FILE *f)
             "  --wait S          follow ACTION_STATE_<team> up to S seconds until DONE (exit 0),\n"
             "                    FAILED (exit 3) or the time is up (exit 4), printing each change\n"
             "  --lcm-url URL     LCM provider (default LCM_DEFAULT_URL)\n"
-            "  --help\n");
+            XB_PROC_TIME_USAGE
+            "  --help\n"
+            "Times (--hold, --wait, the repeats) run on the set's clock: the simulator's under launch.\n");
 }
 
 static void send_once(cmd_t *c, int64_t now)
@@ -89,12 +91,18 @@ static void send_once(cmd_t *c, int64_t now)
         m.actions = &c->act.a;
         xb_proc_publish(&c->proc, c->channel, XB_MSG(action_cmd_t), &m);
     }
-    c->sent++;
+    if (c->sent++ == 0)
+        c->first_sent = now;
 }
 
 static void on_tick(void *ctx, int64_t now)
 {
     cmd_t *c = ctx;
+    if (c->start == 0) { /* the first tick: the set's clock runs */
+        c->start = now;
+        c->hold_end = now + (int64_t)(c->hold * 1e6);
+        c->wait_end = now + (int64_t)(c->wait * 1e6);
+    }
     const bool more = c->sent < c->repeat || (c->hold > 0 && now < c->hold_end);
     if (more)
         send_once(c, now);
@@ -112,7 +120,7 @@ static void on_state(void *ctx, const char *ch, const void *msg, int64_t recv)
     (void)ch, (void)recv;
     cmd_t *c = ctx;
     const xb_action_state_t *m = msg;
-    if (m->team != c->team || c->sent == 0)
+    if (m->team != c->team || c->sent == 0 || m->utime < c->first_sent)
         return;
     for (int i = 0; i < m->num_robots; i++) {
         const xb_robot_action_state_t *r = &m->robots[i];
@@ -148,7 +156,7 @@ int main(int argc, char **argv)
         {"user", no_argument, 0, USER},           {"channel", required_argument, 0, CHANNEL},
         {"repeat", required_argument, 0, REPEAT}, {"hold", required_argument, 0, HOLD},
         {"wait", required_argument, 0, WAIT},     {"lcm-url", required_argument, 0, URL},
-        {"help", no_argument, 0, HELP},           {0, 0, 0, 0}};
+        {"help", no_argument, 0, HELP},           XB_PROC_TIME_LONGOPTS, {0, 0, 0, 0}};
     static cmd_t c;
     c.team = c.id = -1;
     c.repeat = 3;
@@ -175,7 +183,11 @@ int main(int argc, char **argv)
         case WAIT: c.wait = strtod(optarg, NULL); break;
         case URL: url = optarg; break;
         case HELP: usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(o, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     if (c.team < 0 || c.id < 0 || optind >= argc) {
@@ -200,10 +212,7 @@ int main(int argc, char **argv)
         xb_proc_destroy(&c.proc);
         return 1;
     }
-    const int64_t now = xb_proc_now(&c.proc);
-    c.hold_end = now + (int64_t)(c.hold * 1e6);
-    c.wait_end = now + (int64_t)(c.wait * 1e6);
-    send_once(&c, now);
+    /* sent from the timer: it runs once the set's clock does (the simulator's in a simulation) */
     xb_proc_add_timer(&c.proc, 0.1, on_tick, &c);
     xb_proc_run(&c.proc);
     xb_proc_destroy(&c.proc);

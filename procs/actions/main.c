@@ -10,6 +10,7 @@
 #include <strings.h>
 
 #include "act_core.h"
+#include "act_sync.h"
 #include "xb_msg_types.h"
 #include "xb_proc.h"
 
@@ -17,6 +18,8 @@ typedef struct {
     xb_proc_t proc;
     act_core_t core;
     char ch_actions[48], ch_user[48], ch_cmd[48], ch_state[48];
+    act_sync_t sync;
+    xb_objects_t *pending; /* OBJECTS waiting for regie's ACTIONS of its frame (act_sync.h) */
 } app_t;
 
 static void usage(FILE *f)
@@ -31,6 +34,7 @@ static void usage(FILE *f)
             "  --planner P     bangbang (default) or catalogue: overrides the config\n"
             "  --name NAME     process name on PROC_STATUS and robot_cmd_t.source (default actions-<team>)\n"
             "  --lcm-url URL   LCM provider (default LCM_DEFAULT_URL)\n"
+            XB_PROC_TIME_USAGE
             "  --help          this text\n"
             "In: OBJECTS, ACTIONS_<team>, USER_<team>, PATHS.  Out: COMMANDS_<team>, ACTION_STATE_<team>, PATHS,\n"
             "PROC_STATUS.\n");
@@ -69,11 +73,9 @@ static void on_report(void *ctx, const char *msg)
     xb_proc_bad_input(&a->proc, "%s", msg);
 }
 
-static void on_objects(void *ctx, const char *ch, const void *msg, int64_t recv)
+/* One frame: commands, action state, planned paths, then the answer. */
+static void answer(app_t *a, const xb_objects_t *m)
 {
-    (void)ch, (void)recv;
-    app_t *a = ctx;
-    const xb_objects_t *m = msg;
     act_output_t out;
     act_core_on_objects(&a->core, m, xb_proc_now(&a->proc), &out);
     xb_proc_publish(&a->proc, a->ch_cmd, XB_MSG(robot_cmd_t), &out.cmd);
@@ -83,11 +85,36 @@ static void on_objects(void *ctx, const char *ch, const void *msg, int64_t recv)
     xb_proc_answered(&a->proc, m->frame_utime);
 }
 
+static void answer_pending(app_t *a)
+{
+    if (!a->pending)
+        return;
+    answer(a, a->pending);
+    xb_objects_t_destroy(a->pending);
+    a->pending = NULL;
+}
+
+static void on_objects(void *ctx, const char *ch, const void *msg, int64_t recv)
+{
+    (void)ch, (void)recv;
+    app_t *a = ctx;
+    const xb_objects_t *m = msg;
+    answer_pending(a); /* a newer frame lets the held one go */
+    if (act_sync_ready(&a->sync, m->frame_utime, xb_proc_now(&a->proc)))
+        answer(a, m);
+    else
+        a->pending = xb_objects_t_copy(m);
+}
+
 static void on_actions(void *ctx, const char *ch, const void *msg, int64_t recv)
 {
     (void)ch, (void)recv;
     app_t *a = ctx;
-    act_core_on_actions(&a->core, msg);
+    const xb_action_cmd_t *m = msg;
+    act_core_on_actions(&a->core, m);
+    act_sync_actions(&a->sync, m->frame_utime, xb_proc_now(&a->proc));
+    if (a->pending && act_sync_ready(&a->sync, a->pending->frame_utime, xb_proc_now(&a->proc)))
+        answer_pending(a);
 }
 
 static void on_user(void *ctx, const char *ch, const void *msg, int64_t recv)
@@ -110,7 +137,8 @@ int main(int argc, char **argv)
     static const struct option opts[] = {{"team", required_argument, 0, TEAM},    {"ids", required_argument, 0, IDS},
                                          {"config", required_argument, 0, CONFIG}, {"planner", required_argument, 0, PLANNER},
                                          {"name", required_argument, 0, NAME},    {"lcm-url", required_argument, 0, URL},
-                                         {"help", no_argument, 0, HELP},          {0, 0, 0, 0}};
+                                         {"help", no_argument, 0, HELP},          XB_PROC_TIME_LONGOPTS,
+                                         {0, 0, 0, 0}};
     int team = -1, c;
     uint16_t ids = 0xFFFF;
     const char *config = NULL, *planner = NULL, *name = NULL, *url = NULL;
@@ -130,7 +158,11 @@ int main(int argc, char **argv)
         case NAME: name = optarg; break;
         case URL: url = optarg; break;
         case HELP: usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     if (team < 0 || optind < argc) {
@@ -173,9 +205,14 @@ int main(int argc, char **argv)
         xb_proc_destroy(&a.proc);
         return 1;
     }
+    char publishes[160];
+    snprintf(publishes, sizeof publishes, "%s,%s,PATHS", a.ch_cmd, a.ch_state);
+    xb_proc_lockstep_join(&a.proc, "OBJECTS", publishes);
     fprintf(stderr, "%s: robots 0x%04x, planner %s, config %s\n", pname, ids,
             cfg.planner == ACT_PLANNER_CATALOGUE ? "catalogue" : "bangbang", config ? config : def_config);
     const int rc = xb_proc_run(&a.proc);
+    if (a.pending)
+        xb_objects_t_destroy(a.pending);
     act_core_free(&a.core);
     xb_proc_destroy(&a.proc);
     return rc ? 1 : 0;

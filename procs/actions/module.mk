@@ -42,3 +42,6 @@ $(ACT_LOOP_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACT_LO
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(ACT_LOOP_LINK) $(CHECK_LIBS)
 UNIT_TESTS += $(ACT_LOOP_TESTS)
+
+# Process-level tests (scripts/netns-run, launch, logs checked with lcm-dump).
+INTEG_TESTS += $(sort $(wildcard procs/actions/test/test_*.sh))

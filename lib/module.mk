@@ -3,7 +3,7 @@
 #   libxb.a      host only: config loading, process harness, generated LCM types
 XBCORE_SRCS := lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c lib/xb_geom.c lib/xb_kinematics.c
 XBCORE_OBJS := $(XBCORE_SRCS:%.c=$(BUILD)/obj/%.o)
-XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o
+XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_field.o
 
 $(BUILD)/libxbcore.a: $(XBCORE_OBJS)
 	@rm -f $@; ar rcs $@ $^

@@ -1,4 +1,5 @@
 #include "xb_params.h"
+#include "xb_config.h"
 
 #include <libconfig.h>
 #include <stdio.h>
@@ -38,7 +39,7 @@ static double get_num(reader_t *r, const char *key)
     return 0.0;
 }
 
-static int open_config(config_t *cfg, const char *path, char *err, size_t errlen)
+int xb_config_read(config_t *cfg, const char *path, char *err, size_t errlen)
 {
     config_init(cfg);
     if (config_read_file(cfg, path) == CONFIG_TRUE)
@@ -54,7 +55,7 @@ static int open_config(config_t *cfg, const char *path, char *err, size_t errlen
 int xb_load_robot_params(const char *path, xb_robot_params_t *p, char *err, size_t errlen)
 {
     config_t cfg;
-    if (open_config(&cfg, path, err, errlen))
+    if (xb_config_read(&cfg, path, err, errlen))
         return -1;
     reader_t r = {&cfg, path, err, errlen, 0};
     memset(p, 0, sizeof *p);
@@ -104,7 +105,7 @@ int xb_load_field_params(const char *path, xb_field_params_t *f, xb_camera_param
                          size_t errlen)
 {
     config_t cfg;
-    if (open_config(&cfg, path, err, errlen))
+    if (xb_config_read(&cfg, path, err, errlen))
         return -1;
     reader_t r = {&cfg, path, err, errlen, 0};
     memset(f, 0, sizeof *f);
@@ -123,6 +124,13 @@ int xb_load_field_params(const char *path, xb_field_params_t *f, xb_camera_param
     f->defense_stretch = get_num(&r, "field.defense_stretch");
     f->ball_radius = get_num(&r, "field.ball_radius");
     f->ball_mass = get_num(&r, "field.ball_mass");
+    const char *shape = "rounded";
+    config_lookup_string(&cfg, "field.defense_shape", &shape);
+    f->defense_rect = !strcmp(shape, "rectangle");
+    if (!f->defense_rect && strcmp(shape, "rounded") && !r.failed) {
+        snprintf(err, errlen, "%s: field.defense_shape must be \"rounded\" or \"rectangle\"", path);
+        r.failed = 1;
+    }
     c->width = (int)get_num(&r, "camera.width");
     c->height = (int)get_num(&r, "camera.height");
     c->fps = get_num(&r, "camera.fps");

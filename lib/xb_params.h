@@ -30,6 +30,10 @@ typedef struct {
     double length, width, boundary, line_width;
     double goal_width, goal_depth, center_circle_radius, defense_radius, defense_stretch;
     double ball_radius, ball_mass;
+    /* Defence-area shape: 0 = rounded (SSL 2008: points within defense_radius of the
+     * goal-line stretch), 1 = rectangle (defense_radius deep, defense_stretch wide).
+     * Optional setting field.defense_shape = "rounded" | "rectangle", default rounded. */
+    int defense_rect;
 } xb_field_params_t;
 
 typedef struct {

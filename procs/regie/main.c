@@ -1,0 +1,187 @@
+/* regie: the team level of one team (docs/regie.md).  In: OBJECTS (answered
+ * each frame), REFEREE, USER_<team>.  Out: ACTIONS_<team> on change and at
+ * 10 Hz, REGIE_STATE_<team> (play, stance, roles, why) on change and at 10 Hz. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "regie.h"
+#include "xb_params.h"
+#include "xb_proc.h"
+
+typedef struct {
+    xb_proc_t proc;
+    team_config_t team_cfg;
+    regie_t regie;
+    char channel[32], state_channel[40], source[64];
+    int64_t seq, state_seq, last_actions, last_state;
+    xb_robot_action_t sent[REGIE_MAX_ROBOTS];
+    double sent_params[REGIE_MAX_ROBOTS][REGIE_MAX_PARAMS];
+    int num_sent;
+    xb_seq_t objects_seq, ref_seq, user_seq;
+    char last_play[64];
+} regie_proc_t;
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: regie --team YELLOW|BLUE [OPTIONS]\n"
+            "The team level: plays, roles (Hungarian assignment), strategy agent; ACTIONS_<team>.\n\n"
+            "  --team YELLOW|BLUE   the team this regie plays for\n"
+            "  --config FILE        team file: plays and strategy (default config/teams/bold.cfg)\n"
+            "  --field FILE         field config (default config/field-ssl2008.cfg)\n"
+            "  --robot FILE         robot config for the radius (default config/robot-lukas.cfg)\n"
+            "  --name NAME          source name in ACTIONS (default regie-<team>)\n"
+            "  --list               print the plays of the team file and exit\n"
+            "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
+            "  --help\n\n"
+            "A person pins a play with USER_<team> (kind REGIE, name = the play; \"auto\" releases).\n");
+}
+
+static void copy_sent(regie_proc_t *rp)
+{
+    const regie_t *g = &rp->regie;
+    rp->num_sent = g->num_actions;
+    for (int i = 0; i < g->num_actions; i++) {
+        rp->sent[i] = g->actions[i];
+        memcpy(rp->sent_params[i], g->params[i], sizeof rp->sent_params[i]);
+        rp->sent[i].params = rp->sent_params[i];
+    }
+}
+
+static void publish(regie_proc_t *rp, int64_t now)
+{
+    regie_t *g = &rp->regie;
+    int64_t t = g->now;
+    if (regie_actions_differ(g->actions, g->num_actions, rp->sent, rp->num_sent) || t - rp->last_actions >= 100000) {
+        xb_action_cmd_t m;
+        regie_action_msg(g, &m);
+        m.utime = now, m.seq = rp->seq++, m.source = rp->source;
+        xb_action_cmd_t_publish(rp->proc.lcm, rp->channel, &m);
+        rp->proc.messages_out++;
+        rp->last_actions = t;
+        copy_sent(rp);
+    }
+    if (g->state_changed || t - rp->last_state >= 100000) {
+        xb_regie_state_t s;
+        regie_state_msg(g, &s);
+        s.utime = now, s.seq = rp->state_seq++;
+        xb_regie_state_t_publish(rp->proc.lcm, rp->state_channel, &s);
+        rp->proc.messages_out++;
+        rp->last_state = t;
+        if (strcmp(s.play, rp->last_play)) {
+            fprintf(stderr, "regie %s: play %s (%s)\n", rp->source, s.play, s.why);
+            snprintf(rp->last_play, sizeof rp->last_play, "%s", s.play);
+        }
+    }
+}
+
+static void on_objects(const lcm_recv_buf_t *rbuf, const char *channel, const xb_objects_t *msg, void *user)
+{
+    (void)rbuf, (void)channel;
+    regie_proc_t *rp = user;
+    xb_proc_seq(&rp->proc, &rp->objects_seq, msg->seq);
+    int dropped = regie_frame(&rp->regie, msg);
+    if (dropped)
+        xb_proc_bad_input(&rp->proc, "OBJECTS: %d robots/ball with bad values ignored", dropped);
+    publish(rp, xb_now_utime());
+}
+
+static void on_referee(const lcm_recv_buf_t *rbuf, const char *channel, const xb_referee_t *msg, void *user)
+{
+    (void)rbuf, (void)channel;
+    regie_proc_t *rp = user;
+    xb_proc_seq(&rp->proc, &rp->ref_seq, msg->seq);
+    regie_referee(&rp->regie, msg);
+}
+
+static void on_user(const lcm_recv_buf_t *rbuf, const char *channel, const xb_user_cmd_t *msg, void *user)
+{
+    (void)rbuf;
+    regie_proc_t *rp = user;
+    xb_proc_seq(&rp->proc, &rp->user_seq, msg->seq);
+    char err[200];
+    if (regie_user(&rp->regie, msg, err, sizeof err))
+        xb_proc_bad_input(&rp->proc, "%s: %s", channel, err);
+}
+
+int main(int argc, char **argv)
+{
+    static regie_proc_t rp;
+    const char *url = NULL, *name = NULL, *team_s = NULL;
+    char config[512], field_path[512], robot_path[512], err[400];
+    snprintf(config, sizeof config, "%s/teams/bold.cfg", xb_config_dir());
+    snprintf(field_path, sizeof field_path, "%s/field-ssl2008.cfg", xb_config_dir());
+    snprintf(robot_path, sizeof robot_path, "%s/robot-lukas.cfg", xb_config_dir());
+    int list = 0;
+    static const struct option opts[] = {
+        {"team", required_argument, 0, 't'},  {"config", required_argument, 0, 'c'},
+        {"field", required_argument, 0, 'f'}, {"robot", required_argument, 0, 'r'},
+        {"name", required_argument, 0, 'n'},  {"list", no_argument, 0, 'L'},
+        {"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
+    int o;
+    while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (o) {
+        case 't': team_s = optarg; break;
+        case 'c': snprintf(config, sizeof config, "%s", optarg); break;
+        case 'f': snprintf(field_path, sizeof field_path, "%s", optarg); break;
+        case 'r': snprintf(robot_path, sizeof robot_path, "%s", optarg); break;
+        case 'n': name = optarg; break;
+        case 'L': list = 1; break;
+        case 'u': url = optarg; break;
+        case 'h': usage(stdout); return 0;
+        default: usage(stderr); return 2;
+        }
+    }
+    int team = !team_s ? (list ? 0 : -1) : !strcasecmp(team_s, "YELLOW") ? 0 : !strcasecmp(team_s, "BLUE") ? 1 : -1;
+    if (team < 0 || optind < argc) {
+        fprintf(stderr, "regie: --team YELLOW|BLUE is required (see --help)\n");
+        return 2;
+    }
+    if (team_config_load(&rp.team_cfg, config, err, sizeof err)) {
+        fprintf(stderr, "regie: %s\n", err);
+        return 1;
+    }
+    if (list) {
+        for (int i = 0; i < rp.team_cfg.book.count; i++) {
+            const play_t *p = &rp.team_cfg.book.plays[i];
+            printf("%-16s priority %-5g robots %d..%-2d %d roles  %s\n", p->name, p->priority, p->min_robots,
+                   p->max_robots, p->num_roles, p->file);
+        }
+        team_config_free(&rp.team_cfg);
+        return 0;
+    }
+    xb_field_params_t field;
+    xb_camera_params_t cam;
+    xb_robot_params_t robot;
+    if (xb_load_field_params(field_path, &field, &cam, err, sizeof err) ||
+        xb_load_robot_params(robot_path, &robot, err, sizeof err)) {
+        fprintf(stderr, "regie: %s\n", err);
+        team_config_free(&rp.team_cfg);
+        return 1;
+    }
+    const char *tname = team ? "BLUE" : "YELLOW";
+    snprintf(rp.channel, sizeof rp.channel, "ACTIONS_%s", tname);
+    snprintf(rp.state_channel, sizeof rp.state_channel, "REGIE_STATE_%s", tname);
+    snprintf(rp.source, sizeof rp.source, "%s", name ? name : team ? "regie-BLUE" : "regie-YELLOW");
+    regie_init(&rp.regie, &rp.team_cfg, &field, robot.radius, team);
+    if (xb_proc_init(&rp.proc, rp.source, url)) {
+        team_config_free(&rp.team_cfg);
+        return 1;
+    }
+    char user_channel[32];
+    snprintf(user_channel, sizeof user_channel, "USER_%s", tname);
+    xb_objects_t_subscription_t *s1 = xb_objects_t_subscribe(rp.proc.lcm, "OBJECTS", on_objects, &rp);
+    xb_referee_t_subscription_t *s2 = xb_referee_t_subscribe(rp.proc.lcm, "REFEREE", on_referee, &rp);
+    xb_user_cmd_t_subscription_t *s3 = xb_user_cmd_t_subscribe(rp.proc.lcm, user_channel, on_user, &rp);
+    int rc = xb_proc_run(&rp.proc);
+    xb_objects_t_unsubscribe(rp.proc.lcm, s1);
+    xb_referee_t_unsubscribe(rp.proc.lcm, s2);
+    xb_user_cmd_t_unsubscribe(rp.proc.lcm, s3);
+    xb_proc_destroy(&rp.proc);
+    team_config_free(&rp.team_cfg);
+    return rc;
+}

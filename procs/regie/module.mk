@@ -1,0 +1,14 @@
+# procs/regie/: the team level, strategy agent and plays (docs/regie.md).
+$(BUILD)/obj/procs/regie/test/%.o: CFLAGS += -Iprocs/regie
+REGIE_OBJS := $(filter-out $(BUILD)/obj/procs/regie/main.o,$(call objs,procs/regie))
+$(BUILD)/libregie.a: $(REGIE_OBJS)
+	@rm -f $@; ar rcs $@ $^
+$(BUILD)/bin/regie: $(BUILD)/obj/procs/regie/main.o $(BUILD)/libregie.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libregie.a $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/regie
+
+$(BUILD)/test/test_regie: $(BUILD)/obj/procs/regie/test/test_regie.o $(BUILD)/libregie.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libregie.a $(XB_LIBS) $(XB_LDLIBS) $(CHECK_LIBS)
+UNIT_TESTS += $(BUILD)/test/test_regie

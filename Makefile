@@ -3,7 +3,7 @@
 #
 #   make            build everything for the host
 #   make test       unit tests (Check), integration tests (scripts/netns-run), 30 s fuzz
-#   make run        the closed loop in simulation, recorded to logs/
+#   make run        a refereed match of two team controllers in simulation (make demo: control levels)
 #   make asan       the tests under AddressSanitizer + UBSan (build/asan)
 #   make fuzz       libFuzzer targets, FUZZ_TIME seconds each (default 600)
 #   make bench      benchmarks, with their baselines in the same run
@@ -54,7 +54,7 @@ JARS :=
 DEPS_STAMP := $(BUILD)/.deps-ok
 GEN_STAMP := $(GEN)/.stamp
 
-.PHONY: all test unit integ asan fuzz bench run firmware qemu-test spy clean deps
+.PHONY: all test unit integ asan fuzz bench run demo firmware qemu-test spy clean deps
 all: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 
@@ -131,15 +131,25 @@ bench: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	@scripts/run-bench $(BENCHES)
 
-# The closed loop in simulation, recorded to logs/: DURATION seconds (default
-# 60) of the demo profile; ISOLATE=0 joins the machine's LCM network; FRAMES=1
-# records the camera frames too (66 MB/s at 768x576, 50 Hz).
-DURATION ?= 60
+# A refereed match of two team controllers in simulation (scripts/match,
+# docs/regie.md), recorded to logs/, with a status line a second and a summary
+# at the end: HALF simulated seconds a half (default 90), PRESET 5v5 | 6v6 |
+# 11v11, YELLOW_TEAM / BLUE_TEAM (config/teams), SPEED=max in lockstep,
+# DURATION caps the wall time, ISOLATE=0 joins the machine's LCM network.
+# make demo: the control-level demonstration of the demo profile (DURATION s, default 60).
+HALF ?= 90
+SPEED ?=
+DURATION ?=
 ISOLATE ?= 1
 FRAMES ?= 0
 run: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
-	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(DURATION) \
+	@HALF=$(HALF) $(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/match \
+	    $(if $(SPEED),--speed $(SPEED)) $(if $(DURATION),--duration $(DURATION))
+
+demo: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(or $(DURATION),60) \
 	    $(if $(filter 1,$(FRAMES)),,--no-frames)
 
 spy: $(DEPS_STAMP)

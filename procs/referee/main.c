@@ -43,6 +43,7 @@ static void usage(FILE *f)
             "                       sim = SIM_TRUTH contacts)\n"
             "  --placement sim|team ball placement by the simulator (SIM_CONTROL) or the team\n"
             "  --halt               start halted; a person resumes (referee-cmd resume)\n"
+            "  --force-start        the ball is in play from the first frame (free play, tests)\n"
             "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
             "  --help\n\n"
             "A person commands it on USER_REFEREE (user_cmd_t, kind REFEREE, name = the command):\n"
@@ -155,7 +156,7 @@ int main(int argc, char **argv)
     char field_path[512], err[300];
     snprintf(field_path, sizeof field_path, "%s/field-ssl2008.cfg", xb_config_dir());
     const char *names[2] = {"YELLOW", "BLUE"};
-    int keeper[2] = {0, 0}, robots = 11, first = 0, halt = 0;
+    int keeper[2] = {0, 0}, robots = 11, first = 0, halt = 0, force = 0;
     double half = -1, brk = -1;
     static const struct option opts[] = {
         {"field", required_argument, 0, 'f'},  {"config", required_argument, 0, 'c'},
@@ -164,7 +165,8 @@ int main(int argc, char **argv)
         {"keeper-yellow", required_argument, 0, 'K'}, {"keeper-blue", required_argument, 0, 'k'},
         {"robots", required_argument, 0, 'n'}, {"first-kickoff", required_argument, 0, 'F'},
         {"contacts", required_argument, 0, 'C'}, {"placement", required_argument, 0, 'P'},
-        {"halt", no_argument, 0, 'h'},         {"lcm-url", required_argument, 0, 'u'},
+        {"halt", no_argument, 0, 'h'},         {"force-start", no_argument, 0, 'S'},
+        {"lcm-url", required_argument, 0, 'u'},
         {"help", no_argument, 0, '?'},         {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
@@ -183,6 +185,7 @@ int main(int argc, char **argv)
         case 'C': contacts = optarg; if (strcmp(contacts, "objects") && strcmp(contacts, "sim") && strcmp(contacts, "both")) goto bad; break;
         case 'P': placement = optarg; if (strcmp(placement, "sim") && strcmp(placement, "team")) goto bad; break;
         case 'h': halt = 1; break;
+        case 'S': force = 1; break;
         case 'u': url = optarg; break;
         case '?':
             if (optind > 0 && argv[optind - 1] && !strcmp(argv[optind - 1], "--help")) {
@@ -229,6 +232,8 @@ int main(int argc, char **argv)
     referee_init(&rp.ref, &cfg);
     if (halt)
         referee_manual(&rp.ref, "halt", err, sizeof err);
+    else if (force)
+        referee_manual(&rp.ref, "force-start", err, sizeof err);
     if (xb_proc_init(&rp.proc, "referee", url))
         return 1;
     xb_objects_t_subscription_t *s1 = xb_objects_t_subscribe(rp.proc.lcm, "OBJECTS", on_objects, &rp);

@@ -79,8 +79,8 @@ void ref_command(referee_t *r, int command, int next, int event, int team, int r
         r->action_left_us = (int64_t)(r->cfg.placement_time_s * US);
     else
         r->action_left_us = -1;
-    /* the half begins with its kick-off */
-    if (command == XB_REFEREE_T_COMMAND_NORMAL_START &&
+    /* the half begins with its kick-off (or a person's start) */
+    if ((command == XB_REFEREE_T_COMMAND_NORMAL_START || command == XB_REFEREE_T_COMMAND_FORCE_START) &&
         (r->stage == XB_REFEREE_T_STAGE_NORMAL_FIRST_HALF_PRE || r->stage == XB_REFEREE_T_STAGE_NORMAL_SECOND_HALF_PRE)) {
         r->stage++;
         r->stage_left_us = (int64_t)(r->cfg.half_s * US);

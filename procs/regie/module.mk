@@ -12,3 +12,17 @@ $(BUILD)/test/test_regie: $(BUILD)/obj/procs/regie/test/test_regie.o $(BUILD)/li
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libregie.a $(XB_LIBS) $(XB_LDLIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(BUILD)/test/test_regie
+
+$(BUILD)/bench/bench_regie: $(BUILD)/obj/procs/regie/test/bench_regie.o $(BUILD)/libregie.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libregie.a $(XB_LIBS) $(XB_LDLIBS)
+BENCHES += $(BUILD)/bench/bench_regie
+BENCHES += procs/regie/test/bench_match_sim.sh
+
+# The match tests need the actions process and lockstep (launch --speed): they
+# join the integration tests once both are on the branch.
+ifneq ($(wildcard procs/actions/module.mk),)
+ifneq ($(shell grep -l -- '--speed' scripts/launch 2>/dev/null),)
+INTEG_TESTS += procs/regie/test/integ_match_pingpong.sh procs/regie/test/integ_match_5v5.sh
+endif
+endif

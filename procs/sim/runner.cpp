@@ -24,7 +24,7 @@ Runner::~Runner() { xb_renderer_destroy(renderer_); }
 xb::sim_truth_t Runner::make_truth() const
 {
     const World &w = *world_;
-    xb::sim_truth_t t;
+    xb::sim_truth_t t{}; // value-initialised: contacts stay empty until the sim reports them
     t.utime = opt_.epoch_us + w.time_us();
     t.seq = 0;
     for (int i = 0; i < w.num_robots(); i++) {

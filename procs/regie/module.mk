@@ -21,8 +21,14 @@ BENCHES += procs/regie/test/bench_match_sim.sh
 
 # The match tests need the actions process and lockstep (launch --speed): they
 # join the integration tests once both are on the branch.
-ifneq ($(wildcard procs/actions/module.mk),)
+ifneq ($(filter $(BUILD)/bin/actions,$(BINS)),)
 ifneq ($(shell grep -l -- '--speed' scripts/launch 2>/dev/null),)
 INTEG_TESTS += procs/regie/test/integ_match_pingpong.sh procs/regie/test/integ_match_5v5.sh
 endif
 endif
+
+# libFuzzer: the expression compiler and evaluator on arbitrary text (play files).
+$(BUILD)/fuzz/fuzz_regie_expr: procs/regie/test/fuzz_regie_expr.c procs/regie/expr.c procs/regie/regie_vars.c procs/regie/*.h
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/regie -o $@ procs/regie/test/fuzz_regie_expr.c procs/regie/expr.c procs/regie/regie_vars.c -lm
+FUZZERS += $(BUILD)/fuzz/fuzz_regie_expr

@@ -27,12 +27,24 @@ typedef struct {
     double x, y, phi;      /* own frame */
 } regie_robot_t;
 
+/* The scalar content of a REFEREE message the regie uses. */
+typedef struct {
+    int command, counter, stage, next_command, score[2], keeper[2];
+    int64_t stage_left_us;
+    bool designated_valid, blue_on_positive;
+    double dx, dy;
+} regie_ref_msg_t;
+
 typedef struct {
     const team_config_t *cfg;
     xb_field_params_t field;
     double robot_radius;
     int team;              /* 0 yellow, 1 blue */
-    /* the referee's latest word */
+    /* the referee's latest word, applied at the start of the next frame (in
+     * lockstep a REFEREE answering frame N always precedes frame N + 1, so the
+     * decisions do not depend on which of REFEREE and OBJECTS came first) */
+    bool ref_pending;
+    regie_ref_msg_t pending;
     bool have_ref;
     int command, prev_command, stage, counter, next_command;
     int64_t stage_left_us;
@@ -72,6 +84,7 @@ typedef struct {
 } regie_t;
 
 void regie_init(regie_t *g, const team_config_t *cfg, const xb_field_params_t *field, double robot_radius, int team);
+/* A REFEREE message: takes effect at the next regie_frame. */
 void regie_referee(regie_t *g, const xb_referee_t *m);
 /* USER_<team> KIND_REGIE: name = a play to pin, "" or "auto" to release; 0, or -1 with err. */
 int regie_user(regie_t *g, const xb_user_cmd_t *m, char *err, size_t errlen);

@@ -24,24 +24,37 @@ void regie_init(regie_t *g, const team_config_t *cfg, const xb_field_params_t *f
 
 void regie_referee(regie_t *g, const xb_referee_t *m)
 {
-    if (!g->have_ref || m->command_counter != g->counter || m->command != g->command) {
+    regie_ref_msg_t *p = &g->pending;
+    p->command = m->command, p->counter = m->command_counter, p->stage = m->stage;
+    p->stage_left_us = m->stage_time_left;
+    p->next_command = m->next_command;
+    p->designated_valid = m->designated_valid && isfinite(m->designated_x) && isfinite(m->designated_y);
+    p->dx = p->designated_valid ? m->designated_x : 0;
+    p->dy = p->designated_valid ? m->designated_y : 0;
+    p->blue_on_positive = m->blue_on_positive_half;
+    p->score[0] = m->yellow.score, p->score[1] = m->blue.score;
+    p->keeper[0] = m->yellow.goalkeeper >= 0 && m->yellow.goalkeeper < 16 ? m->yellow.goalkeeper : g->cfg->keeper;
+    p->keeper[1] = m->blue.goalkeeper >= 0 && m->blue.goalkeeper < 16 ? m->blue.goalkeeper : g->cfg->keeper;
+    g->ref_pending = true;
+}
+
+static void apply_referee(regie_t *g)
+{
+    const regie_ref_msg_t *p = &g->pending;
+    g->ref_pending = false;
+    if (!g->have_ref || p->counter != g->counter || p->command != g->command) {
         g->prev_command = g->have_ref ? g->command : -1;
         g->in_play = false;
-        g->cmd_ball_set = false; /* the next frame's ball is the restart spot */
+        g->cmd_ball_set = false; /* this frame's ball is the restart spot */
     }
     g->have_ref = true;
-    g->command = m->command;
-    g->counter = m->command_counter;
-    g->stage = m->stage;
-    g->stage_left_us = m->stage_time_left;
-    g->next_command = m->next_command;
-    g->designated_valid = m->designated_valid && isfinite(m->designated_x) && isfinite(m->designated_y);
-    g->dx = g->designated_valid ? m->designated_x : 0;
-    g->dy = g->designated_valid ? m->designated_y : 0;
-    g->blue_on_positive = m->blue_on_positive_half;
-    g->score[0] = m->yellow.score, g->score[1] = m->blue.score;
-    g->keeper[0] = m->yellow.goalkeeper >= 0 && m->yellow.goalkeeper < 16 ? m->yellow.goalkeeper : g->cfg->keeper;
-    g->keeper[1] = m->blue.goalkeeper >= 0 && m->blue.goalkeeper < 16 ? m->blue.goalkeeper : g->cfg->keeper;
+    g->command = p->command, g->counter = p->counter, g->stage = p->stage;
+    g->stage_left_us = p->stage_left_us;
+    g->next_command = p->next_command;
+    g->designated_valid = p->designated_valid, g->dx = p->dx, g->dy = p->dy;
+    g->blue_on_positive = p->blue_on_positive;
+    memcpy(g->score, p->score, sizeof g->score);
+    memcpy(g->keeper, p->keeper, sizeof g->keeper);
 }
 
 int regie_user(regie_t *g, const xb_user_cmd_t *m, char *err, size_t errlen)
@@ -361,6 +374,8 @@ int regie_frame(regie_t *g, const xb_objects_t *o)
     g->now = o->frame_utime > 0 ? o->frame_utime : o->utime;
     g->frame_utime = o->frame_utime;
     g->state_changed = false;
+    if (g->ref_pending)
+        apply_referee(g);
     int dropped = regie_world(g, o);
     if (strategy_frame(&g->strategy, g->cfg, g->vals, g->now)) {
         g->vals[V_stance] = g->strategy.stance;

@@ -287,6 +287,13 @@ START_TEST(game_states_and_restart_plays)
         ck_assert_str_eq(play_of(g), cases[i].play);
         ck_assert_int_eq(g->num_actions, 5);
     }
+    /* a REFEREE message takes effect at the next frame, whichever came first */
+    command(&w, XB_REFEREE_T_COMMAND_STOP);
+    regie_referee(g, &w.ref);
+    ck_assert_int_eq(g->game, GAME_RUNNING);
+    w.t += 20000, w.o.frame_utime = w.t;
+    regie_frame(g, &w.o);
+    ck_assert_int_eq(g->game, GAME_STOP);
     /* a kick-off: PREPARE then NORMAL_START = may kick; the ball moving 5 cm puts it in play */
     command(&w, XB_REFEREE_T_COMMAND_PREPARE_KICKOFF_YELLOW);
     step(g, &w, 2);

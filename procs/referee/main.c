@@ -17,9 +17,15 @@
 #include "xb_sim_truth_t.h"
 #include "xb_user_cmd_t.h"
 
+#define MAX_QUEUED_CONTACTS 64
+
 typedef struct {
     xb_proc_t proc;
     referee_t ref;
+    /* simulator contacts, applied with the next OBJECTS frame (the order of the
+     * two channels' arrival then does not change a decision) */
+    xb_sim_contact_t queued[MAX_QUEUED_CONTACTS];
+    int num_queued;
     bool sim_contacts;
     int64_t seq, control_seq, last_publish;
     xb_seq_t objects_seq, truth_seq, user_seq;
@@ -86,6 +92,11 @@ static void on_objects(const lcm_recv_buf_t *rbuf, const char *channel, const xb
     referee_proc_t *rp = user;
     xb_proc_seq(&rp->proc, &rp->objects_seq, msg->seq);
     int dropped = referee_frame(&rp->ref, msg);
+    for (int i = 0; i < rp->num_queued; i++) {
+        const xb_sim_contact_t *c = &rp->queued[i];
+        referee_contact(&rp->ref, c->team_a, c->id_a, c->team_b, c->id_b, c->rel_speed, c->x, c->y);
+    }
+    rp->num_queued = 0;
     if (dropped)
         xb_proc_bad_input(&rp->proc, "OBJECTS: %d robots/ball with bad values ignored", dropped);
     int64_t now = xb_now_utime();
@@ -103,8 +114,13 @@ static void on_truth(const lcm_recv_buf_t *rbuf, const char *channel, const xb_s
         return;
     for (int i = 0; i < msg->num_contacts; i++) {
         const xb_sim_contact_t *c = &msg->contacts[i];
-        if (c->kind == XB_SIM_CONTACT_T_KIND_ROBOT_ROBOT)
-            referee_contact(&rp->ref, c->team_a, c->id_a, c->team_b, c->id_b, c->rel_speed, c->x, c->y);
+        if (c->kind != XB_SIM_CONTACT_T_KIND_ROBOT_ROBOT)
+            continue;
+        if (rp->num_queued == MAX_QUEUED_CONTACTS) {
+            xb_proc_bad_input(&rp->proc, "SIM_TRUTH: more than %d contacts between two frames", MAX_QUEUED_CONTACTS);
+            break;
+        }
+        rp->queued[rp->num_queued++] = *c;
     }
 }
 

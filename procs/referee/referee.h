@@ -108,6 +108,7 @@ typedef struct {
     double cmd_bx, cmd_by;          /* ball at that moment */
     int restart_kind;               /* command the NORMAL_START follows (kick-off, penalty) */
     int placing_team;               /* BALL_PLACEMENT: the team placing, -1 */
+    bool placement_failed;          /* the team's placement timed out: the simulator places this restart's ball */
     int64_t progress_utime;         /* last time the ball moved 0.05 m in play */
     double progress_x, progress_y;
     uint32_t fouled[2];             /* robots already counted in this STOP / HALT */

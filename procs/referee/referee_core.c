@@ -67,6 +67,8 @@ void ref_command(referee_t *r, int command, int next, int event, int team, int r
     r->progress_utime = r->now, r->progress_x = r->bx, r->progress_y = r->by;
     r->last_place_request = 0;
     r->placing_team = command >= XB_REFEREE_T_COMMAND_BALL_PLACEMENT_YELLOW ? command_team(command) : -1;
+    if (command != XB_REFEREE_T_COMMAND_STOP && r->placing_team < 0)
+        r->placement_failed = false; /* the restart went on */
     if (command == XB_REFEREE_T_COMMAND_NORMAL_START)
         r->restart_kind = is_prepare(prev) ? prev : -1;
     else if (is_free_kick(command))
@@ -293,9 +295,9 @@ static void run_stop(referee_t *r)
     ref_rules_stop(r);
     if (!ball_placed(r)) {
         int team = command_team(r->next_command);
-        if (r->cfg.placement_by_team && is_free_kick(r->next_command) && team >= 0)
+        if (r->cfg.placement_by_team && !r->placement_failed && is_free_kick(r->next_command) && team >= 0)
             ref_command(r, XB_REFEREE_T_COMMAND_BALL_PLACEMENT_YELLOW + team, r->next_command,
-                        r->event, r->event_team, r->event_robot, "ball placement %s to (%.2f, %.2f)",
+                        XB_REFEREE_T_EVENT_NONE, team, -1, "ball placement %s to (%.2f, %.2f)",
                         ref_team_name(team), r->dx, r->dy);
         else
             request_placement(r);
@@ -307,11 +309,10 @@ static void run_stop(referee_t *r)
     bool clear = robots_clear_of(r, r->bx, r->by, r->cfg.stop_distance, -1);
     if (t >= r->cfg.stop_max_s || (t >= r->cfg.stop_min_s && clear)) {
         int next = r->next_command, team = command_team(next);
-        ref_command(r, next, -1, r->event, r->event_team, r->event_robot, "%s%s", clear ? "" : "(robots not clear) ",
+        ref_command(r, next, -1, XB_REFEREE_T_EVENT_NONE, team, -1, "%s%s", clear ? "" : "(robots not clear) ",
                     is_prepare(next) ? (next >= XB_REFEREE_T_COMMAND_PREPARE_PENALTY_YELLOW ? "prepare penalty"
                                                                                             : "prepare kick-off")
                                      : next == XB_REFEREE_T_COMMAND_FORCE_START ? "force start" : "free kick");
-        (void)team;
     }
 }
 
@@ -330,6 +331,7 @@ static void run_placement(referee_t *r)
                     "ball placed by %s", ref_team_name(team));
     } else if (secs_since(r, r->phase_utime) >= r->cfg.placement_time_s) {
         r->fouls[team]++;
+        r->placement_failed = true;
         ref_command(r, XB_REFEREE_T_COMMAND_STOP, r->next_command, XB_REFEREE_T_EVENT_RESTART_TIMEOUT, team, -1,
                     "%s failed to place the ball in %.0f s", ref_team_name(team), r->cfg.placement_time_s);
         request_placement(r);
@@ -344,7 +346,7 @@ static void run_prepare(referee_t *r)
     double t = secs_since(r, r->phase_utime);
     bool ready = penalty ? penalty_ready(r, team) : kickoff_ready(r, team);
     if (t >= r->cfg.prepare_max_s || (t >= r->cfg.prepare_min_s && ready))
-        ref_command(r, XB_REFEREE_T_COMMAND_NORMAL_START, -1, r->event, team, -1, "%s%s %s",
+        ref_command(r, XB_REFEREE_T_COMMAND_NORMAL_START, -1, XB_REFEREE_T_EVENT_NONE, team, -1, "%s%s %s",
                     ready ? "" : "(not ready) ", penalty ? "penalty" : "kick-off", ref_team_name(team));
 }
 

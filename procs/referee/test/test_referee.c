@@ -483,6 +483,11 @@ START_TEST(ball_placement_by_the_team)
     ck_assert_int_eq(r.fouls[0], 1);
     ck_assert(r.place_ball);
     ck_assert_double_eq_tol(r.place_x, -1.0, 1e-9);
+    /* the simulator places it from now on: no second BALL_PLACEMENT for the team */
+    r.place_ball = false;
+    frames(&r, &s, 1.1);
+    ck_assert_int_eq(r.command, XB_REFEREE_T_COMMAND_STOP);
+    ck_assert(r.place_ball);
 }
 END_TEST
 

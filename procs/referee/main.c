@@ -11,6 +11,8 @@
 #include "referee.h"
 #include "xb_objects_t.h"
 #include "xb_params.h"
+#include "xb_msg.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_referee_t.h"
 #include "xb_sim_control_t.h"
@@ -28,7 +30,6 @@ typedef struct {
     int num_queued;
     bool sim_contacts;
     int64_t seq, control_seq, last_publish;
-    xb_seq_t objects_seq, truth_seq, user_seq;
     char last_reason[160];
 } referee_proc_t;
 
@@ -64,8 +65,7 @@ static void publish(referee_proc_t *rp, int64_t now)
     referee_message(&rp->ref, &m, teams);
     m.utime = now;
     m.seq = rp->seq++;
-    xb_referee_t_publish(rp->proc.lcm, "REFEREE", &m);
-    rp->proc.messages_out++;
+    xb_proc_publish(&rp->proc, "REFEREE", XB_MSG(referee_t), &m);
     rp->last_publish = now;
     rp->ref.changed = false;
     if (strcmp(rp->ref.reason, rp->last_reason)) {
@@ -82,15 +82,14 @@ static void publish_placement(referee_proc_t *rp, int64_t now)
     xb_sim_control_t c = {.utime = now, .seq = rp->control_seq++, .num_robots = 0, .robots = NULL,
                           .ball_valid = true, .ball_x = rp->ref.place_x, .ball_y = rp->ref.place_y,
                           .ball_z = rp->ref.cfg.field.ball_radius};
-    xb_sim_control_t_publish(rp->proc.lcm, "SIM_CONTROL", &c);
-    rp->proc.messages_out++;
+    xb_proc_publish(&rp->proc, "SIM_CONTROL", XB_MSG(sim_control_t), &c);
 }
 
-static void on_objects(const lcm_recv_buf_t *rbuf, const char *channel, const xb_objects_t *msg, void *user)
+static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf, (void)channel;
+    (void)channel, (void)recv_utime;
     referee_proc_t *rp = user;
-    xb_proc_seq(&rp->proc, &rp->objects_seq, msg->seq);
+    const xb_objects_t *msg = m;
     int dropped = referee_frame(&rp->ref, msg);
     for (int i = 0; i < rp->num_queued; i++) {
         const xb_sim_contact_t *c = &rp->queued[i];
@@ -99,17 +98,18 @@ static void on_objects(const lcm_recv_buf_t *rbuf, const char *channel, const xb
     rp->num_queued = 0;
     if (dropped)
         xb_proc_bad_input(&rp->proc, "OBJECTS: %d robots/ball with bad values ignored", dropped);
-    int64_t now = xb_now_utime();
+    int64_t now = xb_proc_now(&rp->proc);
     publish_placement(rp, now);
     if (rp->ref.changed)
         publish(rp, now);
+    xb_proc_answered(&rp->proc, msg->frame_utime);
 }
 
-static void on_truth(const lcm_recv_buf_t *rbuf, const char *channel, const xb_sim_truth_t *msg, void *user)
+static void on_truth(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf, (void)channel;
+    (void)channel, (void)recv_utime;
     referee_proc_t *rp = user;
-    xb_proc_seq(&rp->proc, &rp->truth_seq, msg->seq);
+    const xb_sim_truth_t *msg = m;
     if (!rp->sim_contacts)
         return;
     for (int i = 0; i < msg->num_contacts; i++) {
@@ -124,11 +124,11 @@ static void on_truth(const lcm_recv_buf_t *rbuf, const char *channel, const xb_s
     }
 }
 
-static void on_user(const lcm_recv_buf_t *rbuf, const char *channel, const xb_user_cmd_t *msg, void *user)
+static void on_user(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf, (void)channel;
+    (void)channel, (void)recv_utime;
     referee_proc_t *rp = user;
-    xb_proc_seq(&rp->proc, &rp->user_seq, msg->seq);
+    const xb_user_cmd_t *msg = m;
     if (msg->kind != XB_USER_CMD_T_KIND_REFEREE) {
         xb_proc_bad_input(&rp->proc, "USER_REFEREE: kind %d is not REFEREE", msg->kind);
         return;
@@ -138,7 +138,7 @@ static void on_user(const lcm_recv_buf_t *rbuf, const char *channel, const xb_us
         xb_proc_bad_input(&rp->proc, "USER_REFEREE: %s", err);
         return;
     }
-    int64_t now = xb_now_utime();
+    int64_t now = xb_proc_now(&rp->proc);
     publish_placement(rp, now);
     publish(rp, now);
 }
@@ -252,15 +252,14 @@ int main(int argc, char **argv)
         referee_manual(&rp.ref, "force-start", err, sizeof err);
     if (xb_proc_init(&rp.proc, "referee", url))
         return 1;
-    xb_objects_t_subscription_t *s1 = xb_objects_t_subscribe(rp.proc.lcm, "OBJECTS", on_objects, &rp);
-    xb_sim_truth_t_subscription_t *s2 = xb_sim_truth_t_subscribe(rp.proc.lcm, "SIM_TRUTH", on_truth, &rp);
-    xb_user_cmd_t_subscription_t *s3 = xb_user_cmd_t_subscribe(rp.proc.lcm, "USER_REFEREE", on_user, &rp);
-    xb_sim_truth_t_subscription_set_queue_capacity(s2, 8);
+    if (xb_proc_subscribe(&rp.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &rp) ||
+        xb_proc_subscribe(&rp.proc, "SIM_TRUTH", XB_MSG(sim_truth_t), on_truth, &rp) ||
+        xb_proc_subscribe(&rp.proc, "USER_REFEREE", XB_MSG(user_cmd_t), on_user, &rp)) {
+        xb_proc_destroy(&rp.proc);
+        return 1;
+    }
     xb_proc_add_timer(&rp.proc, 0.1, on_tick, &rp);
     int rc = xb_proc_run(&rp.proc);
-    xb_objects_t_unsubscribe(rp.proc.lcm, s1);
-    xb_sim_truth_t_unsubscribe(rp.proc.lcm, s2);
-    xb_user_cmd_t_unsubscribe(rp.proc.lcm, s3);
     xb_proc_destroy(&rp.proc);
     return rc;
 }

@@ -9,6 +9,8 @@
 #include <time.h>
 
 #include "match_names.h"
+#include "xb_msg.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_referee_t.h"
 #include "xb_regie_state_t.h"
@@ -24,10 +26,11 @@ typedef struct {
     bool have_play[2];
 } monitor_t;
 
-static void on_referee(const lcm_recv_buf_t *rb, const char *ch, const xb_referee_t *m, void *user)
+static void on_referee(void *user, const char *ch, const void *msg, int64_t recv_utime)
 {
-    (void)rb, (void)ch;
+    (void)ch, (void)recv_utime;
     monitor_t *mo = user;
+    const xb_referee_t *m = msg;
     mo->have_ref = true;
     mo->stage = m->stage, mo->command = m->command, mo->stage_left = m->stage_time_left;
     mo->score[0] = m->yellow.score, mo->score[1] = m->blue.score;
@@ -37,10 +40,11 @@ static void on_referee(const lcm_recv_buf_t *rb, const char *ch, const xb_refere
     snprintf(mo->reason, sizeof mo->reason, "%s", m->reason);
 }
 
-static void on_state(const lcm_recv_buf_t *rb, const char *ch, const xb_regie_state_t *m, void *user)
+static void on_state(void *user, const char *ch, const void *msg, int64_t recv_utime)
 {
-    (void)rb;
+    (void)recv_utime;
     monitor_t *mo = user;
+    const xb_regie_state_t *m = msg;
     int t = !strcmp(ch, "REGIE_STATE_BLUE");
     snprintf(mo->play[t], sizeof mo->play[t], "%s", m->play);
     mo->stance[t] = m->stance;
@@ -92,12 +96,13 @@ int main(int argc, char **argv)
     }
     if (xb_proc_init(&m.proc, "match-monitor", url))
         return 1;
-    xb_referee_t_subscription_t *s1 = xb_referee_t_subscribe(m.proc.lcm, "REFEREE", on_referee, &m);
-    xb_regie_state_t_subscription_t *s2 = xb_regie_state_t_subscribe(m.proc.lcm, "REGIE_STATE_.*", on_state, &m);
+    if (xb_proc_subscribe(&m.proc, "REFEREE", XB_MSG(referee_t), on_referee, &m) ||
+        xb_proc_subscribe(&m.proc, "REGIE_STATE_.*", XB_MSG(regie_state_t), on_state, &m)) {
+        xb_proc_destroy(&m.proc);
+        return 1;
+    }
     xb_proc_add_timer(&m.proc, 1.0, line, &m);
     int rc = xb_proc_run(&m.proc);
-    xb_referee_t_unsubscribe(m.proc.lcm, s1);
-    xb_regie_state_t_unsubscribe(m.proc.lcm, s2);
     xb_proc_destroy(&m.proc);
     return rc ? 1 : 0;
 }

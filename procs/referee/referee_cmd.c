@@ -5,6 +5,8 @@
 #include <string.h>
 
 #include "referee.h"
+#include "xb_msg.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 #include "xb_user_cmd_t.h"
 
@@ -49,7 +51,7 @@ int main(int argc, char **argv)
         return 1;
     xb_user_cmd_t m = {.utime = xb_now_utime(), .seq = 0, .kind = XB_USER_CMD_T_KIND_REFEREE, .team = -1,
                        .name = cmd, .ids = NULL, .path_x = NULL, .path_y = NULL};
-    int rc = xb_user_cmd_t_publish(p.lcm, "USER_REFEREE", &m);
+    int rc = xb_proc_publish(&p, "USER_REFEREE", XB_MSG(user_cmd_t), &m);
     xb_proc_destroy(&p);
     return rc ? 1 : 0;
 }

@@ -9,6 +9,8 @@
 
 #include "regie.h"
 #include "xb_params.h"
+#include "xb_msg.h"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 
 typedef struct {
@@ -20,7 +22,6 @@ typedef struct {
     xb_robot_action_t sent[REGIE_MAX_ROBOTS];
     double sent_params[REGIE_MAX_ROBOTS][REGIE_MAX_PARAMS];
     int num_sent;
-    xb_seq_t objects_seq, ref_seq, user_seq;
     char last_play[64];
 } regie_proc_t;
 
@@ -59,8 +60,7 @@ static void publish(regie_proc_t *rp, int64_t now)
         xb_action_cmd_t m;
         regie_action_msg(g, &m);
         m.utime = now, m.seq = rp->seq++, m.source = rp->source;
-        xb_action_cmd_t_publish(rp->proc.lcm, rp->channel, &m);
-        rp->proc.messages_out++;
+        xb_proc_publish(&rp->proc, rp->channel, XB_MSG(action_cmd_t), &m);
         rp->last_actions = t;
         copy_sent(rp);
     }
@@ -68,8 +68,7 @@ static void publish(regie_proc_t *rp, int64_t now)
         xb_regie_state_t s;
         regie_state_msg(g, &s);
         s.utime = now, s.seq = rp->state_seq++;
-        xb_regie_state_t_publish(rp->proc.lcm, rp->state_channel, &s);
-        rp->proc.messages_out++;
+        xb_proc_publish(&rp->proc, rp->state_channel, XB_MSG(regie_state_t), &s);
         rp->last_state = t;
         if (strcmp(s.play, rp->last_play)) {
             fprintf(stderr, "regie %s: play %s (%s)\n", rp->source, s.play, s.why);
@@ -78,32 +77,31 @@ static void publish(regie_proc_t *rp, int64_t now)
     }
 }
 
-static void on_objects(const lcm_recv_buf_t *rbuf, const char *channel, const xb_objects_t *msg, void *user)
+static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf, (void)channel;
+    (void)channel, (void)recv_utime;
     regie_proc_t *rp = user;
-    xb_proc_seq(&rp->proc, &rp->objects_seq, msg->seq);
+    const xb_objects_t *msg = m;
     int dropped = regie_frame(&rp->regie, msg);
     if (dropped)
         xb_proc_bad_input(&rp->proc, "OBJECTS: %d robots/ball with bad values ignored", dropped);
-    publish(rp, xb_now_utime());
+    publish(rp, xb_proc_now(&rp->proc));
+    xb_proc_answered(&rp->proc, msg->frame_utime);
 }
 
-static void on_referee(const lcm_recv_buf_t *rbuf, const char *channel, const xb_referee_t *msg, void *user)
+static void on_referee(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf, (void)channel;
+    (void)channel, (void)recv_utime;
     regie_proc_t *rp = user;
-    xb_proc_seq(&rp->proc, &rp->ref_seq, msg->seq);
-    regie_referee(&rp->regie, msg);
+    regie_referee(&rp->regie, m);
 }
 
-static void on_user(const lcm_recv_buf_t *rbuf, const char *channel, const xb_user_cmd_t *msg, void *user)
+static void on_user(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)rbuf;
+    (void)recv_utime;
     regie_proc_t *rp = user;
-    xb_proc_seq(&rp->proc, &rp->user_seq, msg->seq);
     char err[200];
-    if (regie_user(&rp->regie, msg, err, sizeof err))
+    if (regie_user(&rp->regie, m, err, sizeof err))
         xb_proc_bad_input(&rp->proc, "%s: %s", channel, err);
 }
 
@@ -174,13 +172,14 @@ int main(int argc, char **argv)
     }
     char user_channel[32];
     snprintf(user_channel, sizeof user_channel, "USER_%s", tname);
-    xb_objects_t_subscription_t *s1 = xb_objects_t_subscribe(rp.proc.lcm, "OBJECTS", on_objects, &rp);
-    xb_referee_t_subscription_t *s2 = xb_referee_t_subscribe(rp.proc.lcm, "REFEREE", on_referee, &rp);
-    xb_user_cmd_t_subscription_t *s3 = xb_user_cmd_t_subscribe(rp.proc.lcm, user_channel, on_user, &rp);
+    if (xb_proc_subscribe(&rp.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &rp) ||
+        xb_proc_subscribe(&rp.proc, "REFEREE", XB_MSG(referee_t), on_referee, &rp) ||
+        xb_proc_subscribe(&rp.proc, user_channel, XB_MSG(user_cmd_t), on_user, &rp)) {
+        xb_proc_destroy(&rp.proc);
+        team_config_free(&rp.team_cfg);
+        return 1;
+    }
     int rc = xb_proc_run(&rp.proc);
-    xb_objects_t_unsubscribe(rp.proc.lcm, s1);
-    xb_referee_t_unsubscribe(rp.proc.lcm, s2);
-    xb_user_cmd_t_unsubscribe(rp.proc.lcm, s3);
     xb_proc_destroy(&rp.proc);
     team_config_free(&rp.team_cfg);
     return rc;

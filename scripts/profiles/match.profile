@@ -8,7 +8,7 @@
 #   BLUE_TEAM=cautious
 #   HALF=90               length of a half, simulated seconds
 #   SEED=1                the simulator's noise seed
-run $TOP/scripts/match-scenario --preset ${PRESET:-5v5} ${SIZE:+--size $SIZE} --out $RUN.scenario.cfg --field-out $RUN.field
+run $TOP/scripts/match-scenario --preset ${PRESET:-5v5} ${SIZE:+--size $SIZE} --out $RUN.scenario.cfg --field-out $RUN.field --actions-config-out $RUN.actions.cfg
 proc sim --config $RUN.scenario.cfg --seed ${SEED:-1}
 proc tracker
 proc radio --sim

@@ -293,19 +293,27 @@ static void request_placement(referee_t *r)
 static void run_stop(referee_t *r)
 {
     ref_rules_stop(r);
+    double t = secs_since(r, r->phase_utime);
     if (!ball_placed(r)) {
         int team = command_team(r->next_command);
-        if (r->cfg.placement_by_team && !r->placement_failed && is_free_kick(r->next_command) && team >= 0)
+        /* the team places the ball: by configuration for free kicks, or when the
+         * simulator did not place it within stop_max (a simulator without
+         * SIM_CONTROL, a real field); after a failed team placement the restart
+         * goes on where the ball is */
+        bool by_team = r->cfg.placement_by_team && is_free_kick(r->next_command);
+        if (team >= 0 && !r->placement_failed && (by_team || t >= r->cfg.stop_max_s)) {
             ref_command(r, XB_REFEREE_T_COMMAND_BALL_PLACEMENT_YELLOW + team, r->next_command,
                         XB_REFEREE_T_EVENT_NONE, team, -1, "ball placement %s to (%.2f, %.2f)",
                         ref_team_name(team), r->dx, r->dy);
-        else
+            return;
+        }
+        if (!(r->placement_failed && t >= r->cfg.stop_max_s)) {
             request_placement(r);
-        return;
+            return;
+        }
     }
     if (r->next_command < 0)
         return; /* a person's STOP: wait for the person */
-    double t = secs_since(r, r->phase_utime);
     bool clear = robots_clear_of(r, r->bx, r->by, r->cfg.stop_distance, -1);
     if (t >= r->cfg.stop_max_s || (t >= r->cfg.stop_min_s && clear)) {
         int next = r->next_command, team = command_team(next);

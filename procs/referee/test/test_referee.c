@@ -488,6 +488,23 @@ START_TEST(ball_placement_by_the_team)
     frames(&r, &s, 1.1);
     ck_assert_int_eq(r.command, XB_REFEREE_T_COMMAND_STOP);
     ck_assert(r.place_ball);
+    /* nobody places it (a simulator without SIM_CONTROL): after stop_max the restart goes on */
+    frames(&r, &s, 9.0);
+    ck_assert_int_eq(r.command, XB_REFEREE_T_COMMAND_DIRECT_FREE_YELLOW);
+}
+END_TEST
+
+START_TEST(unplaced_ball_goes_to_the_team)
+{
+    referee_t r;
+    scene_t s;
+    setup(&r, &s, NULL);
+    start_play(&r, &s);
+    s.o.ball.x = 1.0, s.o.ball.y = -2.1; /* out; the simulator never places it */
+    frames(&r, &s, 9.9);
+    ck_assert_int_eq(r.command, XB_REFEREE_T_COMMAND_STOP);
+    frames(&r, &s, 0.2);
+    ck_assert_int_eq(r.command, XB_REFEREE_T_COMMAND_BALL_PLACEMENT_BLUE);
 }
 END_TEST
 
@@ -588,6 +605,7 @@ int main(void)
     tcase_add_test(tc, defender_too_close_at_a_free_kick);
     tcase_add_test(tc, halves_break_and_end);
     tcase_add_test(tc, ball_placement_by_the_team);
+    tcase_add_test(tc, unplaced_ball_goes_to_the_team);
     tcase_add_test(tc, manual_commands_and_errors);
     tcase_add_test(tc, message_and_bad_values);
     tcase_add_test(tc, field_geometry);

@@ -4,7 +4,8 @@
  *   cmp    := sum (('<'|'<='|'>'|'>='|'=='|'!=') sum)?
  *   sum    := prod (('+'|'-') prod)* prod := unary (('*'|'/') unary)*
  *   unary  := ('-'|'!') unary | atom
- *   atom   := number | name | name '(' cond (',' cond)* ')' | '(' cond ')' */
+ *   atom   := number | name | name '(' cond (',' cond)* ')' | '(' cond ')'
+ * A name is a variable, a named constant (the action codes) or pi. */
 #include "expr.h"
 
 #include <ctype.h>
@@ -124,6 +125,9 @@ static int atom(parser_t *p)
             return call(p, name);
         if (!strcmp(name, "pi"))
             return node(p, OP_CONST, 0, 0, 0, M_PI);
+        for (int i = 0; i < p->vars->const_count; i++)
+            if (!strcmp(p->vars->const_names[i], name))
+                return node(p, OP_CONST, 0, 0, 0, p->vars->const_values[i]);
         for (int i = 0; i < p->vars->count; i++)
             if (!strcmp(p->vars->names[i], name))
                 return node(p, OP_VAR, 0, 0, 0, i);

@@ -21,10 +21,14 @@ typedef struct {
     int count, root;     /* count 0 = no expression */
 } expr_t;
 
-/* Names of the variables an expression may use; index = position in vals[]. */
+/* Names of the variables an expression may use (index = position in vals[])
+ * and of named constants. */
 typedef struct {
     const char *const *names;
     int count;
+    const char *const *const_names;
+    const double *const_values;
+    int const_count;
 } expr_vars_t;
 
 /* Compiles text; 0, or -1 with the reason (and column) in err. */

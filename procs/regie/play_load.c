@@ -15,20 +15,21 @@ const char *const game_state_names[GAME_COUNT] = {
     "free_ours", "free_theirs", "placement_ours", "placement_theirs", "running"};
 const char *const stance_names[3] = {"defensive", "moderate", "attacking"};
 
-static const char *const action_names[] = {"STOP", "GOTO", "FOLLOW_OBJECT", "FIND_SPACE", "SHOOT", "RECEIVE_PASS",
-                                           "LINE_DEFENCE", "FETCH_BALL", "FOLLOW_PATH", "FORMATION_MEMBER", "PASS"};
-
+/* The action names are the regie's named constants (regie_vars.c). */
 int action_code(const char *name)
 {
-    for (int i = 0; i < (int)(sizeof action_names / sizeof action_names[0]); i++)
-        if (!strcasecmp(name, action_names[i]))
-            return i;
+    for (int i = 0; i < regie_vars.const_count; i++)
+        if (!strcasecmp(name, regie_vars.const_names[i]))
+            return (int)regie_vars.const_values[i];
     return -1;
 }
 
 const char *action_name(int code)
 {
-    return code >= 0 && code < (int)(sizeof action_names / sizeof action_names[0]) ? action_names[code] : "?";
+    for (int i = 0; i < regie_vars.const_count; i++)
+        if ((int)regie_vars.const_values[i] == code)
+            return regie_vars.const_names[i];
+    return "?";
 }
 
 int stance_code(const char *name)

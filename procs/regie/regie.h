@@ -72,6 +72,7 @@ typedef struct {
     char why[160];
     char held_role[REGIE_MAX_ROBOTS][24]; /* per robot id: the role (and copy) held last frame */
     int held_k[REGIE_MAX_ROBOTS];
+    int held_action[REGIE_MAX_ROBOTS];    /* per robot id: its action last frame (me_action), -1 none */
     /* output of the last frame */
     int num_actions;
     xb_robot_action_t actions[REGIE_MAX_ROBOTS];

@@ -18,6 +18,8 @@ void regie_init(regie_t *g, const team_config_t *cfg, const xb_field_params_t *f
     g->command = g->prev_command = g->next_command = -1;
     g->blue_on_positive = true;
     g->keeper[0] = g->keeper[1] = cfg->keeper;
+    for (int i = 0; i < REGIE_MAX_ROBOTS; i++)
+        g->held_action[i] = -1;
     strategy_init(&g->strategy, cfg);
     snprintf(g->why, sizeof g->why, "no frame yet");
 }
@@ -361,6 +363,10 @@ static void give_actions(regie_t *g, const play_t *p, const slot_t *slots, const
                                  .cost = cost_of[i]};
         g->num_roles++;
     }
+    for (int id = 0; id < REGIE_MAX_ROBOTS; id++)
+        g->held_action[id] = -1;
+    for (int j = 0; j < g->n_ours; j++)
+        g->held_action[g->ours[j].id] = g->actions[j].action;
     for (int id = 0; id < REGIE_MAX_ROBOTS; id++) {
         if (strcmp(held[id], g->held_role[id]) || held_k[id] != g->held_k[id])
             g->state_changed = true;

@@ -1,7 +1,8 @@
 /* The variables a play or strategy file may name (docs/regie.md lists them).
  * Positions and angles are in the team's own frame: +x toward the opponent's
  * goal, +y to its left, so a play reads the same for either team and side.
- * Distances m, speeds m/s, times s; truth values 1/0. */
+ * Distances m, speeds m/s, times s; truth values 1/0.  The action names
+ * (STOP, GOTO, ... PASS) are constants with their codes, for me_action. */
 #ifndef REGIE_VARS_H
 #define REGIE_VARS_H
 
@@ -21,7 +22,7 @@
     /* strategy averages over its period */                                                                \
     X(poss_avg) X(ball_x_avg)                                                                              \
     /* the robot a role is evaluated for */                                                                \
-    X(me_x) X(me_y) X(me_phi) X(me_ball) X(me_id) X(me_keeper) X(k) X(kn)
+    X(me_x) X(me_y) X(me_phi) X(me_ball) X(me_id) X(me_keeper) X(me_action) X(k) X(kn)
 
 #define REGIE_VAR_ENUM(n) V_##n,
 enum { REGIE_VARS(REGIE_VAR_ENUM) V_COUNT };

@@ -174,6 +174,7 @@ void regie_set_me(regie_t *g, const regie_robot_t *r, int k, int kn)
     v[V_me_ball] = hypot(r->x - v[V_ball_x], r->y - v[V_ball_y]);
     v[V_me_id] = r->id;
     v[V_me_keeper] = r->id == (g->have_ref ? g->keeper[g->team] : g->cfg->keeper);
+    v[V_me_action] = g->held_action[r->id];
     v[V_k] = k, v[V_kn] = kn;
 }
 

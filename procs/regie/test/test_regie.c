@@ -406,6 +406,16 @@ START_TEST(pingpong_cascade_of_tab_4_6)
         ck_assert_str_eq(play_of(g), "pingpong");
         ck_assert_msg(action_of(g, 0)->action == cases[i].action, "case %zu: action %d", i, action_of(g, 0)->action);
     }
+    /* a ball lying on the centre line, the tracker's noise around it: no flicker */
+    int changes = 0, last = -1;
+    for (int i = 0; i < 50; i++) {
+        w.o.ball.x = (i % 2 ? 1 : -1) * 0.004, w.o.ball.y = 0, w.o.ball.vx = 0;
+        step(g, &w, 1);
+        changes += i >= 2 && action_of(g, 0)->action != last; /* from the second frame on */
+        last = action_of(g, 0)->action;
+    }
+    ck_assert_int_eq(changes, 0);
+    ck_assert_int_eq(last, XB_ROBOT_ACTION_T_ACTION_SHOOT);
     /* off the field and near: fetch it */
     w.r[0].x = 1.0, w.r[0].y = 1.95;
     step(g, &w, 1);

@@ -417,6 +417,7 @@ START_TEST(pingpong_cascade_of_tab_4_6)
     ck_assert_int_eq(changes, 0);
     ck_assert_int_eq(last, XB_ROBOT_ACTION_T_ACTION_SHOOT);
     /* off the field and near: fetch it */
+    w.o.ball.x = 1.0, w.o.ball.y = 2.3;
     w.r[0].x = 1.0, w.r[0].y = 1.95;
     step(g, &w, 1);
     ck_assert_int_eq(action_of(g, 0)->action, XB_ROBOT_ACTION_T_ACTION_FETCH_BALL);

@@ -45,6 +45,7 @@ typedef struct {
     double stop_speed;        /* robot speed limit in STOP, m/s */
     double halt_speed;        /* speed counted as motion in HALT, m/s */
     double stop_grace_s;      /* after STOP/HALT before the distance and speed rules count, s */
+    double stop_persist_s;    /* a breach of them must last this long to be a foul, s */
     double stop_min_s;        /* STOP lasts at least this long before the restart, s */
     double stop_max_s;        /* restart given after this long in STOP even if robots are not clear, s */
     double prepare_min_s;     /* PREPARE lasts at least, s */
@@ -112,6 +113,8 @@ typedef struct {
     int64_t progress_utime;         /* last time the ball moved 0.05 m in play */
     double progress_x, progress_y;
     uint32_t fouled[2];             /* robots already counted in this STOP / HALT */
+    uint32_t breached[2];           /* robots breaking a STOP / HALT rule in this frame */
+    int64_t breach_since[2][REF_MAX_ROBOTS]; /* since when, 0 = not */
     int resume_command;             /* command before a manual HALT, -1 */
     int resume_next;                /* its next_command */
     bool resume_in_play;

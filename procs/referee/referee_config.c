@@ -27,6 +27,7 @@ void referee_config_default(referee_config_t *c, const xb_field_params_t *field)
     c->stop_speed = 1.5;
     c->halt_speed = 0.2;
     c->stop_grace_s = 2;
+    c->stop_persist_s = 0.1;
     c->stop_min_s = 2;
     c->stop_max_s = 10;
     c->prepare_min_s = 1;
@@ -60,6 +61,7 @@ int referee_config_load(referee_config_t *c, const char *path, char *err, size_t
         {"crash_fault_diff", &c->crash_fault_diff, 0, 20}, {"robot_radius", &c->robot_radius, 0.01, 1},
         {"stop_distance", &c->stop_distance, 0, 5}, {"stop_speed", &c->stop_speed, 0, 20},
         {"halt_speed", &c->halt_speed, 0, 20}, {"stop_grace", &c->stop_grace_s, 0, 60},
+        {"stop_persist", &c->stop_persist_s, 0, 10},
         {"stop_min", &c->stop_min_s, 0, 60}, {"stop_max", &c->stop_max_s, 0, 600},
         {"prepare_min", &c->prepare_min_s, 0, 60}, {"prepare_max", &c->prepare_max_s, 0, 600},
         {"restart_time", &c->restart_time_s, 0.1, 600}, {"no_progress", &c->no_progress_s, 0.1, 600},

@@ -160,10 +160,16 @@ void ref_rules_in_play(referee_t *r)
     check_progress(r);
 }
 
-/* One foul per robot and STOP/HALT phase, so a robot that stays too close is one foul. */
+/* One foul per robot and STOP/HALT phase, so a robot that stays too close is
+ * one foul; and only a breach that lasts stop_persist_s (a vision glitch of
+ * one frame is no foul). */
 static void stop_foul(referee_t *r, const ref_robot_t *q, int event, const char *what, double value)
 {
-    if (r->fouled[q->team] & (1u << q->id))
+    int64_t *since = &r->breach_since[q->team][q->id];
+    r->breached[q->team] |= 1u << q->id;
+    if (!*since)
+        *since = r->now;
+    if ((r->now - *since) / US < r->cfg.stop_persist_s || (r->fouled[q->team] & (1u << q->id)))
         return;
     r->fouled[q->team] |= 1u << q->id;
     r->fouls[q->team]++;
@@ -172,30 +178,38 @@ static void stop_foul(referee_t *r, const ref_robot_t *q, int event, const char 
     r->changed = true;
 }
 
-void ref_rules_stop(referee_t *r)
+static void check_robot(referee_t *r, const ref_robot_t *q, bool halt, bool stop, int free_team)
 {
     const referee_config_t *c = &r->cfg;
-    if ((r->now - r->grace_utime) / US < c->stop_grace_s)
+    double v = hypot(q->vx, q->vy), d = hypot(q->x - r->bx, q->y - r->by);
+    if (halt) {
+        if (v > c->halt_speed)
+            stop_foul(r, q, XB_REFEREE_T_EVENT_STOP_TOO_FAST, "moved in HALT, m/s", v);
         return;
-    bool halt = r->command == XB_REFEREE_T_COMMAND_HALT;
-    bool stop = r->command == XB_REFEREE_T_COMMAND_STOP;
-    int free_team = r->command >= XB_REFEREE_T_COMMAND_DIRECT_FREE_YELLOW &&
-                            r->command <= XB_REFEREE_T_COMMAND_INDIRECT_FREE_BLUE
-                        ? (r->command & 1)
-                        : -1;
-    for (int i = 0; i < r->num_robots; i++) {
-        const ref_robot_t *q = &r->robots[i];
-        double v = hypot(q->vx, q->vy), d = hypot(q->x - r->bx, q->y - r->by);
-        if (halt) {
-            if (v > c->halt_speed)
-                stop_foul(r, q, XB_REFEREE_T_EVENT_STOP_TOO_FAST, "moved in HALT, m/s", v);
-            continue;
-        }
-        bool keeps_distance = stop || (r->placing_team >= 0 && q->team != r->placing_team) ||
-                              (free_team >= 0 && q->team != free_team);
-        if ((stop || r->placing_team >= 0) && q->team != r->placing_team && v > c->stop_speed + 0.05)
-            stop_foul(r, q, XB_REFEREE_T_EVENT_STOP_TOO_FAST, "too fast in STOP, m/s", v);
-        else if (keeps_distance && r->ball_valid && d < c->stop_distance - 0.05)
-            stop_foul(r, q, XB_REFEREE_T_EVENT_STOP_TOO_CLOSE, "too close to the ball, m", d);
     }
+    bool keeps_distance = stop || (r->placing_team >= 0 && q->team != r->placing_team) ||
+                          (free_team >= 0 && q->team != free_team);
+    if ((stop || r->placing_team >= 0) && q->team != r->placing_team && v > c->stop_speed + 0.05)
+        stop_foul(r, q, XB_REFEREE_T_EVENT_STOP_TOO_FAST, "too fast in STOP, m/s", v);
+    else if (keeps_distance && r->ball_valid && d < c->stop_distance - 0.05)
+        stop_foul(r, q, XB_REFEREE_T_EVENT_STOP_TOO_CLOSE, "too close to the ball, m", d);
+}
+
+void ref_rules_stop(referee_t *r)
+{
+    r->breached[0] = r->breached[1] = 0;
+    if ((r->now - r->grace_utime) / US >= r->cfg.stop_grace_s) {
+        bool halt = r->command == XB_REFEREE_T_COMMAND_HALT;
+        bool stop = r->command == XB_REFEREE_T_COMMAND_STOP;
+        int free_team = r->command >= XB_REFEREE_T_COMMAND_DIRECT_FREE_YELLOW &&
+                                r->command <= XB_REFEREE_T_COMMAND_INDIRECT_FREE_BLUE
+                            ? (r->command & 1)
+                            : -1;
+        for (int i = 0; i < r->num_robots; i++)
+            check_robot(r, &r->robots[i], halt, stop, free_team);
+    }
+    for (int t = 0; t < 2; t++) /* a breach that ended starts afresh */
+        for (int id = 0; id < REF_MAX_ROBOTS; id++)
+            if (!(r->breached[t] & (1u << id)))
+                r->breach_since[t][id] = 0;
 }

@@ -347,13 +347,19 @@ START_TEST(stop_distance_and_speed_fouls_once_per_robot)
     y->x = 1.3, y->y = 1.0;             /* 0.3 m from the ball */
     frames(&r, &s, 1.9);                /* within the grace time: no foul */
     ck_assert_int_eq(r.fouls[0], 0);
-    frames(&r, &s, 0.2);
+    frames(&r, &s, 0.3);                /* the breach lasts 0.1 s: a foul */
     ck_assert_int_eq(r.fouls[0], 1);
     ck_assert_int_eq(r.event, XB_REFEREE_T_EVENT_STOP_TOO_CLOSE);
     frames(&r, &s, 1.0);
     ck_assert_int_eq(r.fouls[0], 1);    /* still there: the same foul */
-    b->x = -1.0, b->y = -1.5, b->vx = 2.0;
+    /* one frame of a vision glitch is no foul */
+    b->x = -1.0, b->y = -1.5, b->vx = 20.0;
+    frames(&r, &s, 0.02);
+    b->vx = 0;
     frames(&r, &s, 0.04);
+    ck_assert_int_eq(r.fouls[1], 0);
+    b->vx = 2.0;
+    frames(&r, &s, 0.14);
     ck_assert_int_eq(r.fouls[1], 1);
     ck_assert_int_eq(r.event, XB_REFEREE_T_EVENT_STOP_TOO_FAST);
     ck_assert_int_eq(r.command, XB_REFEREE_T_COMMAND_STOP);   /* counted, play stays stopped */

@@ -24,6 +24,7 @@ BENCHES += procs/regie/test/bench_match_sim.sh
 ifneq ($(filter $(BUILD)/bin/actions,$(BINS)),)
 ifneq ($(shell grep -l -- '--speed' scripts/launch 2>/dev/null),)
 INTEG_TESTS += procs/regie/test/integ_match_pingpong.sh procs/regie/test/integ_match_5v5.sh
+BENCHES += procs/regie/test/bench_match_chain.sh
 endif
 endif
 

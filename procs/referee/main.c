@@ -184,8 +184,8 @@ int main(int argc, char **argv)
         {"halt", no_argument, 0, 'h'},         {"force-start", no_argument, 0, 'S'},
         {"lcm-url", required_argument, 0, 'u'},
         {"help", no_argument, 0, '?'},         {0, 0, 0, 0}};
-    int o;
-    while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+    int o, li = 0;
+    while ((o = getopt_long(argc, argv, "", opts, &li)) != -1) {
         char *e = NULL;
         switch (o) {
         case 'f': snprintf(field_path, sizeof field_path, "%s", optarg); break;
@@ -213,7 +213,7 @@ int main(int argc, char **argv)
         }
         continue;
     bad:
-        fprintf(stderr, "referee: bad value '%s' for --%s (see --help)\n", optarg, argv[optind - 1] + 2);
+        fprintf(stderr, "referee: bad value '%s' for --%s (see --help)\n", optarg, opts[li].name);
         return 2;
     }
     if (optind < argc) {

@@ -139,7 +139,8 @@ bench: $(DEPS_STAMP)
 # at the end: HALF simulated seconds a half (default 90), PRESET 5v5 | 6v6 |
 # 11v11, YELLOW_TEAM / BLUE_TEAM (config/teams), SPEED=max in lockstep,
 # DURATION caps the wall time, ISOLATE=0 joins the machine's LCM network.
-# make demo: the control-level demonstration of the demo profile (DURATION s, default 60).
+# make demo: the control-level demonstration of the demo profile (DURATION s, default 60;
+# SPEED=N|max in lockstep, DURATION then simulated seconds; FRAMES=1 records the frames).
 HALF ?= 90
 SPEED ?=
 DURATION ?=
@@ -153,7 +154,9 @@ run: $(DEPS_STAMP)
 demo: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all
 	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(or $(DURATION),60) \
-	    $(if $(filter 1,$(FRAMES)),,--no-frames)
+	    $(if $(filter 1,$(FRAMES)),,--no-frames) $(if $(SPEED),--speed $(SPEED))
+	@log=$$(ls -t logs/*.lcm 2>/dev/null | head -1); [ -z "$$log" ] || \
+	    echo "watch it: $(BUILD)/bin/viewer --log $$log   (a video: --render $$log --out run.mp4)"
 
 spy: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all

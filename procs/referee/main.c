@@ -52,6 +52,7 @@ static void usage(FILE *f)
             "  --halt               start halted; a person resumes (referee-cmd resume)\n"
             "  --force-start        the ball is in play from the first frame (free play, tests)\n"
             "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
+            XB_PROC_TIME_USAGE
             "  --help\n\n"
             "A person commands it on USER_REFEREE (user_cmd_t, kind REFEREE, name = the command):\n"
             "  halt | stop | resume | force-start | normal-start | kickoff TEAM | free TEAM [X Y]\n"
@@ -183,7 +184,8 @@ int main(int argc, char **argv)
         {"contacts", required_argument, 0, 'C'}, {"placement", required_argument, 0, 'P'},
         {"halt", no_argument, 0, 'h'},         {"force-start", no_argument, 0, 'S'},
         {"lcm-url", required_argument, 0, 'u'},
-        {"help", no_argument, 0, '?'},         {0, 0, 0, 0}};
+        {"help", no_argument, 0, '?'},         XB_PROC_TIME_LONGOPTS,
+        {0, 0, 0, 0}};
     int o, li = 0;
     while ((o = getopt_long(argc, argv, "", opts, &li)) != -1) {
         char *e = NULL;
@@ -210,6 +212,14 @@ int main(int argc, char **argv)
             }
             usage(stderr);
             return 2;
+        default: {
+            int t = xb_proc_time_option(o, optarg);
+            if (t > 0)
+                break;
+            if (t == 0)
+                usage(stderr);
+            return 2;
+        }
         }
         continue;
     bad:
@@ -259,6 +269,7 @@ int main(int argc, char **argv)
         return 1;
     }
     xb_proc_add_timer(&rp.proc, 0.1, on_tick, &rp);
+    xb_proc_lockstep_join(&rp.proc, "OBJECTS", "REFEREE,SIM_CONTROL");
     int rc = xb_proc_run(&rp.proc);
     xb_proc_destroy(&rp.proc);
     return rc;

@@ -81,13 +81,15 @@ int main(int argc, char **argv)
     static monitor_t m;
     const char *url = NULL;
     static const struct option opts[] = {{"until-end", no_argument, 0, 'e'}, {"lcm-url", required_argument, 0, 'u'},
-                                         {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+                                         {"help", no_argument, 0, 'h'}, XB_PROC_TIME_LONGOPTS, {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         if (o == 'e')
             m.until_end = true;
         else if (o == 'u')
             url = optarg;
+        else if (xb_proc_time_option(o, optarg) > 0)
+            continue;
         else {
             fprintf(o == 'h' ? stdout : stderr, "usage: match-monitor [--until-end] [--lcm-url URL]\n"
                                                 "One status line a second: time, score, referee state, plays.\n");

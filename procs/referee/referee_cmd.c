@@ -49,7 +49,9 @@ int main(int argc, char **argv)
     xb_proc_t p;
     if (xb_proc_init(&p, "referee-cmd", url))
         return 1;
-    xb_user_cmd_t m = {.utime = xb_now_utime(), .seq = 0, .kind = XB_USER_CMD_T_KIND_REFEREE, .team = -1,
+    /* a one-shot tool: the set's clock if it runs already, else the wall clock */
+    int64_t now = xb_proc_clock_running(&p) ? xb_proc_now(&p) : xb_now_utime();
+    xb_user_cmd_t m = {.utime = now, .seq = 0, .kind = XB_USER_CMD_T_KIND_REFEREE, .team = -1,
                        .name = cmd, .ids = NULL, .path_x = NULL, .path_y = NULL};
     int rc = xb_proc_publish(&p, "USER_REFEREE", XB_MSG(user_cmd_t), &m);
     xb_proc_destroy(&p);

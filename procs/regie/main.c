@@ -37,6 +37,7 @@ static void usage(FILE *f)
             "  --name NAME          source name in ACTIONS (default regie-<team>)\n"
             "  --list               print the plays of the team file and exit\n"
             "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
+            XB_PROC_TIME_USAGE
             "  --help\n\n"
             "A person pins a play with USER_<team> (kind REGIE, name = the play; \"auto\" releases).\n");
 }
@@ -119,7 +120,7 @@ int main(int argc, char **argv)
         {"field", required_argument, 0, 'f'}, {"robot", required_argument, 0, 'r'},
         {"name", required_argument, 0, 'n'},  {"list", no_argument, 0, 'L'},
         {"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'},
-        {0, 0, 0, 0}};
+        XB_PROC_TIME_LONGOPTS,                {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (o) {
@@ -131,7 +132,11 @@ int main(int argc, char **argv)
         case 'L': list = 1; break;
         case 'u': url = optarg; break;
         case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(o, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     int team = !team_s ? (list ? 0 : -1) : !strcasecmp(team_s, "YELLOW") ? 0 : !strcasecmp(team_s, "BLUE") ? 1 : -1;
@@ -179,6 +184,9 @@ int main(int argc, char **argv)
         team_config_free(&rp.team_cfg);
         return 1;
     }
+    char publishes[80];
+    snprintf(publishes, sizeof publishes, "%s,%s", rp.channel, rp.state_channel);
+    xb_proc_lockstep_join(&rp.proc, "OBJECTS", publishes);
     int rc = xb_proc_run(&rp.proc);
     xb_proc_destroy(&rp.proc);
     team_config_free(&rp.team_cfg);

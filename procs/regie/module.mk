@@ -19,6 +19,8 @@ $(BUILD)/bench/bench_regie: $(BUILD)/obj/procs/regie/test/bench_regie.o $(BUILD)
 BENCHES += $(BUILD)/bench/bench_regie
 BENCHES += procs/regie/test/bench_match_sim.sh
 
+INTEG_TESTS += procs/regie/test/integ_regie_lockstep.sh
+
 # The match tests need the actions process and lockstep (launch --speed): they
 # join the integration tests once both are on the branch.
 ifneq ($(filter $(BUILD)/bin/actions,$(BINS)),)

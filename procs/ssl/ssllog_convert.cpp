@@ -158,8 +158,9 @@ int ssl_log_to_lcm(ssl_log_reader_t *r, const ToLcmOptions &o, const LcmOut &out
             n->skipped++;
             continue;
         }
-        if (rec.timestamp_ns < 0 || (prev_ns >= 0 && (rec.timestamp_ns > prev_ns + kDayNs ||
-                                                      rec.timestamp_ns < prev_ns - kDayNs))) {
+        /* both times are >= 0 here, so their difference cannot overflow (a sum could) */
+        if (rec.timestamp_ns < 0 || (prev_ns >= 0 && (rec.timestamp_ns - prev_ns > kDayNs ||
+                                                      prev_ns - rec.timestamp_ns > kDayNs))) {
             bad(n, "record " + std::to_string(r->records) + ": time " + std::to_string(rec.timestamp_ns) +
                        " ns is not within a day of the previous record");
             continue;

@@ -7,6 +7,7 @@
 
 #include "lcm_input.h"
 #include "ssl_udp.h"
+#include "xb_msg_types.h"
 #include "xb/objects_t.hpp"
 #include "xb/robot_cmd_t.hpp"
 #include "xb/sim_control_t.hpp"
@@ -17,8 +18,6 @@ Bridge::Bridge(xb_proc_t *proc, lcm::LCM *lcm, const BridgeOptions &o) : proc_(p
 
 Bridge::~Bridge()
 {
-    for (lcm::Subscription *s : subs_)
-        lcm_->unsubscribe(s);
     for (const Sock &s : rx_)
         close(s.fd);
     for (Tx *t : {&vision_tx_, &tracked_tx_, &referee_tx_, &blue_tx_, &yellow_tx_, &control_tx_})
@@ -28,7 +27,7 @@ Bridge::~Bridge()
         close(epfd_);
 }
 
-int64_t Bridge::now() const { return xb_now_utime(); }
+int64_t Bridge::now() const { return xb_proc_now(proc_); }
 
 int Bridge::add_rx(const std::string &addr, Kind kind, std::string *err)
 {
@@ -110,16 +109,15 @@ int Bridge::open(std::string *err)
             add_rx(host_port(c.sim_bind, c.yellow_port), YELLOW_IN, err) < 0)
             return -1;
     }
-    if (o_.vision_out)
-        subs_.push_back(lcm_->subscribe("DETECTIONS", &Bridge::on_detections, this));
-    if (o_.tracked_out || o_.sim_in)
-        subs_.push_back(lcm_->subscribe("OBJECTS", &Bridge::on_objects, this));
-    if (o_.referee_out)
-        subs_.push_back(lcm_->subscribe("REFEREE", &Bridge::on_referee, this));
-    if (o_.commands_out)
-        subs_.push_back(lcm_->subscribe("COMMANDS_(YELLOW|BLUE)", &Bridge::on_commands, this));
-    if (o_.sim_control_out)
-        subs_.push_back(lcm_->subscribe("SIM_CONTROL", &Bridge::on_sim_control, this));
+    /* The harness checks every message and counts seq gaps per sender. */
+    if ((o_.vision_out && subscribe<&Bridge::on_detections>("DETECTIONS", XB_MSG(detections_t))) ||
+        ((o_.tracked_out || o_.sim_in) && subscribe<&Bridge::on_objects>("OBJECTS", XB_MSG(objects_t))) ||
+        (o_.referee_out && subscribe<&Bridge::on_referee>("REFEREE", XB_MSG(referee_t))) ||
+        (o_.commands_out && subscribe<&Bridge::on_commands>("COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t))) ||
+        (o_.sim_control_out && subscribe<&Bridge::on_sim_control>("SIM_CONTROL", XB_MSG(sim_control_t)))) {
+        *err = "cannot subscribe";
+        return -1;
+    }
     return 0;
 }
 
@@ -289,23 +287,30 @@ void Bridge::reply_packet(const uint8_t *data, size_t len)
     }
 }
 
+template <void (Bridge::*M)(const void *, int, const std::string &)>
+int Bridge::subscribe(const char *channel, const xb_msg_type_t *type)
+{
+    auto on = [](void *ctx, const char *chan, const void *data, int len, int64_t) {
+        (static_cast<Bridge *>(ctx)->*M)(data, len, chan);
+    };
+    return xb_proc_subscribe_raw(proc_, channel, type, on, this);
+}
+
 template <typename T>
-static bool decode_in(xb_proc_t *p, std::map<std::string, xb_seq_t> &seqs, const lcm::ReceiveBuffer *rb,
-                      const std::string &chan, T *msg)
+static bool decode_in(xb_proc_t *p, const void *data, int len, const std::string &chan, T *msg)
 {
     std::string why;
-    if (!lcm_decode(rb->data, (int)rb->data_size, msg, &why)) {
+    if (!lcm_decode(data, len, msg, &why)) {
         xb_proc_bad_input(p, "%s: %s", chan.c_str(), why.c_str());
         return false;
     }
-    xb_proc_seq(p, &seqs[chan], msg->seq);
     return true;
 }
 
-void Bridge::on_detections(const lcm::ReceiveBuffer *rb, const std::string &chan)
+void Bridge::on_detections(const void *data, int len, const std::string &chan)
 {
     xb::detections_t d;
-    if (!decode_in(proc_, seq_in_, rb, chan, &d))
+    if (!decode_in(proc_, data, len, chan, &d))
         return;
     int64_t before = pr_.count;
     if (frames_out_++ % o_.cfg.geometry_every == 0)
@@ -314,10 +319,10 @@ void Bridge::on_detections(const lcm::ReceiveBuffer *rb, const std::string &chan
     bad(pr_, before);
 }
 
-void Bridge::on_objects(const lcm::ReceiveBuffer *rb, const std::string &chan)
+void Bridge::on_objects(const void *data, int len, const std::string &chan)
 {
     xb::objects_t o;
-    if (!decode_in(proc_, seq_in_, rb, chan, &o))
+    if (!decode_in(proc_, data, len, chan, &o))
         return;
     for (const xb::robot_state_t &r : o.robots)
         if (valid_team(r.team) && valid_id(r.id) && std::isfinite(r.phi))
@@ -329,20 +334,20 @@ void Bridge::on_objects(const lcm::ReceiveBuffer *rb, const std::string &chan)
     bad(pr_, before);
 }
 
-void Bridge::on_referee(const lcm::ReceiveBuffer *rb, const std::string &chan)
+void Bridge::on_referee(const void *data, int len, const std::string &chan)
 {
     xb::referee_t r;
-    if (!decode_in(proc_, seq_in_, rb, chan, &r))
+    if (!decode_in(proc_, data, len, chan, &r))
         return;
     int64_t before = pr_.count;
     send(referee_tx_, encode_referee(r, o_.referee, &pr_));
     bad(pr_, before);
 }
 
-void Bridge::on_commands(const lcm::ReceiveBuffer *rb, const std::string &chan)
+void Bridge::on_commands(const void *data, int len, const std::string &chan)
 {
     xb::robot_cmd_t c;
-    if (!decode_in(proc_, seq_in_, rb, chan, &c))
+    if (!decode_in(proc_, data, len, chan, &c))
         return;
     /* Our own translation of an SSL AI's commands must not loop back out. */
     if (c.source == o_.sim.source)
@@ -354,10 +359,10 @@ void Bridge::on_commands(const lcm::ReceiveBuffer *rb, const std::string &chan)
     bad(pr_, before);
 }
 
-void Bridge::on_sim_control(const lcm::ReceiveBuffer *rb, const std::string &chan)
+void Bridge::on_sim_control(const void *data, int len, const std::string &chan)
 {
     xb::sim_control_t c;
-    if (!decode_in(proc_, seq_in_, rb, chan, &c))
+    if (!decode_in(proc_, data, len, chan, &c))
         return;
     int64_t before = pr_.count;
     ssl::SimulatorCommand cmd;

@@ -78,11 +78,13 @@ private:
     void robot_control_packet(int fd, int team, const uint8_t *data, size_t len, const sockaddr_in &from);
     void reply_packet(const uint8_t *data, size_t len);
 
-    void on_detections(const lcm::ReceiveBuffer *rb, const std::string &chan);
-    void on_objects(const lcm::ReceiveBuffer *rb, const std::string &chan);
-    void on_referee(const lcm::ReceiveBuffer *rb, const std::string &chan);
-    void on_commands(const lcm::ReceiveBuffer *rb, const std::string &chan);
-    void on_sim_control(const lcm::ReceiveBuffer *rb, const std::string &chan);
+    template <void (Bridge::*M)(const void *, int, const std::string &)>
+    int subscribe(const char *channel, const xb_msg_type_t *type);
+    void on_detections(const void *data, int len, const std::string &chan);
+    void on_objects(const void *data, int len, const std::string &chan);
+    void on_referee(const void *data, int len, const std::string &chan);
+    void on_commands(const void *data, int len, const std::string &chan);
+    void on_sim_control(const void *data, int len, const std::string &chan);
 
     xb_proc_t *proc_;
     lcm::LCM *lcm_;
@@ -94,9 +96,7 @@ private:
     BridgeCounts n_;
     int64_t frames_out_ = 0;
     std::map<std::string, int64_t> seq_;     // published seq per channel
-    std::map<std::string, xb_seq_t> seq_in_;  // received seq per channel
     std::map<int, double> phi_;               // tracked orientation per team * 16 + id (sim_in)
-    std::vector<lcm::Subscription *> subs_;
 };
 
 } // namespace sslb

@@ -4,6 +4,8 @@
 XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_segment.o $(BUILD)/obj/procs/vision/xbv_classify.o \
               $(BUILD)/obj/procs/vision/xbv_jersey.o
 XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/teach_load.o \
+               $(BUILD)/obj/procs/vision/colour_model.o $(BUILD)/obj/procs/vision/refine.o \
+               $(BUILD)/obj/procs/vision/refine_log.o \
                $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
 $(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
@@ -18,10 +20,10 @@ XBV_TEST_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libsimr
 
 # Unit tests: procs/vision/test/test_*.cpp, each linked with the renderer.
 XBV_UNIT_TESTS := $(patsubst procs/vision/test/%.cpp,$(BUILD)/test/%,$(wildcard procs/vision/test/test_*.cpp))
-$(XBV_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/vision/test/%.o $(BUILD)/obj/procs/vision/test/scenes.o \
-                   $(XBV_TEST_LIBS) $(XB_LIBS)
+XBV_TEST_OBJS := $(BUILD)/obj/procs/vision/test/scenes.o $(BUILD)/obj/procs/vision/test/scoring.o
+$(XBV_UNIT_TESTS): $(BUILD)/test/%: $(BUILD)/obj/procs/vision/test/%.o $(XBV_TEST_OBJS) $(XBV_TEST_LIBS) $(XB_LIBS)
 	@mkdir -p $(@D)
-	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_TEST_OBJS) $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) \
 	    $(OPENCV_LIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(XBV_UNIT_TESTS)
 

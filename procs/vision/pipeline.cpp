@@ -61,10 +61,7 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
     : cam_(cam), lut_(lut), opt_(opt), p2f_(cam)
 {
     xbv_jersey_params_default(&jp_, p2f_.scale_at_centre(XB_ROBOT_TOP), p2f_.scale_at_centre(XB_BALL_RADIUS));
-    /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
-    for (size_t i = 0; i < lut_.size; i++)
-        if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
-            lut_.table[i] = XBV_LUT_NONE;
+    fold_unsegmented();
     size_t px = (size_t)cam.width * cam.height;
     if (xbv_seg_init(&seg_, cam.width, cam.height, px / 4 + 4096, px / 16 + 1024))
         throw std::bad_alloc();
@@ -72,6 +69,27 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
         boundary_.push_back(p.x);
         boundary_.push_back(p.y);
     }
+}
+
+void Pipeline::fold_unsegmented()
+{
+    /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
+    for (size_t i = 0; i < lut_.size; i++)
+        if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
+            lut_.table[i] = XBV_LUT_NONE;
+}
+
+void Pipeline::set_lut(const xbv_lut_t &lut)
+{
+    if (lut.bits != lut_.bits) {
+        xbv_lut_t fresh;
+        if (xbv_lut_init(&fresh, lut.bits))
+            throw std::bad_alloc();
+        xbv_lut_free(&lut_);
+        lut_ = fresh;
+    }
+    std::copy(lut.table, lut.table + lut.size, lut_.table);
+    fold_unsegmented();
 }
 
 Pipeline::~Pipeline()
@@ -82,6 +100,7 @@ Pipeline::~Pipeline()
 
 const Result &Pipeline::process_rgb(const uint8_t *img, size_t stride, xbv_order_t order)
 {
+    img_ = {img, stride, order};
     xbv_segment_rgb(&seg_, &lut_, img, cam_.width, cam_.height, stride, order, opt_.class_mask, opt_.min_area);
     res_.regions = seg_.regions;
     res_.num_regions = seg_.num_regions;

@@ -54,6 +54,17 @@ class Pipeline {
     const Result &result() const { return res_; }
     /* Forget the previous frame (no reconstruction across a cut). */
     void reset_tracking() { js_.num_prev = 0; }
+    /* Replaces the LUT by a copy of lut (same bit depth or not), e.g. after a refinement. */
+    void set_lut(const xbv_lut_t &lut);
+
+    /* The pixel rows the last result was computed from (the frame's own
+     * data, or the RGB conversion), valid until the next call. */
+    struct Image {
+        const uint8_t *data = nullptr;
+        size_t stride = 0;
+        xbv_order_t order = XBV_RGB;
+    };
+    const Image &image() const { return img_; }
 
     /* The last result as messages (arrays point into this object until the next call). */
     void fill_segments(const xb_frame_t &f, xb_segments_t *msg);
@@ -64,9 +75,12 @@ class Pipeline {
     const xb_camera_model_t &camera() const { return cam_; }
 
   private:
+    void fold_unsegmented();
+
     xb_camera_model_t cam_;
     xbv_lut_t lut_;
     PipelineOptions opt_;
+    Image img_;
     PixelToField p2f_;
     xbv_jersey_params_t jp_;
     xbv_jersey_state_t js_{};

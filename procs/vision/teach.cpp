@@ -1,4 +1,4 @@
-/* Label parsing, class statistics and the Mahalanobis LUT of teach.hpp. */
+/* Label parsing and sample collection of teach.hpp. */
 #include "teach.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -20,32 +20,51 @@ int class_from_name(const std::string &name)
     return -1;
 }
 
-static bool parse_region(std::istringstream &ls, int cls, Region &r, std::string &why)
+static std::vector<cv::Point> disc_poly(double cx, double cy, int radius)
+{
+    std::vector<cv::Point> poly;
+    cv::ellipse2Poly(cv::Point((int)std::lround(cx), (int)std::lround(cy)), cv::Size(radius, radius), 0, 0, 360, 10,
+                     poly);
+    return poly;
+}
+
+/* The regions of one label line after its class name. */
+static bool parse_regions(std::istringstream &ls, int cls, std::vector<Region> &out, std::string &why)
 {
     std::string shape;
     ls >> shape;
-    r.cls = cls;
     std::vector<double> v;
     double x;
-    while (ls >> x)
+    while (ls >> x) {
+        if (!(std::fabs(x) <= 1e5)) {
+            why = "coordinate out of range";
+            return false;
+        }
         v.push_back(x);
+    }
     if (!ls.eof()) {
         why = "non-numeric coordinate";
         return false;
     }
+    Region r;
+    r.cls = cls;
     if (shape == "rect" && v.size() == 4) {
         int x0 = (int)v[0], y0 = (int)v[1], x1 = (int)v[2], y1 = (int)v[3];
         r.poly = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-    } else if (shape == "circle" && v.size() == 3 && v[2] > 0) {
-        cv::ellipse2Poly(cv::Point((int)std::lround(v[0]), (int)std::lround(v[1])),
-                         cv::Size((int)std::lround(v[2]), (int)std::lround(v[2])), 0, 0, 360, 10, r.poly);
+    } else if (shape == "circle" && v.size() == 3 && v[2] >= 1) {
+        r.poly = disc_poly(v[0], v[1], (int)std::lround(v[2]));
+    } else if (shape == "point" && v.size() >= 2 && v.size() % 2 == 0) {
+        for (size_t i = 0; i + 2 < v.size(); i += 2)
+            out.push_back(Region{cls, disc_poly(v[i], v[i + 1], kPointRadius)});
+        r.poly = disc_poly(v[v.size() - 2], v.back(), kPointRadius);
     } else if (shape == "poly" && v.size() >= 6 && v.size() % 2 == 0) {
         for (size_t i = 0; i < v.size(); i += 2)
             r.poly.emplace_back((int)std::lround(v[i]), (int)std::lround(v[i + 1]));
     } else {
-        why = "expected 'rect X0 Y0 X1 Y1', 'circle CX CY R' or 'poly X1 Y1 X2 Y2 X3 Y3 ...'";
+        why = "expected 'rect X0 Y0 X1 Y1', 'circle CX CY R', 'point X Y [X Y ...]' or 'poly X1 Y1 X2 Y2 X3 Y3 ...'";
         return false;
     }
+    out.push_back(r);
     return true;
 }
 
@@ -99,13 +118,11 @@ bool parse_labels(const std::string &path, std::vector<LabelledImage> &out, std:
             err = where + "region before any 'image' or 'frame' line";
             return false;
         }
-        Region r;
         std::string why;
-        if (!parse_region(ls, cls, r, why)) {
+        if (!parse_regions(ls, cls, out.back().regions, why)) {
             err = where + why;
             return false;
         }
-        out.back().regions.push_back(r);
     }
     return true;
 }
@@ -114,78 +131,30 @@ void Teacher::add(const cv::Mat &rgb, const std::vector<Region> &regions)
 {
     CV_Assert(rgb.type() == CV_8UC3);
     for (const Region &r : regions) {
-        cv::Mat mask = cv::Mat::zeros(rgb.size(), CV_8U);
-        cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{r.poly}, cv::Scalar(255));
-        for (int y = 0; y < rgb.rows; y++)
-            for (int x = 0; x < rgb.cols; x++)
-                if (mask.at<uint8_t>(y, x))
-                    samples_[r.cls].push_back(rgb.at<cv::Vec3b>(y, x));
-    }
-}
-
-std::array<ClassStats, 7> Teacher::stats() const
-{
-    std::array<ClassStats, 7> st;
-    for (int c = 0; c < 7; c++) {
-        const auto &s = samples_[c];
-        if (s.size() < 4)
+        /* Only the region's bounding box, clipped to the image, is looked at. */
+        cv::Rect box = cv::boundingRect(r.poly) & cv::Rect(0, 0, rgb.cols, rgb.rows);
+        if (box.empty())
             continue;
-        cv::Mat data((int)s.size(), 3, CV_64F);
-        for (size_t i = 0; i < s.size(); i++)
-            for (int k = 0; k < 3; k++)
-                data.at<double>((int)i, k) = s[i][k];
-        cv::Mat cov, mean;
-        cv::calcCovarMatrix(data, cov, mean, cv::COVAR_NORMAL | cv::COVAR_ROWS | cv::COVAR_SCALE, CV_64F);
-        /* Regularise: quantisation and unseen lighting spread every class a little. */
-        cov += cv::Mat::eye(3, 3, CV_64F) * 4.0;
-        st[c].count = (long)s.size();
-        st[c].mean = cv::Vec3d(mean.at<double>(0), mean.at<double>(1), mean.at<double>(2));
-        cv::Mat inv = cov.inv(cv::DECOMP_SVD);
-        st[c].inv_cov = cv::Matx33d(inv.ptr<double>());
-    }
-    return st;
-}
-
-void build_lut(const std::array<ClassStats, 7> &stats, double threshold, xbv_lut_t *lut)
-{
-    for (size_t i = 0; i < lut->size; i++) {
-        double rgb[3];
-        xbv_lut_cell_rgb(lut, i, rgb);
-        cv::Vec3d x(rgb[0], rgb[1], rgb[2]);
-        double best = std::numeric_limits<double>::infinity();
-        int arg = -1;
-        for (int c = 0; c < 7; c++) {
-            if (!stats[c].count)
-                continue;
-            cv::Vec3d d = x - stats[c].mean;
-            double m = std::sqrt(d.dot(stats[c].inv_cov * d)); /* eq. 4.1 */
-            if (m < best) {
-                best = m;
-                arg = c;
-            }
-        }
-        lut->table[i] = (arg >= 0 && best <= threshold) ? (uint8_t)arg : XBV_LUT_NONE;
+        cv::Mat mask = cv::Mat::zeros(box.size(), CV_8U);
+        std::vector<cv::Point> local;
+        for (const cv::Point &p : r.poly)
+            local.push_back(p - box.tl());
+        cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{local}, cv::Scalar(255));
+        for (int y = 0; y < box.height; y++)
+            for (int x = 0; x < box.width; x++)
+                if (mask.at<uint8_t>(y, x))
+                    samples_[r.cls].push_back(rgb.at<cv::Vec3b>(box.y + y, box.x + x));
     }
 }
 
-bool save_stats(const std::string &path, const std::array<ClassStats, 7> &stats, double threshold, std::string &err)
+ColourModel Teacher::model(const ModelParams &p) const
 {
-    try {
-        cv::FileStorage fs(path, cv::FileStorage::WRITE);
-        if (!fs.isOpened()) {
-            err = "cannot write class statistics '" + path + "'";
-            return false;
-        }
-        fs << "mahalanobis_threshold" << threshold << "classes" << "[";
-        for (int c = 0; c < 7; c++)
-            fs << "{" << "name" << kClassNames[c] << "count" << (int)stats[c].count << "mean" << cv::Mat(stats[c].mean)
-               << "inv_cov" << cv::Mat(stats[c].inv_cov) << "}";
-        fs << "]";
-    } catch (const cv::Exception &e) {
-        err = "cannot write class statistics '" + path + "': " + e.what();
-        return false;
-    }
-    return true;
+    ColourModel m(p);
+    for (int c = 0; c < 7; c++)
+        for (const cv::Vec3b &s : samples_[c])
+            m.add_rgb(c, s[0], s[1], s[2]);
+    m.update();
+    return m;
 }
 
 std::array<std::array<long, 8>, 7> confusion(const Teacher &t, const xbv_lut_t *lut)

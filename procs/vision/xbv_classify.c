@@ -62,3 +62,34 @@ void xbv_classify_row(const xbv_lut_t *lut, const uint8_t *px, int w, xbv_order_
 #endif
     classify_plain(px + 3 * done, out + done, w - done, lut->table, lut->bits, ri, bi);
 }
+
+int xbv_classify_image(const xbv_lut_t *lut, const uint8_t *img, int w, int h, size_t stride, xbv_order_t order,
+                       uint8_t *out, size_t out_stride)
+{
+    if (!lut || !lut->table || !img || !out || w <= 0 || h <= 0 || stride < (size_t)w * 3 || out_stride < (size_t)w)
+        return -1;
+    for (int y = 0; y < h; y++)
+        xbv_classify_row(lut, img + (size_t)y * stride, w, order, out + (size_t)y * out_stride);
+    return 0;
+}
+
+/* carpet, white, green, orange, yellow, blue, black, none */
+const uint8_t xbv_class_palette[8][3] = {{0, 90, 0},     {255, 255, 255}, {0, 255, 0}, {255, 128, 0},
+                                         {255, 255, 0}, {0, 0, 255},     {60, 60, 60}, {255, 0, 255}};
+
+int xbv_class_colours(const uint8_t *cls, int w, int h, size_t cls_stride, uint8_t *out, size_t out_stride, int bgr)
+{
+    if (!cls || !out || w <= 0 || h <= 0 || cls_stride < (size_t)w || out_stride < (size_t)w * 3)
+        return -1;
+    for (int y = 0; y < h; y++) {
+        const uint8_t *c = cls + (size_t)y * cls_stride;
+        uint8_t *o = out + (size_t)y * out_stride;
+        for (int x = 0; x < w; x++, o += 3) {
+            const uint8_t *p = xbv_class_palette[c[x] < 7 ? c[x] : 7];
+            o[0] = p[bgr ? 2 : 0];
+            o[1] = p[1];
+            o[2] = p[bgr ? 0 : 2];
+        }
+    }
+    return 0;
+}

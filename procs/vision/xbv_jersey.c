@@ -32,6 +32,10 @@ void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ba
     p->max_reconstructed = 10; /* 0.2 s at 50 Hz: then the tracker predicts, the vision does not invent */
     /* A ball touching a robot has its centre 0.11 m from the robot's; bit markers are within 0.09 m. */
     p->ball_robot_exclusion = 0.08 * s_top;
+    /* Pieces of one marker: its diameter (team 50 mm) or a little more than its radius (bits 40 mm,
+     * same-colour bits of one robot are >= 80 mm apart, team markers of two robots >= 180 mm). */
+    p->team_merge = 0.045;
+    p->bit_merge = 0.03;
 }
 
 static int in_range(double a, double lo, double hi) { return a >= lo && a <= hi; }
@@ -174,55 +178,105 @@ static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, c
 }
 
 typedef struct {
-    double x, y;  /* field, robot-top plane */
-    double px, py;
-} centre_t;
+    double x, y;   /* field, robot-top plane */
+    double px, py; /* image, area-weighted */
+    double area;
+    int cls;
+} marker_t;
+
+/* Adds region g (field point x, y) to the markers: into one of its class
+ * closer than merge, else as a new one while there is room. */
+static int add_piece(marker_t *m, int nm, int max, const xbv_region_t *g, double x, double y, double merge)
+{
+    int k = 0;
+    while (k < nm && !(m[k].cls == g->cls && hypot(m[k].x - x, m[k].y - y) < merge))
+        k++;
+    if (k == nm) {
+        if (nm < max)
+            m[nm++] = (marker_t){x, y, g->cx, g->cy, g->area, g->cls};
+        return nm;
+    }
+    double a = m[k].area + g->area, wa = m[k].area / a, wg = g->area / a;
+    m[k] = (marker_t){wa * m[k].x + wg * x, wa * m[k].y + wg * y, wa * m[k].px + wg * g->cx, wa * m[k].py + wg * g->cy,
+                      a, g->cls};
+    return nm;
+}
+
+typedef struct {
+    unsigned mask;                /* classes */
+    double seed_area, area_max;   /* pixels */
+    double merge;                 /* m */
+    const marker_t *near;         /* if not NULL: only regions within near_px of one of these n_near */
+    int n_near;
+    double near_px;
+} gather_t;
+
+static int near_any(const gather_t *q, const xbv_region_t *g)
+{
+    if (!q->near)
+        return 1;
+    for (int k = 0; k < q->n_near; k++)
+        if (hypot(g->cx - q->near[k].px, g->cy - q->near[k].py) <= q->near_px)
+            return 1;
+    return 0;
+}
+
+/* The regions of the classes in q->mask, at most area_max pixels each, as
+ * markers on the robot-top plane; pieces of one class closer than merge
+ * (m) are one marker (a marker that the light broke apart), their centroid
+ * area-weighted.  Regions of at least seed_area come first, so small noise
+ * specks never crowd a marker out of the max places.  Returns the count. */
+static int gather_markers(const xbv_region_t *reg, size_t n, const gather_t *q, xbv_to_field_fn to_field, void *ctx,
+                          marker_t *m, int max)
+{
+    int nm = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (size_t i = 0; i < n; i++) {
+            const xbv_region_t *g = &reg[i];
+            double x, y;
+            if (!((q->mask >> g->cls) & 1) || g->area > q->area_max || (g->area >= q->seed_area) != (pass == 0) ||
+                !near_any(q, g) || to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &x, &y))
+                continue;
+            nm = add_piece(m, nm, max, g, x, y, q->merge);
+        }
+    return nm;
+}
 
 int xbv_find_robots(const xbv_jersey_params_t *p, xbv_jersey_state_t *st, const xbv_region_t *reg, size_t n,
                     xbv_to_field_fn to_field, void *ctx, xbv_robot_t *out, int max_out)
 {
     /* Team markers first; then only bit-marker regions near one of them are
      * kept, so line fragments elsewhere in the image cost one distance test. */
-    enum { MAX_TEAM = XBV_MAX_ROBOTS, MAX_BITS = 8 * XBV_MAX_ROBOTS };
-    centre_t team[MAX_TEAM];
-    size_t team_reg[MAX_TEAM];
+    enum { MAX_TEAM = XBV_MAX_ROBOTS, MAX_PIECES = 4 * XBV_MAX_ROBOTS, MAX_BITS = 8 * XBV_MAX_ROBOTS };
+    marker_t pieces[MAX_PIECES], team[MAX_TEAM];
+    gather_t tq = {1u << XB_CLASS_YELLOW | 1u << XB_CLASS_BLUE, p->team_area_min, p->team_area_max, p->team_merge,
+                   NULL, 0, 0};
+    int np = gather_markers(reg, n, &tq, to_field, ctx, pieces, MAX_PIECES);
     int nt = 0;
-    for (size_t i = 0; i < n && nt < MAX_TEAM; i++) {
-        const xbv_region_t *g = &reg[i];
-        if ((g->cls == XB_CLASS_YELLOW || g->cls == XB_CLASS_BLUE) &&
-            in_range(g->area, p->team_area_min, p->team_area_max) &&
-            to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &team[nt].x, &team[nt].y) == 0) {
-            team[nt].px = g->cx;
-            team[nt].py = g->cy;
-            team_reg[nt++] = i;
-        }
-    }
-    double bx[MAX_BITS], by[MAX_BITS];
-    int bgreen[MAX_BITS], nb = 0;
-    for (size_t i = 0; i < n && nb < MAX_BITS && nt > 0; i++) {
-        const xbv_region_t *g = &reg[i];
-        if ((g->cls != XB_CLASS_WHITE && g->cls != XB_CLASS_GREEN) ||
-            !in_range(g->area, p->bit_area_min, p->bit_area_max))
-            continue;
-        int near = 0;
-        for (int k = 0; k < nt && !near; k++)
-            near = hypot(g->cx - team[k].px, g->cy - team[k].py) <= p->search_radius_px;
-        if (near && to_field(ctx, g->cx, g->cy, XB_ROBOT_TOP, &bx[nb], &by[nb]) == 0) {
-            bgreen[nb] = g->cls == XB_CLASS_GREEN;
-            nb++;
-        }
+    for (int i = 0; i < np && nt < MAX_TEAM; i++)
+        if (in_range(pieces[i].area, p->team_area_min, p->team_area_max))
+            team[nt++] = pieces[i];
+    marker_t bits[MAX_BITS]; /* 24 KiB of stack */
+    int nb = 0;
+    if (nt > 0) {
+        gather_t bq = {1u << XB_CLASS_WHITE | 1u << XB_CLASS_GREEN, p->bit_area_min, p->bit_area_max, p->bit_merge,
+                       team, nt, p->search_radius_px};
+        int ng = gather_markers(reg, n, &bq, to_field, ctx, bits, MAX_BITS);
+        for (int i = 0; i < ng; i++)
+            if (in_range(bits[i].area, p->bit_area_min, p->bit_area_max))
+                bits[nb++] = bits[i];
     }
     int nout = 0;
     for (int t = 0; t < nt && nout < max_out; t++) {
-        const xbv_region_t *g = &reg[team_reg[t]];
-        xbv_robot_t r = {.team = g->cls == XB_CLASS_BLUE, .markers_seen = 1 << 4, .px = g->cx, .py = g->cy,
-                         .x = team[t].x, .y = team[t].y};
+        const marker_t *g = &team[t];
+        xbv_robot_t r = {.team = g->cls == XB_CLASS_BLUE, .markers_seen = 1 << 4, .px = g->px, .py = g->py,
+                         .x = g->x, .y = g->y};
         cand_t c[MAX_CAND];
         int nc = 0;
         for (int k = 0; k < nb && nc < MAX_CAND; k++) {
-            double dx = bx[k] - r.x, dy = by[k] - r.y, d = hypot(dx, dy);
+            double dx = bits[k].x - r.x, dy = bits[k].y - r.y, d = hypot(dx, dy);
             if (in_range(d, p->marker_dist_min, p->marker_dist_max))
-                c[nc++] = (cand_t){dx, dy, bgreen[k]};
+                c[nc++] = (cand_t){dx, dy, bits[k].cls == XB_CLASS_GREEN};
         }
         if (resolve(p, st, c, nc, &r) == 0)
             out[nout++] = r;

@@ -34,6 +34,7 @@ typedef struct {
     double reconstruct_dist;             /* m, previous-frame robot to take ID/angle from */
     int max_reconstructed;               /* frames in a row a robot may live on reconstruction alone */
     double ball_robot_exclusion;         /* pixels: no ball this close to a team marker (jersey colours) */
+    double team_merge, bit_merge;        /* m: regions of one class this close are pieces of one marker */
 } xbv_jersey_params_t;
 
 #define XBV_MAX_ROBOTS 64

@@ -40,7 +40,7 @@ struct xb_renderer {
     double R[9];                 /* world -> camera */
     Vec3 C;                      /* camera centre, field frame */
     std::vector<float> nx, ny;   /* undistorted normalised coordinates per pixel */
-    std::vector<float> light;    /* brightness factor per pixel */
+    std::vector<float> light;    /* light factor per pixel and channel (R, G, B) */
     std::vector<uint8_t> bg;     /* lit static field, RGB */
     std::vector<uint8_t> scene;  /* current frame before noise */
     std::vector<int8_t> noise;   /* Gaussian table, w*h*3 + kNoiseSlack */
@@ -77,6 +77,8 @@ void xb_render_options_default(xb_render_options_t *opt)
     opt->subframes = 8;
     opt->noise_sigma = 2.5;
     opt->light_gradient = 0.15;
+    opt->light_ramp = 0;
+    opt->light_tint = 0;
 }
 
 static double halton(int i, int base)
@@ -112,19 +114,34 @@ static void setup_geometry(xb_renderer *r)
     }
 }
 
+/* Light factors (R, G, B) at pixel (u, v): radial fall-off, a linear ramp
+ * along the diagonal (or the built-in slight slope) and the colour tint. */
+static void light_at(const xb_renderer *r, int u, int v, float out[3])
+{
+    const xb_render_options_t &o = r->opt;
+    double du = u - r->cam.cx, dv = v - r->cam.cy, rmax2 = r->cam.cx * r->cam.cx + r->cam.cy * r->cam.cy;
+    double radial = o.light_gradient * (du * du + dv * dv) / rmax2;
+    /* diag: +1 in the upper left corner, -1 in the lower right */
+    double diag = 1.0 - (double)u / (r->w - 1) - (double)v / (r->h - 1);
+    double L = o.light_ramp != 0 ? (1.0 - radial) * (1.0 + o.light_ramp * diag)
+                                 : 1.0 - radial - 0.04 * (du + dv) / (r->w + r->h); /* the frames of before */
+    double warm = 1.0 - 2.0 * u / (r->w - 1); /* +1 left edge (warm), -1 right edge (cool) */
+    double t = o.light_tint * warm;
+    out[0] = (float)(L * (1 + t));
+    out[1] = (float)(L * (1 + t / 3));
+    out[2] = (float)(L * (1 - t));
+}
+
 static void setup_background(xb_renderer *r)
 {
     xb_field_lines lines(r->field);
-    r->light.resize((size_t)r->w * r->h);
+    r->light.resize((size_t)r->w * r->h * 3);
     r->bg.resize((size_t)r->w * r->h * 3);
-    double rmax2 = r->cam.cx * r->cam.cx + r->cam.cy * r->cam.cy;
     for (int v = 0; v < r->h; v++)
         for (int u = 0; u < r->w; u++) {
             size_t i = (size_t)v * r->w + u;
-            double du = u - r->cam.cx, dv = v - r->cam.cy;
-            /* Brighter toward the upper left, darker in the corners. */
-            double L = 1.0 - r->opt.light_gradient * (du * du + dv * dv) / rmax2 - 0.04 * (du + dv) / (r->w + r->h);
-            r->light[i] = (float)L;
+            float *L = &r->light[3 * i];
+            light_at(r, u, v, L);
             double cover = 0;
             for (int s = 0; s < 4; s++) {
                 double x, y;
@@ -134,9 +151,9 @@ static void setup_background(xb_renderer *r)
             }
             Rgb c{(float)(kCarpet.r + cover * (kLine.r - kCarpet.r)), (float)(kCarpet.g + cover * (kLine.g - kCarpet.g)),
                   (float)(kCarpet.b + cover * (kLine.b - kCarpet.b))};
-            r->bg[3 * i + 0] = (uint8_t)std::clamp(c.r * L + 0.5, 0.0, 255.0);
-            r->bg[3 * i + 1] = (uint8_t)std::clamp(c.g * L + 0.5, 0.0, 255.0);
-            r->bg[3 * i + 2] = (uint8_t)std::clamp(c.b * L + 0.5, 0.0, 255.0);
+            r->bg[3 * i + 0] = (uint8_t)std::clamp(c.r * L[0] + 0.5, 0.0, 255.0);
+            r->bg[3 * i + 1] = (uint8_t)std::clamp(c.g * L[1] + 0.5, 0.0, 255.0);
+            r->bg[3 * i + 2] = (uint8_t)std::clamp(c.b * L[2] + 0.5, 0.0, 255.0);
         }
 }
 
@@ -152,9 +169,11 @@ xb_renderer_t *xb_renderer_create(const xb_camera_model_t *cam, const xb_field_p
     xb_render_options_default(&o);
     if (opt)
         o = *opt;
-    if (o.subframes < 1 || o.subframes > 64 || o.shutter < 0 || o.noise_sigma < 0 || o.noise_sigma > 40) {
-        snprintf(err, errlen, "renderer: bad options (subframes %d, shutter %g, noise %g)", o.subframes, o.shutter,
-                 o.noise_sigma);
+    if (o.subframes < 1 || o.subframes > 64 || !(o.shutter >= 0) || !(o.noise_sigma >= 0) || o.noise_sigma > 40 ||
+        !(std::fabs(o.light_gradient) <= 0.9) || !(std::fabs(o.light_ramp) <= 0.9) || !(std::fabs(o.light_tint) <= 0.9)) {
+        snprintf(err, errlen,
+                 "renderer: bad options (subframes %d, shutter %g, noise %g, light gradient %g, ramp %g, tint %g)",
+                 o.subframes, o.shutter, o.noise_sigma, o.light_gradient, o.light_ramp, o.light_tint);
         return nullptr;
     }
     auto *r = new xb_renderer{};
@@ -269,7 +288,7 @@ template <class Sampler> void composite(xb_renderer *r, Box b, Sampler sample)
         for (int u = b.u0; u <= b.u1; u++) {
             size_t i = (size_t)v * r->w + u;
             uint8_t *px = &r->scene[3 * i];
-            float L = r->light[i];
+            const float *L = &r->light[3 * i];
             double acc[3] = {0, 0, 0};
             int hits = 0;
             for (int k = 0; k < n; k++) {
@@ -277,9 +296,9 @@ template <class Sampler> void composite(xb_renderer *r, Box b, Sampler sample)
                 if (!sample(ray_dir(r, u, v, r->sx[k], r->sy[k]), r->st[k], &c))
                     continue;
                 hits++;
-                acc[0] += c.r * L;
-                acc[1] += c.g * L;
-                acc[2] += c.b * L;
+                acc[0] += c.r * L[0];
+                acc[1] += c.g * L[1];
+                acc[2] += c.b * L[2];
             }
             if (!hits)
                 continue;
@@ -303,8 +322,16 @@ int xb_renderer_render(xb_renderer_t *r, const xb_render_scene_t *scene, uint8_t
         composite(r, patch_of(r, pts, 2, XB_BALL_RADIUS),
                   [&](const Vec3 &d, double t, Rgb *c) { return ball_sample(r, ball, d, t, c); });
     }
-    for (int k = 0; k < scene->num_robots; k++) {
-        const xb_render_robot_t &rb = scene->robots[k];
+    /* Farthest from the point below the camera first: a nearer robot's top
+     * then covers the side wall a farther one shows toward it, as it does
+     * in a camera (robots do not intersect, so this order is the depth order). */
+    int order[XB_RENDER_MAX_ROBOTS];
+    for (int k = 0; k < scene->num_robots; k++)
+        order[k] = k;
+    auto off_nadir = [&](int k) { return std::hypot(scene->robots[k].x - r->C.x, scene->robots[k].y - r->C.y); };
+    std::sort(order, order + scene->num_robots, [&](int a, int b) { return off_nadir(a) > off_nadir(b); });
+    for (int j = 0; j < scene->num_robots; j++) {
+        const xb_render_robot_t &rb = scene->robots[order[j]];
         double x0 = rb.x - rb.vx * half, y0 = rb.y - rb.vy * half, x1 = rb.x + rb.vx * half, y1 = rb.y + rb.vy * half;
         double pts[4][3] = {{x0, y0, XB_ROBOT_TOP}, {x1, y1, XB_ROBOT_TOP}, {x0, y0, 0.0}, {x1, y1, 0.0}};
         composite(r, patch_of(r, pts, 4, XB_ROBOT_RADIUS),

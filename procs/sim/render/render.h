@@ -57,6 +57,16 @@ typedef struct {
     int subframes;             /* samples over the shutter (default 8) */
     double noise_sigma;        /* sensor noise, grey levels (default 2.5) */
     double light_gradient;     /* relative brightness fall-off to the corners (default 0.15) */
+    /* Uneven light of a real hall, both off (0) by default.  light_ramp:
+     * brightness ramps linearly along the image diagonal, 1 + ramp in the
+     * upper left corner to 1 - ramp in the lower right (0.3 = +-30 %),
+     * replacing the slight built-in 4 % slope.  light_tint:
+     * coloured light, warm on the left edge (red x (1 + tint), green x
+     * (1 + tint/3), blue x (1 - tint)), cool on the right edge (the
+     * reverse), neutral in the middle column.  Both apply on top of the
+     * radial fall-off. */
+    double light_ramp;
+    double light_tint;
 } xb_render_options_t;
 
 /* The defaults above; callers take shutter from the field config's camera section (camera.shutter). */

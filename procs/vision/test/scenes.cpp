@@ -10,7 +10,7 @@
 
 namespace xbv_test {
 
-World::World(int width, int height, double k1, double tilt)
+World::World(int width, int height, double k1, double tilt, double light_ramp, double light_tint)
 {
     char err[256];
     std::string path = std::string(xb_config_dir()) + "/field-ssl2008.cfg";
@@ -22,6 +22,8 @@ World::World(int width, int height, double k1, double tilt)
     xb_render_options_t opt;
     xb_render_options_default(&opt);
     opt.shutter = cp.shutter;
+    opt.light_ramp = light_ramp;
+    opt.light_tint = light_tint;
     renderer = xb_renderer_create(&cam, &field, &opt, err, sizeof err);
     if (!renderer)
         throw std::runtime_error(err);
@@ -163,7 +165,9 @@ xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits, do
     xbv_lut_t lut;
     if (xbv_lut_init(&lut, bits))
         throw std::runtime_error("lut");
-    xbv::build_lut(t.stats(), threshold, &lut);
+    xbv::ModelParams mp = xbv::default_params(xbv::Space::RGB);
+    mp.threshold = threshold;
+    t.model(mp).build_lut(&lut);
     return lut;
 }
 

@@ -20,8 +20,9 @@ struct World {
     xb_camera_params_t cp;
     xb_camera_model_t cam;
     xb_renderer_t *renderer = nullptr;
-    /* 0 = the config's size; k1 radial distortion, tilt about the field y axis (rad) */
-    World(int width = 0, int height = 0, double k1 = 0, double tilt = 0);
+    /* 0 = the config's size; k1 radial distortion, tilt about the field y axis (rad);
+     * light_ramp and light_tint of the renderer (xb_render_options_t, default off). */
+    World(int width = 0, int height = 0, double k1 = 0, double tilt = 0, double light_ramp = 0, double light_tint = 0);
     ~World();
     World(const World &) = delete;
     World &operator=(const World &) = delete;
@@ -37,8 +38,9 @@ void advance(xb_render_scene_t &s, double dt, const xb_field_params_t &f);
 /* Regions inside the markers, the robot tops, the ball and free carpet. */
 std::vector<xbv::Region> truth_regions(const World &w, const xb_render_scene_t &s);
 
-/* LUT taught (teach.hpp) on a few rendered frames of slow robots, each
- * passed through convert (e.g. to another pixel format and back) if given. */
+/* LUT taught (teach.hpp, RGB Mahalanobis of the thesis) on a few rendered
+ * frames of slow robots with truth labels everywhere, each passed through
+ * convert (e.g. to another pixel format and back) if given. */
 typedef std::function<cv::Mat(std::vector<uint8_t> &rgb)> Convert;
 xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits = 5, double threshold = 6.0,
                          const Convert &convert = nullptr);

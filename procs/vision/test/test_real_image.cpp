@@ -63,7 +63,9 @@ void teach_and_segment(double threshold, Taught &t)
     teacher.add(t.rgb, labels[0].regions);
     xbv_lut_t lut;
     xbv_lut_init(&lut, 5);
-    xbv::build_lut(teacher.stats(), threshold, &lut);
+    xbv::ModelParams mp = xbv::default_params(xbv::Space::RGB); /* the thesis's eq. 4.1 */
+    mp.threshold = threshold;
+    teacher.model(mp).build_lut(&lut);
     xbv_seg_init(&t.seg, t.rgb.cols, t.rgb.rows, 200000, 50000);
     ck_assert_int_gt(xbv_segment_rgb(&t.seg, &lut, t.rgb.data, t.rgb.cols, t.rgb.rows, t.rgb.step, XBV_RGB, 0x7e, 3), 0);
     xbv_lut_free(&lut);

@@ -12,57 +12,13 @@
 
 #include "../../sim/render/jersey_layout.h"
 #include "scenes.hpp"
+#include "scoring.hpp"
 /* check.h last: it defines a macro named fail. */
 #include "../../sim/render/test/check_main.hpp"
 
 using namespace xbv_test;
 
 namespace {
-struct Figures {
-    long robot_frames = 0, found = 0, false_robots = 0, reconstructed = 0;
-    std::vector<double> pos_err, ang_err;
-};
-
-double quantile(std::vector<double> v, double q)
-{
-    if (v.empty())
-        return NAN;
-    std::sort(v.begin(), v.end());
-    return v[(size_t)std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5))];
-}
-
-bool overlapping(const xb_render_scene_t &s)
-{
-    for (int i = 0; i < s.num_robots; i++)
-        for (int j = i + 1; j < s.num_robots; j++)
-            if (std::hypot(s.robots[i].x - s.robots[j].x, s.robots[i].y - s.robots[j].y) < 0.2)
-                return true;
-    return false;
-}
-
-void score(const xb_render_scene_t &s, const xbv::Result &res, Figures &f)
-{
-    std::vector<bool> used(res.robots.size(), false);
-    for (int k = 0; k < s.num_robots; k++) {
-        const xb_render_robot_t &t = s.robots[k];
-        f.robot_frames++;
-        for (size_t i = 0; i < res.robots.size(); i++) {
-            const xbv_robot_t &d = res.robots[i];
-            double e = std::hypot(d.x - t.x, d.y - t.y);
-            if (used[i] || d.team != t.team || d.id != t.id || e > 0.05)
-                continue;
-            used[i] = true;
-            f.found++;
-            f.reconstructed += d.reconstructed;
-            f.pos_err.push_back(e * 1000);
-            f.ang_err.push_back(std::fabs(std::remainder(d.phi - t.phi, 2 * M_PI)) * 180 / M_PI);
-            break;
-        }
-    }
-    for (bool u : used)
-        f.false_robots += !u;
-}
-
 Figures run_band(const World &w, const xbv_lut_t &lut_src, double vmin, double vmax, int sequences, int frames,
                  unsigned seed)
 {
@@ -79,7 +35,7 @@ Figures run_band(const World &w, const xbv_lut_t &lut_src, double vmin, double v
             std::vector<uint8_t> img = w.render(s);
             const xbv::Result &res = pipe.process_rgb(img.data(), (size_t)w.cam.width * 3, XBV_RGB);
             if (!overlapping(s))
-                score(s, res, f);
+                score(s, res.robots, f);
         }
     }
     return f;

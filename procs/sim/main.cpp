@@ -25,7 +25,7 @@ namespace {
 struct Options {
     std::string scenario = std::string(xb_config_dir()) + "/scenarios/default.cfg";
     std::string lcm_url, camera_out, camera_in;
-    double speed = 1, duration = 0, truth_rate = 100;
+    double speed = 1, duration = 0, truth_rate = 100, light_ramp = 0, light_tint = 0;
     uint64_t seed = 1;
     bool have_epoch = false, render = false, detections = false;
     int64_t epoch = 0;
@@ -45,6 +45,10 @@ void usage(FILE *f)
             "  --render            publish rendered FRAMEs (768x576 RGB8 by default) instead of DETECTIONS\n"
             "  --detections        with --render, publish DETECTIONS as well\n"
             "  --camera FILE       camera calibration to render with (OpenCV YAML; default overhead)\n"
+            "  --light-ramp F      rendered light: brightness 1+F in the upper left corner to 1-F in the lower\n"
+            "                      right, on top of the radial fall-off (default 0; 0.3 = +-30 %%)\n"
+            "  --light-tint F      rendered light: warm on the left (red x 1+F), cool on the right (blue x 1+F)\n"
+            "                      (default 0)\n"
             "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
@@ -53,7 +57,8 @@ void usage(FILE *f)
 
 int parse(int argc, char **argv, Options *o)
 {
-    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG };
+    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG, RAMP,
+           TINT };
     static const struct option opts[] = {
         {"config", required_argument, 0, CONFIG}, {"scenario", required_argument, 0, CONFIG},
         {"speed", required_argument, 0, SPEED},   {"duration", required_argument, 0, DURATION},
@@ -61,6 +66,7 @@ int parse(int argc, char **argv, Options *o)
         {"truth-rate", required_argument, 0, TRUTH}, {"render", no_argument, 0, RENDER},
         {"detections", no_argument, 0, DETECTIONS},
         {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
+        {"light-ramp", required_argument, 0, RAMP}, {"light-tint", required_argument, 0, TINT},
         {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
     int c;
     char *end;
@@ -72,6 +78,8 @@ int parse(int argc, char **argv, Options *o)
         case SEED: o->seed = strtoull(optarg, &end, 10); break;
         case EPOCH: o->epoch = strtoll(optarg, &end, 10); o->have_epoch = true; break;
         case TRUTH: o->truth_rate = strtod(optarg, &end); break;
+        case RAMP: o->light_ramp = strtod(optarg, &end); break;
+        case TINT: o->light_tint = strtod(optarg, &end); break;
         case RENDER: o->render = true; continue;
         case DETECTIONS: o->detections = true; continue;
         case CAMERA: o->camera_in = optarg; continue;
@@ -218,6 +226,8 @@ int main(int argc, char **argv)
     ro.epoch_us = a.opt.have_epoch ? a.opt.epoch : xb_now_utime();
     ro.truth_rate = a.opt.truth_rate;
     ro.render = a.opt.render;
+    ro.light_ramp = a.opt.light_ramp;
+    ro.light_tint = a.opt.light_tint;
     a.runner = std::make_unique<Runner>(sc, ro, cam);
     if (!a.runner->render_error().empty()) {
         fprintf(stderr, "sim: renderer: %s\n", a.runner->render_error().c_str());

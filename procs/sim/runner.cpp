@@ -13,6 +13,8 @@ Runner::Runner(const Scenario &s, const RunnerOptions &o, const xb_camera_model_
     xb_render_options_t ro;
     xb_render_options_default(&ro);
     ro.shutter = s.camera.shutter;
+    ro.light_ramp = o.light_ramp;
+    ro.light_tint = o.light_tint;
     char err[256] = "";
     renderer_ = xb_renderer_create(&cam, &s.field, &ro, err, sizeof err);
     if (!renderer_)

@@ -33,6 +33,7 @@ struct RunnerOptions {
     int64_t epoch_us = 0;
     double truth_rate = 100;   // Hz of SIM_TRUTH
     bool render = false;
+    double light_ramp = 0, light_tint = 0;  // uneven light of the rendered frames (render.h)
 };
 
 class Runner {

@@ -56,8 +56,34 @@ bool CaptureSource::open(Kind kind, const std::string &what, std::string &err)
     return true;
 }
 
+bool CaptureSource::preload(int copies, std::string &err)
+{
+    if (kind_ != IMAGES) {
+        err = "only an image directory can be preloaded";
+        return false;
+    }
+    std::vector<cv::Mat> decoded;
+    for (const std::string &f : files_) {
+        decoded.push_back(cv::imread(f, cv::IMREAD_COLOR));
+        if (decoded.back().empty()) {
+            err = "cannot decode image '" + f + "'";
+            return false;
+        }
+    }
+    for (int k = 0; k < copies; k++)
+        for (const cv::Mat &m : decoded)
+            pool_.push_back(k == 0 ? m : m.clone());
+    return true;
+}
+
 bool CaptureSource::read(cv::Mat &bgr, std::string &err)
 {
+    if (!pool_.empty()) {
+        if (next_ >= pool_.size())
+            return false;
+        bgr = pool_[next_++];
+        return true;
+    }
     if (kind_ == IMAGES) {
         if (next_ >= files_.size())
             return false;

@@ -5,7 +5,8 @@ XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_
               $(BUILD)/obj/procs/vision/xbv_jersey.o
 XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/teach_load.o \
                $(BUILD)/obj/procs/vision/colour_model.o $(BUILD)/obj/procs/vision/refine.o \
-               $(BUILD)/obj/procs/vision/refine_log.o \
+               $(BUILD)/obj/procs/vision/refine_log.o $(BUILD)/obj/procs/vision/xbv_frame_view.o \
+               $(BUILD)/obj/procs/vision/vision_loop.o \
                $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
 $(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
@@ -15,6 +16,7 @@ $(BUILD)/libxbvision.a: $(XBV_C_OBJS)
 	@rm -f $@; ar rcs $@ $^
 $(BUILD)/libxbvisionpp.a: $(XBV_PP_OBJS)
 	@rm -f $@; ar rcs $@ $^
+XBV_CAPTURE_OBJS := $(BUILD)/obj/procs/vision/capture_source.o $(BUILD)/obj/procs/vision/capture_thread.o
 XBV_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libxbcamera.a
 XBV_TEST_LIBS = $(BUILD)/libxbvisionpp.a $(BUILD)/libxbvision.a $(BUILD)/libsimrender.a
 
@@ -38,13 +40,12 @@ $(BUILD)/bench/bench_vision: $(BUILD)/obj/procs/vision/bench/bench_vision.o $(BU
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BENCHES += $(BUILD)/bench/bench_vision
 
-$(BUILD)/bin/vision: $(BUILD)/obj/procs/vision/vision_main.o $(XBV_LIBS) $(XB_LIBS)
+$(BUILD)/bin/vision: $(BUILD)/obj/procs/vision/vision_main.o $(XBV_CAPTURE_OBJS) $(XBV_LIBS) $(XB_LIBS)
 	@mkdir -p $(@D)
-	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
+	$(CXX) $(LDFLAGS) -o $@ $< $(XBV_CAPTURE_OBJS) $(XBV_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS) -pthread
 BINS += $(BUILD)/bin/vision
 
-$(BUILD)/bin/vision-capture: $(BUILD)/obj/procs/vision/vision_capture_main.o $(BUILD)/obj/procs/vision/capture_source.o \
-                             $(XB_LIBS)
+$(BUILD)/bin/vision-capture: $(BUILD)/obj/procs/vision/vision_capture_main.o $(XBV_CAPTURE_OBJS) $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS) -pthread
 BINS += $(BUILD)/bin/vision-capture
@@ -63,3 +64,10 @@ $(BUILD)/fuzz/fuzz_segment: procs/vision/test/fuzz_segment.c procs/vision/xbv_se
 	$(FUZZ_CC) $(FUZZ_FLAGS) -o $@ procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c \
 	    procs/vision/xbv_classify.c procs/vision/xbv_lut.c
 FUZZERS += $(BUILD)/fuzz/fuzz_segment
+
+$(BUILD)/fuzz/fuzz_frame_view: procs/vision/test/fuzz_frame_view.c procs/vision/xbv_frame_view.c \
+                               procs/vision/xbv_frame_view.h $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -I$(GEN)/c -Iprocs/vision $(PKG_CFLAGS) -o $@ procs/vision/test/fuzz_frame_view.c \
+	    procs/vision/xbv_frame_view.c $(GEN)/c/xb_frame_t.c $(LCM_LIBS)
+FUZZERS += $(BUILD)/fuzz/fuzz_frame_view

@@ -56,6 +56,7 @@ class Pipeline {
     void reset_tracking() { js_.num_prev = 0; }
     /* Replaces the LUT by a copy of lut (same bit depth or not), e.g. after a refinement. */
     void set_lut(const xbv_lut_t &lut);
+    int lut_bits() const { return lut_.bits; }
 
     /* The pixel rows the last result was computed from (the frame's own
      * data, or the RGB conversion), valid until the next call. */

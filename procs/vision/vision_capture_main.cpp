@@ -4,20 +4,12 @@
  * the newest frame when the thread signals it (eventfd), so capture never
  * waits on publishing or on anyone's processing. */
 #include <getopt.h>
-#include <sys/eventfd.h>
-#include <unistd.h>
 
-#include <atomic>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <mutex>
 #include <string>
-#include <thread>
 
-#include "capture_ring.hpp"
-#include "capture_source.hpp"
+#include "capture_thread.hpp"
 #include "xb_frame_t.h"
 #include "xb_proc.h"
 
@@ -27,7 +19,7 @@ struct Options {
     std::string source, url, channel = "FRAME";
     double fps = 0;
     long count = 0;
-    int camera_id = 0;
+    int camera_id = 0, preload = 0;
     bool loop = false;
 };
 
@@ -40,6 +32,7 @@ void usage(FILE *f)
                "  --images DIR      the images of a directory, in name order\n"
                "  --fps F           frame rate (default: the source's; images 50)\n"
                "  --loop            start a file or directory again at its end\n"
+               "  --preload K       images: decode them all at start, K copies each in memory (benchmarks)\n"
                "  --count N         stop after N frames\n"
                "  --camera-id N     camera id in FRAME (default 0)\n"
                "  --channel CH      output channel (default FRAME)\n"
@@ -54,6 +47,7 @@ int parse(int argc, char **argv, Options &o)
         {"images", required_argument, 0, 'i'}, {"fps", required_argument, 0, 'f'},
         {"loop", no_argument, 0, 'l'},         {"count", required_argument, 0, 'n'},
         {"camera-id", required_argument, 0, 'c'}, {"channel", required_argument, 0, 'C'},
+        {"preload", required_argument, 0, 'p'},
         {"lcm-url", required_argument, 0, 'u'}, {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     int sources = 0;
@@ -64,6 +58,7 @@ int parse(int argc, char **argv, Options &o)
         case 'i': o.kind = xbv::CaptureSource::IMAGES, o.source = optarg, sources++; break;
         case 'f': o.fps = atof(optarg); break;
         case 'l': o.loop = true; break;
+        case 'p': o.preload = atoi(optarg); break;
         case 'n': o.count = atol(optarg); break;
         case 'c': o.camera_id = atoi(optarg); break;
         case 'C': o.channel = optarg; break;
@@ -72,80 +67,27 @@ int parse(int argc, char **argv, Options &o)
         default: usage(stderr); return -1;
         }
     }
-    if (sources != 1 || o.fps < 0 || o.count < 0) {
+    if (sources != 1 || !(o.fps >= 0) || o.count < 0 || o.preload < 0 || o.preload > 1000 ||
+        (o.preload && o.kind != xbv::CaptureSource::IMAGES)) {
         usage(stderr);
         return -1;
     }
     return 0;
 }
 
-int64_t mono_us()
-{
-    return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
 struct Capture {
     xb_proc_t proc;
     Options opt;
-    xbv::CaptureSource src;
-    xbv::CaptureRing ring;
-    int efd = -1;
-    std::atomic<bool> done{false}, quit{false};
-    std::mutex err_mu;
-    std::string pending_err; /* a read error of the thread, reported by the loop */
+    xbv::CaptureThread cap;
     int64_t seq = 0, published = 0;
 };
-
-/* The capture thread: read, commit, signal; paced for files and directories. */
-void capture_loop(Capture *c)
-{
-    double fps = c->opt.fps > 0 ? c->opt.fps : (c->src.live() ? 0 : (c->src.rate() > 0 ? c->src.rate() : 50.0));
-    int64_t period = fps > 0 ? (int64_t)std::llround(1e6 / fps) : 0, next = mono_us(), index = 0;
-    while (!c->quit.load()) {
-        xbv::CapturedFrame &f = c->ring.back();
-        std::string err;
-        if (!c->src.read(f.bgr, err)) {
-            if (!err.empty()) {
-                std::lock_guard<std::mutex> lock(c->err_mu);
-                c->pending_err = err;
-            } else if (c->opt.loop && c->src.rewind()) {
-                continue;
-            } else {
-                break; /* end of the file or directory */
-            }
-            if (!c->src.live() && !err.empty())
-                continue; /* skip an undecodable image */
-        } else {
-            f.mono_us = mono_us();
-            f.index = index++;
-            if (f.index == 0)
-                next = f.mono_us; /* the schedule starts at the first frame, not at a slow open */
-            c->ring.commit();
-        }
-        uint64_t one = 1;
-        if (write(c->efd, &one, sizeof one) < 0)
-            break;
-        if (period) {
-            next += period;
-            int64_t wait = next - mono_us();
-            if (wait > 0)
-                std::this_thread::sleep_for(std::chrono::microseconds(wait));
-            else
-                next = mono_us();
-        }
-    }
-    c->done.store(true);
-    uint64_t one = 1;
-    (void)!write(c->efd, &one, sizeof one);
-}
 
 void publish(Capture *c, const xbv::CapturedFrame &f)
 {
     const cv::Mat &m = f.bgr;
     xb_frame_t msg{};
     /* Monotonic capture time -> wall-clock utime, so a clock step cannot reorder frames. */
-    msg.utime = xb_now_utime() - (mono_us() - f.mono_us);
+    msg.utime = xb_now_utime() - (xbv::capture_mono_us() - f.mono_us);
     msg.seq = c->seq++;
     msg.camera_id = (int16_t)c->opt.camera_id;
     msg.width = m.cols;
@@ -159,23 +101,16 @@ void publish(Capture *c, const xbv::CapturedFrame &f)
     c->published++;
 }
 
-void on_signal(void *ctx, int fd)
+void on_signal(void *ctx, int)
 {
     Capture *c = static_cast<Capture *>(ctx);
-    uint64_t n;
-    if (read(fd, &n, sizeof n) < 0)
-        return;
-    {
-        std::lock_guard<std::mutex> lock(c->err_mu);
-        if (!c->pending_err.empty()) {
-            xb_proc_bad_input(&c->proc, "%s", c->pending_err.c_str());
-            c->pending_err.clear();
-        }
-    }
-    if (const xbv::CapturedFrame *f = c->ring.take())
-        if (!c->opt.count || c->published < c->opt.count)
-            publish(c, *f);
-    if (c->done.load() || (c->opt.count && c->published >= c->opt.count))
+    std::string err;
+    const xbv::CapturedFrame *f = c->cap.take(err);
+    if (!err.empty())
+        xb_proc_bad_input(&c->proc, "%s", err.c_str());
+    if (f && (!c->opt.count || c->published < c->opt.count))
+        publish(c, *f);
+    if (c->cap.done() || (c->opt.count && c->published >= c->opt.count))
         xb_proc_stop();
 }
 } // namespace
@@ -186,26 +121,24 @@ int main(int argc, char **argv)
     if (parse(argc, argv, c.opt))
         return 2;
     std::string err;
-    if (!c.src.open(c.opt.kind, c.opt.source, err)) {
+    xbv::CaptureOptions co;
+    co.kind = c.opt.kind;
+    co.source = c.opt.source;
+    co.fps = c.opt.fps;
+    co.loop = c.opt.loop;
+    co.preload = c.opt.preload;
+    if (!c.cap.start(co, err)) {
         fprintf(stderr, "vision-capture: %s\n", err.c_str());
         return 1;
     }
     if (xb_proc_init(&c.proc, "vision-capture", c.opt.url.empty() ? nullptr : c.opt.url.c_str()))
         return 1;
-    c.efd = eventfd(0, EFD_CLOEXEC);
-    if (c.efd < 0) {
-        perror("vision-capture: eventfd");
-        return 1;
-    }
-    xb_proc_watch_fd(&c.proc, c.efd, on_signal, &c);
-    std::thread t(capture_loop, &c);
+    xb_proc_watch_fd(&c.proc, c.cap.fd(), on_signal, &c);
     int rc = xb_proc_run(&c.proc);
-    c.quit.store(true);
-    t.join();
-    if (c.ring.dropped())
-        fprintf(stderr, "vision-capture: %lld frames dropped (the publisher was behind)\n", (long long)c.ring.dropped());
+    c.cap.stop();
+    if (c.cap.dropped())
+        fprintf(stderr, "vision-capture: %lld frames dropped (the publisher was behind)\n", (long long)c.cap.dropped());
     xb_proc_publish_status(&c.proc, xb_now_utime());
     xb_proc_destroy(&c.proc);
-    close(c.efd);
     return rc ? 1 : 0;
 }

@@ -1,9 +1,15 @@
-/* vision (§4.6): FRAME in; classification through the LUT, line-coincidence
+/* vision (§4.6): frames in; classification through the LUT, line-coincidence
  * segmentation, jersey recognition, ball, pixel -> field; SEGMENTS and
- * DETECTIONS out.  The work is in pipeline.hpp; this file is options and
- * LCM wiring. */
+ * DETECTIONS out.  Frames come from FRAME (decoded in place, no copy), or,
+ * for large cameras, from a capture thread in this process (--device,
+ * --video, --images; FRAME then only for viewers, --frame-rate).  With
+ * --refine the colours follow the light (refine.hpp).  The work is in
+ * vision_loop.hpp and pipeline.hpp; this file is options and wiring. */
 #include <getopt.h>
+#include <malloc.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,65 +17,134 @@
 #include <sstream>
 #include <string>
 
-#include "pipeline.hpp"
+#include "capture_thread.hpp"
 #include "teach.hpp"
-#include "xb_proc.h"
+#include "vision_loop.hpp"
+#include "xbv_frame_view.h"
 
 namespace {
 struct Options {
-    std::string url, lut, calibration, config, frame_ch = "FRAME", seg_ch = "SEGMENTS", det_ch = "DETECTIONS";
+    std::string url, lut, stats, calibration, config, frame_ch = "FRAME";
+    xbv::VisionOutputs out;
     std::string classes;
-    bool segments = true;
-    int camera_id = -1; /* -1 = every camera */
+    int camera_id = -1; /* FRAME mode: -1 = every camera; capture mode: the id to stamp (default 0) */
+    bool refine = false;
+    xbv::OnlineRefine ref;
+    bool capture = false;
+    xbv::CaptureOptions cap;
+    long count = 0;
 };
 
 void usage(FILE *f)
 {
-    fprintf(f, "usage: vision --lut FILE --calibration FILE [options]\n"
-               "Classifies, segments and recognises robots and the ball in every FRAME.\n"
-               "  --lut FILE            colour look-up table from teach-colors\n"
-               "  --calibration FILE    camera calibration (OpenCV YAML: camera_matrix, distortion_coefficients,\n"
-               "                        rvec, tvec; field frame, metres)\n"
-               "  --config FILE         field config (default config/field-ssl2008.cfg): the ball is searched\n"
-               "                        inside the field and its boundary strip\n"
-               "  --classes LIST        classes to segment, comma separated (default white,green,orange,yellow,blue)\n"
-               "  --frame-channel CH    input (default FRAME)\n"
-               "  --segments-channel CH / --detections-channel CH   outputs (default SEGMENTS / DETECTIONS)\n"
-               "  --no-segments         do not publish SEGMENTS\n"
-               "  --camera-id N         only frames of this camera (one vision per calibrated camera; default all)\n"
-               "  --lcm-url URL         LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
-               "  --help\n");
+    fprintf(f,
+            "usage: vision --lut FILE --calibration FILE [options]\n"
+            "Classifies, segments and recognises robots and the ball in every frame.\n"
+            "  --lut FILE              colour look-up table from teach-colors\n"
+            "  --calibration FILE      camera calibration (OpenCV YAML: camera_matrix, distortion_coefficients,\n"
+            "                          rvec, tvec; field frame, metres)\n"
+            "  --config FILE           field config (default config/field-ssl2008.cfg): the ball is searched\n"
+            "                          inside the field and its boundary strip\n"
+            "  --classes LIST          classes to segment, comma separated (default white,green,orange,yellow,blue)\n"
+            "  --frame-channel CH      FRAME channel: input, or in capture mode output for viewers (default FRAME)\n"
+            "  --segments-channel CH / --detections-channel CH   outputs (default SEGMENTS / DETECTIONS)\n"
+            "  --no-segments           do not publish SEGMENTS\n"
+            "  --camera-id N           only frames of this camera (one vision per calibrated camera; default all);\n"
+            "                          in capture mode the camera id of the frames (default 0)\n"
+            "Online refinement (the colours follow the light; docs/vision.md):\n"
+            "  --refine                collect the marker pixels of confidently recognised robots, rebuild the LUT\n"
+            "  --stats FILE            class statistics from teach-colors --stats (needed by --refine)\n"
+            "  --refine-period S       seconds of frame time between rebuilds (default 2)\n"
+            "  --refine-half-life S    older samples count half after S seconds (default 300; 0 = never fade)\n"
+            "  --refine-out PREFIX     write PREFIX.lut and PREFIX.yaml at every rebuild\n"
+            "Capture in this process (large cameras; instead of subscribing to FRAME):\n"
+            "  --device N|PATH | --video FILE | --images DIR   as vision-capture\n"
+            "  --fps F                 frame rate of files and directories (default the source's; images 50)\n"
+            "  --loop                  start a file or directory again at its end\n"
+            "  --preload K             images: decode them all at start, K copies each in memory (benchmarks)\n"
+            "  --count N               stop after N frames\n"
+            "  --frame-rate HZ         publish FRAME for viewers at most HZ times a second (default 0: never)\n"
+            "  --lcm-url URL           LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
+            "  --help\n");
+}
+
+bool number(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    *out = strtod(s, &end);
+    return *s && !*end && *out >= lo && *out <= hi;
 }
 
 int parse(int argc, char **argv, Options &o)
 {
-    enum { FRAME_CH = 256, SEG_CH, DET_CH, NO_SEG, CAMERA };
+    enum { FRAME_CH = 256, SEG_CH, DET_CH, NO_SEG, CAMERA, STATS, REFINE, PERIOD, HALF, ROUT, DEVICE, VIDEO, IMAGES,
+           FPS, LOOP, PRELOAD, COUNT, FRATE };
     static const struct option longopts[] = {
         {"lut", required_argument, 0, 'l'},         {"calibration", required_argument, 0, 'c'},
         {"config", required_argument, 0, 'f'},      {"classes", required_argument, 0, 'k'},
         {"frame-channel", required_argument, 0, FRAME_CH}, {"segments-channel", required_argument, 0, SEG_CH},
         {"detections-channel", required_argument, 0, DET_CH}, {"no-segments", no_argument, 0, NO_SEG},
-        {"camera-id", required_argument, 0, CAMERA},
+        {"camera-id", required_argument, 0, CAMERA}, {"stats", required_argument, 0, STATS},
+        {"refine", no_argument, 0, REFINE},         {"refine-period", required_argument, 0, PERIOD},
+        {"refine-half-life", required_argument, 0, HALF}, {"refine-out", required_argument, 0, ROUT},
+        {"device", required_argument, 0, DEVICE},   {"video", required_argument, 0, VIDEO},
+        {"images", required_argument, 0, IMAGES},   {"fps", required_argument, 0, FPS},
+        {"loop", no_argument, 0, LOOP},             {"preload", required_argument, 0, PRELOAD},
+        {"count", required_argument, 0, COUNT},     {"frame-rate", required_argument, 0, FRATE},
         {"lcm-url", required_argument, 0, 'u'},     {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
-    for (int c; (c = getopt_long(argc, argv, "", longopts, nullptr)) != -1;) {
+    int sources = 0;
+    double v;
+    int idx = 0;
+    for (int c; (c = getopt_long(argc, argv, "", longopts, &idx)) != -1;) {
+        bool ok = true;
         switch (c) {
         case 'l': o.lut = optarg; break;
         case 'c': o.calibration = optarg; break;
         case 'f': o.config = optarg; break;
         case 'k': o.classes = optarg; break;
-        case FRAME_CH: o.frame_ch = optarg; break;
-        case SEG_CH: o.seg_ch = optarg; break;
-        case DET_CH: o.det_ch = optarg; break;
-        case NO_SEG: o.segments = false; break;
-        case CAMERA: o.camera_id = atoi(optarg); break;
+        case FRAME_CH: o.frame_ch = o.out.frame_ch = optarg; break;
+        case SEG_CH: o.out.seg_ch = optarg; break;
+        case DET_CH: o.out.det_ch = optarg; break;
+        case NO_SEG: o.out.segments = false; break;
+        case CAMERA: ok = number(optarg, 0, 32767, &v) && v == (int)v, o.camera_id = (int)v; break;
+        case STATS: o.stats = optarg; break;
+        case REFINE: o.refine = true; break;
+        case PERIOD: ok = number(optarg, 0.05, 86400, &o.ref.period); break;
+        case HALF: ok = number(optarg, 0, 1e9, &o.ref.half_life); break;
+        case ROUT: o.ref.out_prefix = optarg; break;
+        case DEVICE: o.cap.kind = xbv::CaptureSource::DEVICE, o.cap.source = optarg, sources++; break;
+        case VIDEO: o.cap.kind = xbv::CaptureSource::VIDEO, o.cap.source = optarg, sources++; break;
+        case IMAGES: o.cap.kind = xbv::CaptureSource::IMAGES, o.cap.source = optarg, sources++; break;
+        case FPS: ok = number(optarg, 0, 10000, &o.cap.fps); break;
+        case LOOP: o.cap.loop = true; break;
+        case PRELOAD: ok = number(optarg, 1, 1000, &v) && v == (int)v, o.cap.preload = (int)v; break;
+        case COUNT: ok = number(optarg, 1, 1e15, &v) && v == (long)v, o.count = (long)v; break;
+        case FRATE: ok = number(optarg, 0, 1000, &o.out.frame_rate); break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
         default: usage(stderr); return -1;
         }
+        if (!ok) {
+            fprintf(stderr, "vision: bad value '%s' for --%s\n", optarg, longopts[idx].name);
+            return -1;
+        }
     }
-    if (o.lut.empty() || o.calibration.empty()) {
+    o.capture = sources > 0;
+    if (o.lut.empty() || o.calibration.empty() || sources > 1) {
         usage(stderr);
+        return -1;
+    }
+    if (o.refine && o.stats.empty()) {
+        fprintf(stderr, "vision: --refine needs --stats (the class statistics of teach-colors --stats)\n");
+        return -1;
+    }
+    if (!o.capture && (o.cap.preload || o.count || o.out.frame_rate > 0 || o.cap.loop)) {
+        fprintf(stderr, "vision: --preload, --count, --frame-rate and --loop need a capture source\n");
+        return -1;
+    }
+    if (o.cap.preload && o.cap.kind != xbv::CaptureSource::IMAGES) {
+        fprintf(stderr, "vision: --preload needs --images\n");
         return -1;
     }
     return 0;
@@ -109,38 +184,96 @@ std::vector<cv::Point2d> field_polygon(const xb_camera_model_t &cam, const xb_fi
 
 struct Vision {
     xb_proc_t proc;
-    std::unique_ptr<xbv::Pipeline> pipe;
     Options opt;
-    xb_seq_t frame_seq{};
-    int64_t seg_seq = 0, det_seq = 0;
+    std::unique_ptr<xbv::VisionLoop> loop;
+    xbv::CaptureThread cap;
+    xb_seq_t frame_seq{}, capture_seq{};
+    long frames = 0;
 };
 
-void on_frame(const lcm_recv_buf_t *, const char *, const xb_frame_t *msg, void *user)
+void on_frame(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
     Vision *v = static_cast<Vision *>(user);
-    if (v->opt.camera_id >= 0 && msg->camera_id != v->opt.camera_id)
-        return; /* another camera's frame: its own vision process handles it */
-    xb_proc_seq(&v->proc, &v->frame_seq, msg->seq);
-    std::string err;
-    if (!v->pipe->process_frame(*msg, err)) {
-        xb_proc_bad_input(&v->proc, "%s", err.c_str());
+    xb_frame_t f;
+    const char *why;
+    if (xbv_frame_view(rbuf->data, (int)rbuf->data_size, &f, &why)) {
+        xb_proc_bad_input(&v->proc, "%s: %s", channel, why);
         return;
     }
-    int64_t now = xb_now_utime();
-    if (v->opt.segments) {
-        xb_segments_t seg{};
-        v->pipe->fill_segments(*msg, &seg);
-        seg.utime = now;
-        seg.seq = v->seg_seq++;
-        xb_segments_t_publish(v->proc.lcm, v->opt.seg_ch.c_str(), &seg);
-        v->proc.messages_out++;
+    if (v->opt.camera_id >= 0 && f.camera_id != v->opt.camera_id)
+        return; /* another camera's frame: its own vision process handles it */
+    xb_proc_seq(&v->proc, &v->frame_seq, f.seq);
+    std::string err;
+    if (!v->loop->frame(f, err))
+        xb_proc_bad_input(&v->proc, "%s", err.c_str());
+}
+
+int64_t mono_us() { return xbv::capture_mono_us(); }
+
+/* Capture mode: the newest captured frame through the loop; its handling
+ * time goes into PROC_STATUS's loop time like an LCM handler's, and frames
+ * the capture thread had to overwrite show up as sequence gaps. */
+void on_capture(void *ctx, int)
+{
+    Vision *v = static_cast<Vision *>(ctx);
+    int64_t t0 = mono_us();
+    std::string err;
+    const xbv::CapturedFrame *c = v->cap.take(err);
+    if (!err.empty())
+        xb_proc_bad_input(&v->proc, "%s", err.c_str());
+    if (c && (!v->opt.count || v->frames < v->opt.count)) {
+        const cv::Mat &m = c->bgr;
+        xb_frame_t f{};
+        f.utime = xb_now_utime() - (mono_us() - c->mono_us);
+        f.seq = c->index;
+        f.camera_id = (int16_t)std::max(v->opt.camera_id, 0);
+        f.width = m.cols;
+        f.height = m.rows;
+        f.stride = (int32_t)m.step;
+        f.pixel_format = XB_FRAME_T_PIXEL_BGR8;
+        f.size = (int32_t)(m.step * m.rows);
+        f.data = m.data;
+        xb_proc_seq(&v->proc, &v->capture_seq, c->index);
+        if (!v->loop->frame(f, err))
+            xb_proc_bad_input(&v->proc, "%s", err.c_str());
+        v->loop->maybe_publish_frame(f);
+        v->frames++;
+        /* xb_proc times only LCM handlers: account this one the same way. */
+        double busy = (mono_us() - t0) * 1e-6;
+        v->proc.busy_sum += busy;
+        v->proc.busy_max = std::max(v->proc.busy_max, busy);
     }
-    xb_detections_t det{};
-    v->pipe->fill_detections(*msg, &det);
-    det.utime = now;
-    det.seq = v->det_seq++;
-    xb_detections_t_publish(v->proc.lcm, v->opt.det_ch.c_str(), &det);
-    v->proc.messages_out++;
+    if (v->cap.done() || (v->opt.count && v->frames >= v->opt.count))
+        xb_proc_stop();
+}
+
+std::unique_ptr<xbv::Pipeline> make_pipeline(const Options &o)
+{
+    char err[256];
+    xbv_lut_t lut;
+    if (xbv_lut_load(&lut, o.lut.c_str(), err, sizeof err)) {
+        fprintf(stderr, "vision: %s\n", err);
+        return nullptr;
+    }
+    xb_camera_model_t cam;
+    if (xb_camera_read_yaml(o.calibration.c_str(), &cam, err, sizeof err)) {
+        fprintf(stderr, "vision: %s\n", err);
+        xbv_lut_free(&lut);
+        return nullptr;
+    }
+    std::string cfg = o.config.empty() ? std::string(xb_config_dir()) + "/field-ssl2008.cfg" : o.config;
+    xb_field_params_t field;
+    xb_camera_params_t cp;
+    xbv::PipelineOptions po;
+    bool ok = xb_load_field_params(cfg.c_str(), &field, &cp, err, sizeof err) == 0;
+    if (!ok)
+        fprintf(stderr, "vision: %s\n", err);
+    if (!ok || (!o.classes.empty() && !(po.class_mask = class_mask(o.classes)))) {
+        xbv_lut_free(&lut);
+        return nullptr;
+    }
+    po.boundary = field_polygon(cam, field);
+    return std::make_unique<xbv::Pipeline>(cam, lut, po);
 }
 } // namespace
 
@@ -149,36 +282,44 @@ int main(int argc, char **argv)
     Vision v;
     if (parse(argc, argv, v.opt))
         return 2;
-    char err[256];
-    xbv_lut_t lut;
-    if (xbv_lut_load(&lut, v.opt.lut.c_str(), err, sizeof err)) {
-        fprintf(stderr, "vision: %s\n", err);
+    /* Frames are megabytes: keep freed buffers (LCM's reassembly, OpenCV's conversions) in the
+     * heap instead of mapping and faulting in fresh pages for every frame. */
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    std::unique_ptr<xbv::Pipeline> pipe = make_pipeline(v.opt);
+    if (!pipe)
+        return 1;
+    xbv::ColourModel taught;
+    std::string err;
+    if (v.opt.refine && !taught.load(v.opt.stats, err)) {
+        fprintf(stderr, "vision: %s\n", err.c_str());
         return 1;
     }
-    xb_camera_model_t cam;
-    if (xb_camera_read_yaml(v.opt.calibration.c_str(), &cam, err, sizeof err)) {
-        fprintf(stderr, "vision: %s\n", err);
+    if (v.opt.capture && !v.cap.start(v.opt.cap, err)) {
+        fprintf(stderr, "vision: %s\n", err.c_str());
         return 1;
     }
-    std::string cfg = v.opt.config.empty() ? std::string(xb_config_dir()) + "/field-ssl2008.cfg" : v.opt.config;
-    xb_field_params_t field;
-    xb_camera_params_t cp;
-    if (xb_load_field_params(cfg.c_str(), &field, &cp, err, sizeof err)) {
-        fprintf(stderr, "vision: %s\n", err);
-        return 1;
-    }
-    xbv::PipelineOptions po;
-    if (!v.opt.classes.empty() && !(po.class_mask = class_mask(v.opt.classes)))
-        return 2;
-    po.boundary = field_polygon(cam, field);
-    v.pipe = std::make_unique<xbv::Pipeline>(cam, lut, po);
     if (xb_proc_init(&v.proc, "vision", v.opt.url.empty() ? nullptr : v.opt.url.c_str()))
         return 1;
-    xb_frame_t_subscription_t *sub = xb_frame_t_subscribe(v.proc.lcm, v.opt.frame_ch.c_str(), on_frame, &v);
-    /* The newest frame wins: a slow moment drops old frames instead of queueing them. */
-    xb_frame_t_subscription_set_queue_capacity(sub, 2);
+    v.loop = std::make_unique<xbv::VisionLoop>(&v.proc, std::move(pipe), v.opt.out);
+    if (v.opt.refine)
+        v.loop->enable_refine(taught, v.opt.ref);
+    lcm_subscription_t *sub = nullptr;
+    if (v.opt.capture) {
+        xb_proc_watch_fd(&v.proc, v.cap.fd(), on_capture, &v);
+    } else {
+        /* A raw subscription: the frame is decoded in place (xbv_frame_view.h), not copied.
+         * The newest frame wins: a slow moment drops old frames instead of queueing them. */
+        sub = lcm_subscribe(v.proc.lcm, v.opt.frame_ch.c_str(), on_frame, &v);
+        lcm_subscription_set_queue_capacity(sub, 2);
+    }
     int rc = xb_proc_run(&v.proc);
-    xb_frame_t_unsubscribe(v.proc.lcm, sub); /* outside any handler, as LCM 1.3.1 needs */
+    if (sub)
+        lcm_unsubscribe(v.proc.lcm, sub); /* outside any handler, as LCM 1.3.1 needs */
+    v.cap.stop();
+    if (v.opt.capture && v.cap.dropped())
+        fprintf(stderr, "vision: %lld captured frames dropped (processing was behind)\n", (long long)v.cap.dropped());
+    xb_proc_publish_status(&v.proc, xb_now_utime());
     xb_proc_destroy(&v.proc);
     return rc ? 1 : 0;
 }

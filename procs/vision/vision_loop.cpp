@@ -1,0 +1,103 @@
+/* Publishing and online refinement of vision_loop.hpp. */
+#include "vision_loop.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace xbv {
+
+VisionLoop::VisionLoop(xb_proc_t *proc, std::unique_ptr<Pipeline> pipe, const VisionOutputs &out)
+    : proc_(proc), pipe_(std::move(pipe)), out_(out)
+{
+}
+
+void VisionLoop::enable_refine(const ColourModel &taught, const OnlineRefine &r)
+{
+    refiner_ = std::make_unique<Refiner>(pipe_->camera(), taught);
+    ref_opt_ = r;
+}
+
+bool VisionLoop::frame(const xb_frame_t &f, std::string &err)
+{
+    if (!pipe_->process_frame(f, err))
+        return false;
+    publish_results(f);
+    refine_after(f.utime);
+    return true;
+}
+
+void VisionLoop::publish_results(const xb_frame_t &f)
+{
+    int64_t now = xb_now_utime();
+    if (out_.segments) {
+        xb_segments_t seg{};
+        pipe_->fill_segments(f, &seg);
+        seg.utime = now;
+        seg.seq = seg_seq_++;
+        xb_segments_t_publish(proc_->lcm, out_.seg_ch.c_str(), &seg);
+        proc_->messages_out++;
+    }
+    xb_detections_t det{};
+    pipe_->fill_detections(f, &det);
+    det.utime = now;
+    det.seq = det_seq_++;
+    xb_detections_t_publish(proc_->lcm, out_.det_ch.c_str(), &det);
+    proc_->messages_out++;
+}
+
+void VisionLoop::refine_after(int64_t utime)
+{
+    if (!refiner_)
+        return;
+    const Pipeline::Image &img = pipe_->image();
+    refiner_->collect(img.data, img.stride, img.order, pipe_->result(), utime);
+    const int64_t period = (int64_t)(ref_opt_.period * 1e6);
+    if (next_rebuild_ == 0) {
+        last_rebuild_ = utime;
+        next_rebuild_ = utime + period;
+        return;
+    }
+    /* Time running backwards (a replay starting again) rebuilds and starts the schedule anew. */
+    if (utime < next_rebuild_ && utime >= last_rebuild_)
+        return;
+    ColourModel m = refiner_->model();
+    xbv_lut_t lut;
+    if (xbv_lut_init(&lut, pipe_->lut_bits()))
+        return;
+    m.build_lut(&lut);
+    pipe_->set_lut(lut);
+    refiner_->set_current(m);
+    if (ref_opt_.half_life > 0) {
+        double dt = std::min(std::max((utime - last_rebuild_) * 1e-6, 0.0), 10 * ref_opt_.period);
+        refiner_->decay(std::pow(0.5, dt / ref_opt_.half_life));
+    }
+    rebuilds_++;
+    if (!ref_opt_.out_prefix.empty()) {
+        char cerr[256];
+        std::string err;
+        if (xbv_lut_save(&lut, (ref_opt_.out_prefix + ".lut").c_str(), cerr, sizeof cerr))
+            xb_proc_bad_input(proc_, "refine: %s", cerr);
+        else if (!m.save(ref_opt_.out_prefix + ".yaml", err))
+            xb_proc_bad_input(proc_, "refine: %s", err.c_str());
+    }
+    xbv_lut_free(&lut);
+    last_rebuild_ = utime;
+    next_rebuild_ = utime + period;
+}
+
+void VisionLoop::maybe_publish_frame(const xb_frame_t &f)
+{
+    if (!(out_.frame_rate > 0))
+        return;
+    if (f.utime + (int64_t)2e6 < next_frame_out_)
+        next_frame_out_ = f.utime; /* the clock went back */
+    if (f.utime < next_frame_out_)
+        return;
+    xb_frame_t m = f;
+    m.seq = frame_seq_++;
+    xb_frame_t_publish(proc_->lcm, out_.frame_ch.c_str(), &m);
+    proc_->messages_out++;
+    next_frame_out_ = f.utime + (int64_t)(1e6 / out_.frame_rate);
+}
+
+} // namespace xbv

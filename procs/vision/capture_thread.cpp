@@ -15,6 +15,21 @@ int64_t capture_mono_us()
         .count();
 }
 
+xb_frame_t frame_message(const CapturedFrame &c, int camera_id, int64_t now_utime)
+{
+    const cv::Mat &m = c.bgr;
+    xb_frame_t f{};
+    f.utime = now_utime - (capture_mono_us() - c.mono_us);
+    f.camera_id = (int16_t)camera_id;
+    f.width = m.cols;
+    f.height = m.rows;
+    f.stride = (int32_t)m.step;
+    f.pixel_format = XB_FRAME_T_PIXEL_BGR8;
+    f.size = (int32_t)(m.step * m.rows);
+    f.data = m.data;
+    return f;
+}
+
 bool CaptureThread::start(const CaptureOptions &o, std::string &err)
 {
     opt_ = o;

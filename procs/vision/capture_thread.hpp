@@ -12,6 +12,7 @@
 
 #include "capture_ring.hpp"
 #include "capture_source.hpp"
+#include "xb_frame_t.h"
 
 namespace xbv {
 
@@ -51,6 +52,11 @@ class CaptureThread {
 
 /* CLOCK_MONOTONIC, microseconds (the capture times of CapturedFrame). */
 int64_t capture_mono_us();
+
+/* A captured frame as a BGR8 xb_frame_t pointing at its pixels (no copy);
+ * the monotonic capture time becomes a wall-clock utime at now_utime, so a
+ * clock step cannot reorder frames.  seq is the caller's. */
+xb_frame_t frame_message(const CapturedFrame &c, int camera_id, int64_t now_utime);
 
 } // namespace xbv
 #endif

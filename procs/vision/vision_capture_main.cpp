@@ -10,7 +10,6 @@
 #include <string>
 
 #include "capture_thread.hpp"
-#include "xb_frame_t.h"
 #include "xb_proc.h"
 
 namespace {
@@ -84,18 +83,8 @@ struct Capture {
 
 void publish(Capture *c, const xbv::CapturedFrame &f)
 {
-    const cv::Mat &m = f.bgr;
-    xb_frame_t msg{};
-    /* Monotonic capture time -> wall-clock utime, so a clock step cannot reorder frames. */
-    msg.utime = xb_now_utime() - (xbv::capture_mono_us() - f.mono_us);
+    xb_frame_t msg = xbv::frame_message(f, c->opt.camera_id, xb_now_utime());
     msg.seq = c->seq++;
-    msg.camera_id = (int16_t)c->opt.camera_id;
-    msg.width = m.cols;
-    msg.height = m.rows;
-    msg.stride = (int32_t)m.step;
-    msg.pixel_format = XB_FRAME_T_PIXEL_BGR8;
-    msg.size = (int32_t)(m.step * m.rows);
-    msg.data = m.data;
     xb_frame_t_publish(c->proc.lcm, c->opt.channel.c_str(), &msg);
     c->proc.messages_out++;
     c->published++;

@@ -222,17 +222,8 @@ void on_capture(void *ctx, int)
     if (!err.empty())
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
     if (c && (!v->opt.count || v->frames < v->opt.count)) {
-        const cv::Mat &m = c->bgr;
-        xb_frame_t f{};
-        f.utime = xb_now_utime() - (mono_us() - c->mono_us);
+        xb_frame_t f = xbv::frame_message(*c, std::max(v->opt.camera_id, 0), xb_now_utime());
         f.seq = c->index;
-        f.camera_id = (int16_t)std::max(v->opt.camera_id, 0);
-        f.width = m.cols;
-        f.height = m.rows;
-        f.stride = (int32_t)m.step;
-        f.pixel_format = XB_FRAME_T_PIXEL_BGR8;
-        f.size = (int32_t)(m.step * m.rows);
-        f.data = m.data;
         xb_proc_seq(&v->proc, &v->capture_seq, c->index);
         if (!v->loop->frame(f, err))
             xb_proc_bad_input(&v->proc, "%s", err.c_str());

@@ -73,10 +73,26 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
 
 void Pipeline::fold_unsegmented()
 {
+    /* The carpet's colour, the mean of its cells, seeds the NONE box the classifier skips. */
+    double seed[3] = {0, 0, 0}, n = 0;
+    for (size_t i = 0; i < lut_.size; i++)
+        if (lut_.table[i] == XB_CLASS_CARPET) {
+            double rgb[3];
+            xbv_lut_cell_rgb(&lut_, i, rgb);
+            for (int k = 0; k < 3; k++)
+                seed[k] += rgb[k];
+            n++;
+        }
     /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
     for (size_t i = 0; i < lut_.size; i++)
         if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
             lut_.table[i] = XBV_LUT_NONE;
+    lut_.box_valid = 0;
+    if (n > 0) {
+        for (int k = 0; k < 3; k++)
+            seed[k] /= n;
+        xbv_lut_set_none_box(&lut_, seed);
+    }
 }
 
 void Pipeline::set_lut(const xbv_lut_t &lut)

@@ -40,6 +40,9 @@ void xbv_jersey_params_default(xbv_jersey_params_t *p, double s_top, double s_ba
 
 static int in_range(double a, double lo, double hi) { return a >= lo && a <= hi; }
 
+/* Squared distance: the hot loops compare against squared limits (libm's hypot is slow). */
+static double dist2(double dx, double dy) { return dx * dx + dy * dy; }
+
 /* Residual of the best rotation of the model markers roles[] onto cands[]
  * (2-D Procrustes): with S = sum of dot and C = sum of cross products the
  * best angle is atan2(C, S) and the squared residual sum |p|^2 + |m|^2 - 2|(S, C)|,
@@ -60,7 +63,8 @@ static double fit(const cand_t *c, const int *roles, int n, double *sd_out, doub
 }
 
 typedef struct {
-    double rms, phi;
+    double rms;
+    double sd, sc; /* sums of the best rotation: angle atan2(sc, sd) */
     int n;
     int idx[4];   /* candidate of each chosen marker */
     int roles[4]; /* its place on the jersey */
@@ -95,7 +99,8 @@ static void search(const cand_t *c, int nc, int k, match_t *best)
             double sd, sc, rms = fit(sel, roles, k, &sd, &sc);
             if (rms < best->rms) {
                 best->rms = rms;
-                best->phi = atan2(sc, sd);
+                best->sd = sd;
+                best->sc = sc;
                 best->n = k;
                 memcpy(best->idx, idx, sizeof idx);
                 memcpy(best->roles, roles, sizeof roles);
@@ -110,7 +115,7 @@ static const xbv_robot_t *previous(const xbv_jersey_state_t *st, int team, doubl
     double bd = maxd;
     for (int i = 0; i < st->num_prev; i++) {
         const xbv_robot_t *r = &st->prev[i];
-        double d = hypot(r->x - x, r->y - y);
+        double d = sqrt(dist2(r->x - x, r->y - y));
         if (r->team == team && d <= bd) {
             bd = d;
             best = r;
@@ -161,7 +166,7 @@ static int resolve(const xbv_jersey_params_t *p, const xbv_jersey_state_t *st, c
             return -1;
         int missing = 0xf & ~seen;
         r->id = id | (prev->id & missing);
-        r->phi = best.phi;
+        r->phi = atan2(best.sc, best.sd);
         r->reconstructed = 1;
         r->streak = prev->streak + 1;
         r->confidence = 0.7;
@@ -189,7 +194,7 @@ typedef struct {
 static int add_piece(marker_t *m, int nm, int max, const xbv_region_t *g, double x, double y, double merge)
 {
     int k = 0;
-    while (k < nm && !(m[k].cls == g->cls && hypot(m[k].x - x, m[k].y - y) < merge))
+    while (k < nm && !(m[k].cls == g->cls && dist2(m[k].x - x, m[k].y - y) < merge * merge))
         k++;
     if (k == nm) {
         if (nm < max)
@@ -216,7 +221,7 @@ static int near_any(const gather_t *q, const xbv_region_t *g)
     if (!q->near)
         return 1;
     for (int k = 0; k < q->n_near; k++)
-        if (hypot(g->cx - q->near[k].px, g->cy - q->near[k].py) <= q->near_px)
+        if (dist2(g->cx - q->near[k].px, g->cy - q->near[k].py) <= q->near_px * q->near_px)
             return 1;
     return 0;
 }
@@ -274,8 +279,8 @@ int xbv_find_robots(const xbv_jersey_params_t *p, xbv_jersey_state_t *st, const 
         cand_t c[MAX_CAND];
         int nc = 0;
         for (int k = 0; k < nb && nc < MAX_CAND; k++) {
-            double dx = bits[k].x - r.x, dy = bits[k].y - r.y, d = hypot(dx, dy);
-            if (in_range(d, p->marker_dist_min, p->marker_dist_max))
+            double dx = bits[k].x - r.x, dy = bits[k].y - r.y, d2 = dist2(dx, dy);
+            if (in_range(d2, p->marker_dist_min * p->marker_dist_min, p->marker_dist_max * p->marker_dist_max))
                 c[nc++] = (cand_t){dx, dy, bits[k].cls == XB_CLASS_GREEN};
         }
         if (resolve(p, st, c, nc, &r) == 0)
@@ -302,7 +307,7 @@ static int on_robot(const xbv_jersey_params_t *p, const xbv_region_t *reg, size_
         const xbv_region_t *g = &reg[i];
         if ((g->cls == XB_CLASS_YELLOW || g->cls == XB_CLASS_BLUE) &&
             in_range(g->area, p->team_area_min, p->team_area_max) &&
-            hypot(g->cx - ball->cx, g->cy - ball->cy) < p->ball_robot_exclusion)
+            dist2(g->cx - ball->cx, g->cy - ball->cy) < p->ball_robot_exclusion * p->ball_robot_exclusion)
             return 1;
     }
     return 0;

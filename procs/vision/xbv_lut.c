@@ -29,6 +29,52 @@ void xbv_lut_free(xbv_lut_t *lut)
     memset(lut, 0, sizeof *lut);
 }
 
+/* 1 if every cell of the box [lo, hi] (cell coordinates, R G B) is NONE. */
+static int box_none(const xbv_lut_t *lut, const int lo[3], const int hi[3])
+{
+    int b = lut->bits;
+    for (int r = lo[0]; r <= hi[0]; r++)
+        for (int g = lo[1]; g <= hi[1]; g++)
+            for (int c = lo[2]; c <= hi[2]; c++)
+                if (lut->table[((size_t)r << (2 * b)) | ((size_t)g << b) | (size_t)c] != XBV_LUT_NONE)
+                    return 0;
+    return 1;
+}
+
+int xbv_lut_set_none_box(xbv_lut_t *lut, const double seed[3])
+{
+    int n = 1 << lut->bits, s = 8 - lut->bits, lo[3], hi[3];
+    lut->box_valid = 0;
+    for (int k = 0; k < 3; k++) {
+        if (!(seed[k] >= 0 && seed[k] <= 255))
+            return 0;
+        lo[k] = hi[k] = (int)seed[k] >> s;
+    }
+    if (!box_none(lut, lo, hi))
+        return 0;
+    for (int grown = 1; grown;) {
+        grown = 0;
+        for (int side = 0; side < 6; side++) {
+            int k = side / 2, slab_lo[3], slab_hi[3];
+            for (int j = 0; j < 3; j++)
+                slab_lo[j] = lo[j], slab_hi[j] = hi[j];
+            if (side % 2 ? hi[k] + 1 >= n : lo[k] == 0)
+                continue;
+            slab_lo[k] = slab_hi[k] = side % 2 ? hi[k] + 1 : lo[k] - 1;
+            if (box_none(lut, slab_lo, slab_hi)) {
+                (side % 2 ? hi : lo)[k] = slab_lo[k];
+                grown = 1;
+            }
+        }
+    }
+    for (int k = 0; k < 3; k++) {
+        lut->box_lo[k] = (uint8_t)(lo[k] << s);
+        lut->box_hi[k] = (uint8_t)((hi[k] << s) | ((1 << s) - 1));
+    }
+    lut->box_valid = 1;
+    return 1;
+}
+
 void xbv_lut_cell_rgb(const xbv_lut_t *lut, size_t index, double rgb[3])
 {
     int b = lut->bits;

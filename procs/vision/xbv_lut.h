@@ -21,6 +21,12 @@ typedef struct {
     int bits;
     size_t size;       /* 2^(3*bits) */
     uint8_t *table;
+    /* A box of colours every cell of which is NONE (xbv_lut_set_none_box):
+     * the classifier gives NONE to a block of pixels inside it without
+     * looking them up.  Whoever changes the table afterwards must set the
+     * box again or clear box_valid. */
+    int box_valid;
+    uint8_t box_lo[3], box_hi[3]; /* R, G, B grey levels, inclusive */
 } xbv_lut_t;
 
 /* 0, or -1 on bad bits / no memory.  Every entry starts as NONE. */
@@ -32,6 +38,11 @@ static inline size_t xbv_lut_index(const xbv_lut_t *lut, unsigned r, unsigned g,
     int s = 8 - lut->bits;
     return ((size_t)(r >> s) << (2 * lut->bits)) | ((size_t)(g >> s) << lut->bits) | (b >> s);
 }
+/* Grows the largest NONE box it can (greedily, a cell slab at a time on
+ * each side) around the cell of colour seed (R, G, B), typically the
+ * carpet's: 1 if there is one, 0 if the seed's cell is not NONE (no box). */
+int xbv_lut_set_none_box(xbv_lut_t *lut, const double seed[3]);
+
 /* Centre of a LUT cell in RGB (the colour the cell is classified as). */
 void xbv_lut_cell_rgb(const xbv_lut_t *lut, size_t index, double rgb[3]);
 

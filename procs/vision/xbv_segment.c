@@ -18,7 +18,8 @@ int xbv_seg_init(xbv_seg_t *s, int max_width, int max_height, size_t max_runs, s
     s->runs = malloc(max_runs * sizeof *s->runs);
     s->regions = malloc(max_regions * sizeof *s->regions);
     s->row = calloc((size_t)max_width + 16, 1);
-    if (!s->runs || !s->regions || !s->row) {
+    s->pure = calloc(XBV_PURE_WORDS(max_width), sizeof *s->pure);
+    if (!s->runs || !s->regions || !s->row || !s->pure) {
         xbv_seg_free(s);
         return -1;
     }
@@ -30,6 +31,7 @@ void xbv_seg_free(xbv_seg_t *s)
     free(s->runs);
     free(s->regions);
     free(s->row);
+    free(s->pure);
     memset(s, 0, sizeof *s);
 }
 
@@ -67,24 +69,37 @@ static void join_rows(xbv_run_t *runs, size_t prev, size_t cur, size_t end)
     }
 }
 
-/* Cuts one row of class bytes into runs; returns the new run count. */
-static size_t row_runs(xbv_seg_t *s, const uint8_t *c, int w, int y, uint32_t mask, size_t n)
+/* 1 if block x/32 (x a multiple of 32) is known to be all NONE. */
+static inline int pure_block(const uint64_t *pure, int x) { return pure && ((pure[x >> 11] >> ((x >> 5) & 63)) & 1); }
+
+/* Cuts one row of class bytes into runs; returns the new run count.  pure
+ * (may be NULL): blocks of 32 known to be NONE (xbv_classify_row_prepared). */
+static size_t row_runs(xbv_seg_t *s, const uint8_t *c, const uint64_t *pure, int w, int y, uint32_t mask, size_t n)
 {
     int x = 0;
     while (x < w) {
         uint8_t k = c[x];
         int start = x;
-        /* Skip ahead 8 bytes at a time while the class does not change. */
+        /* Skip ahead a known-NONE block, or 8 bytes at a time to the first that differs (little endian). */
         uint64_t rep = 0x0101010101010101ull * k;
-        while (x + 8 <= w) {
+        for (;;) {
+            if (k == XBV_LUT_NONE && !(x & 31) && pure_block(pure, x)) {
+                x += 32;
+                continue;
+            }
+            if (x + 8 > w) {
+                while (x < w && c[x] == k)
+                    x++;
+                break;
+            }
             uint64_t v;
             memcpy(&v, c + x, 8);
-            if (v != rep)
+            if (v != rep) {
+                x += __builtin_ctzll(v ^ rep) >> 3;
                 break;
-            x += 8;
+            }
+            x += 8 - (x & 7); /* to the next multiple of 8, so the steps reach block starts */
         }
-        while (x < w && c[x] == k)
-            x++;
         if (k < 32 && ((mask >> k) & 1)) {
             if (n >= s->max_runs) {
                 s->overflow = 1;
@@ -115,7 +130,7 @@ int xbv_seg_runs_classes(xbv_seg_t *s, const uint8_t *cls, int w, int h, size_t 
     s->overflow = 0;
     for (int y = 0; y < h; y++) {
         size_t cur = n;
-        n = row_runs(s, cls + (size_t)y * stride, w, y, mask, n);
+        n = row_runs(s, cls + (size_t)y * stride, NULL, w, y, mask, n);
         join_rows(s->runs, prev, cur, n);
         prev = cur;
     }
@@ -130,16 +145,12 @@ int xbv_seg_runs_rgb(xbv_seg_t *s, const xbv_lut_t *lut, const uint8_t *img, int
         return -1;
     size_t n = 0, prev = 0;
     s->overflow = 0;
-    const int ahead = 4; /* rows: enough to hide the memory latency of a fresh frame behind the work on this one */
+    xbv_classifier_t cl;
+    xbv_classifier_prepare(&cl, lut, order);
     for (int y = 0; y < h; y++) {
-        if (y + ahead < h) {
-            const char *next = (const char *)img + (size_t)(y + ahead) * stride;
-            for (size_t off = 0; off < (size_t)w * 3; off += 64)
-                __builtin_prefetch(next + off);
-        }
-        xbv_classify_row(lut, img + (size_t)y * stride, w, order, s->row);
+        xbv_classify_row_prepared(&cl, img + (size_t)y * stride, w, s->row, s->pure);
         size_t cur = n;
-        n = row_runs(s, s->row, w, y, mask, n);
+        n = row_runs(s, s->row, s->pure, w, y, mask, n);
         join_rows(s->runs, prev, cur, n);
         prev = cur;
     }

@@ -41,6 +41,7 @@ typedef struct {
     size_t num_regions;
     int overflow;        /* runs or regions beyond the capacity were dropped */
     uint8_t *row;        /* class row buffer, max_width + 16 */
+    uint64_t *pure;      /* blocks of the row known to be NONE (xbv_classify.h) */
 } xbv_seg_t;
 
 /* 0, or -1 on bad sizes / no memory. */

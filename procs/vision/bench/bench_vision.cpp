@@ -4,8 +4,14 @@
  * OpenCV reference (cv::LUT quantisation, the class image, then
  * cv::connectedComponentsWithStats per class).  Frames come from a pool
  * larger than the last-level cache, each used once per pass, so every frame
- * arrives in memory the cache has not seen recently. */
+ * arrives in memory the cache has not seen recently.  memcpy and the
+ * pipeline each have a pool of their own and take turns frame by frame
+ * (three passes), so a change in the machine's load hits both alike; times
+ * are the thread's CPU time (a preempted frame does not count the other
+ * job's time) and, beside them, wall time. */
 #include <opencv2/imgproc.hpp>
+
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -42,16 +48,27 @@ Stats stats(std::vector<double> v)
     return {v[v.size() / 2], v[std::min(v.size() - 1, (size_t)(0.95 * (v.size() - 1) + 0.5))], sum / v.size()};
 }
 
-template <class F> std::vector<double> time_each(size_t first, size_t count, size_t pool, F f)
+double thread_cpu_ms()
 {
-    std::vector<double> ms;
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+struct Times {
+    std::vector<double> cpu, wall; /* ms per call */
+};
+
+template <class F> void time_each(size_t first, size_t count, size_t pool, Times &t, F f)
+{
     for (size_t k = 0; k < count; k++) {
         size_t i = (first + k) % pool;
-        auto t0 = Clock::now();
+        auto w0 = Clock::now();
+        double c0 = thread_cpu_ms();
         f(i);
-        ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        t.cpu.push_back(thread_cpu_ms() - c0);
+        t.wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - w0).count());
     }
-    return ms;
 }
 
 /* The OpenCV reference: quantise with cv::LUT, gather the class image, one
@@ -95,39 +112,52 @@ void bench_size(int w, int h)
     std::mt19937 rng(1234);
     for (int k = 0; k < 16; k++)
         distinct.push_back(world.render(random_scene(rng, 8, 0.0, 3.0, true)));
-    std::vector<uint8_t *> frames(pool);
+    std::vector<uint8_t *> frames(pool), copy_src(pool); /* the pipeline's pool, memcpy's pool */
     for (size_t i = 0; i < pool; i++) {
         frames[i] = static_cast<uint8_t *>(aligned_alloc(64, frame));
+        copy_src[i] = static_cast<uint8_t *>(aligned_alloc(64, frame));
         std::memcpy(frames[i], distinct[i % distinct.size()].data(), frame);
+        std::memcpy(copy_src[i], distinct[i % distinct.size()].data(), frame);
     }
     std::vector<uint8_t> dst(frame);
-    /* Pass 1: memcpy; pass 2: ours; pass 3: OpenCV on frames touched longest ago. */
-    std::vector<double> t_copy = time_each(0, pool, pool, [&](size_t i) { std::memcpy(dst.data(), frames[i], frame); });
+    Times t_copy, t_ours, t_cached;
     long robots = 0, balls = 0;
-    std::vector<double> t_ours = time_each(0, pool, pool, [&](size_t i) {
+    auto ours = [&](const uint8_t *img) {
         pipe.reset_tracking();
-        const xbv::Result &r = pipe.process_rgb(frames[i], (size_t)w * 3, XBV_RGB);
+        const xbv::Result &r = pipe.process_rgb(img, (size_t)w * 3, XBV_RGB);
         robots += (long)r.robots.size();
         balls += r.has_ball;
-    });
+    };
+    for (size_t k = 0; k < 3 * pool; k++) {
+        time_each(k, 1, pool, t_copy, [&](size_t i) { std::memcpy(dst.data(), copy_src[i], frame); });
+        time_each(k, 1, pool, t_ours, [&](size_t i) { ours(frames[i]); });
+    }
+    time_each(0, 50, pool, t_cached, [&](size_t) { ours(distinct[0].data()); });
     cv::Mat q, cls;
     long comps = 0;
+    Times t_ref;
     size_t nref = std::min<size_t>(pool / 4, w > 1000 ? 10 : 30);
-    std::vector<double> t_ref = time_each(0, nref, pool, [&](size_t i) {
+    time_each(0, nref, pool, t_ref, [&](size_t i) {
         comps += opencv_reference(cv::Mat(h, w, CV_8UC3, frames[i]), lut_ref, opt.class_mask, q, cls);
     });
-    Stats c = stats(t_copy), o = stats(t_ours), r = stats(t_ref);
-    printf("%dx%d, 16 robots + ball, pool of %zu frames (%.0f MB > LLC %.0f MB), single thread\n", w, h, pool,
-           pool * frame / 1e6, llc_bytes() / 1e6);
-    printf("  memcpy of one frame           median %7.3f ms  p95 %7.3f ms\n", c.median, c.p95);
-    printf("  classify+segment+jersey+ball  median %7.3f ms  p95 %7.3f ms  %7.0f fps  = %.2fx memcpy (target <= 3x)\n",
-           o.median, o.p95, 1000.0 / o.mean, o.median / c.median);
-    printf("  OpenCV reference (%zu frames)  median %7.3f ms  p95 %7.3f ms  %7.0f fps  = %.0fx memcpy\n", nref, r.median,
-           r.p95, 1000.0 / r.mean, r.median / c.median);
-    printf("  found per frame: %.2f robots, %.2f balls; OpenCV components per frame %.0f\n", (double)robots / pool,
-           (double)balls / pool, (double)comps / nref);
-    for (uint8_t *f : frames)
-        free(f);
+    Stats c = stats(t_copy.cpu), o = stats(t_ours.cpu), r = stats(t_ref.cpu), cw = stats(t_copy.wall),
+          ow = stats(t_ours.wall), k = stats(t_cached.cpu);
+    printf("%dx%d, 16 robots + ball, two pools of %zu frames (%.0f MB each > LLC %.0f MB), single thread, 3 passes\n",
+           w, h, pool, pool * frame / 1e6, llc_bytes() / 1e6);
+    printf("  memcpy of one frame           cpu median %7.3f ms  p95 %7.3f ms   wall median %7.3f ms\n", c.median,
+           c.p95, cw.median);
+    printf("  classify+segment+jersey+ball  cpu median %7.3f ms  p95 %7.3f ms   wall median %7.3f ms  %6.0f fps"
+           "  = %.2fx memcpy (goal <= %.1fx)\n",
+           o.median, o.p95, ow.median, 1000.0 / o.mean, o.median / c.median, w > 1000 ? 1.2 : 1.5);
+    printf("  the same on one frame in cache cpu median %7.3f ms (the compute alone)\n", k.median);
+    printf("  OpenCV reference (%zu frames)  cpu median %7.3f ms  p95 %7.3f ms  %6.0f fps  = %.0fx memcpy\n", nref,
+           r.median, r.p95, 1000.0 / r.mean, r.median / c.median);
+    printf("  found per frame: %.2f robots, %.2f balls; OpenCV components per frame %.0f\n",
+           (double)robots / (3 * pool + 50), (double)balls / (3 * pool + 50), (double)comps / nref);
+    for (size_t i = 0; i < pool; i++) {
+        free(frames[i]);
+        free(copy_src[i]);
+    }
     xbv_lut_free(&lut_ref);
 }
 } // namespace
@@ -139,12 +169,13 @@ void bench_render()
     std::mt19937 rng(77);
     xb_render_scene_t s = random_scene(rng, 6, 0.0, 3.0, true);
     std::vector<uint8_t> img((size_t)world.cam.width * world.cam.height * 3);
-    std::vector<double> ms = time_each(0, 100, 100, [&](size_t) {
+    Times t;
+    time_each(0, 100, 100, t, [&](size_t) {
         advance(s, 0.02, world.field);
         xb_renderer_render(world.renderer, &s, img.data(), (size_t)world.cam.width * 3);
     });
-    Stats r = stats(ms);
-    printf("renderer %dx%d, 12 robots + ball, 8 sub-frames: median %.3f ms  p95 %.3f ms (50 fps needs < 20 ms)\n",
+    Stats r = stats(t.cpu);
+    printf("renderer %dx%d, 12 robots + ball, 8 sub-frames: cpu median %.3f ms  p95 %.3f ms (50 fps needs < 20 ms)\n",
            world.cam.width, world.cam.height, r.median, r.p95);
 }
 

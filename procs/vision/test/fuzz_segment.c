@@ -2,7 +2,9 @@
  * Bytes 0-2 choose width, height and class mask; the rest are pixels.  The
  * regions must account for every pixel of a segmented class exactly once,
  * lie inside their boxes, and the RGB path (AVX2 or plain) must give the
- * same regions as segmenting the per-pixel classified image. */
+ * same regions as segmenting the per-pixel classified image.  With bit 7
+ * of byte 2 the table gets a NONE box (the classifier's carpet shortcut)
+ * and most pixel bytes are folded into it. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -42,6 +44,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     int w = 1 + data[0] % 80, h = 1 + data[1] % 40;
     uint32_t mask = data[2] & 0x7f;
+    int boxed = data[2] >> 7;
     data += 3;
     size -= 3;
     xbv_lut_t lut;
@@ -51,6 +54,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         lut.table[i] = (uint8_t)((i * 2654435761u >> 13) % 8 == 7 ? XBV_LUT_NONE : (i * 2654435761u >> 13) % 8);
     uint8_t *rgb = calloc((size_t)w * h * 3, 1), *cls = malloc((size_t)w * h);
     memcpy(rgb, data, size < (size_t)w * h * 3 ? size : (size_t)w * h * 3);
+    if (boxed) {
+        for (int r = 2; r <= 9; r++) /* NONE for the colours 16..79 in every channel */
+            for (int g = 2; g <= 9; g++)
+                for (int b = 2; b <= 9; b++)
+                    lut.table[(r << 10) | (g << 5) | b] = XBV_LUT_NONE;
+        const double seed[3] = {40, 40, 40};
+        if (xbv_lut_set_none_box(&lut, seed) != 1)
+            abort();
+        for (int i = 0; i < w * h * 3; i++) /* bytes below 240 into the box, the rest anywhere */
+            rgb[i] = rgb[i] < 240 ? (uint8_t)(16 + rgb[i] % 64) : (uint8_t)(rgb[i] * 7);
+    }
     for (int i = 0; i < w * h; i++)
         cls[i] = lut.table[xbv_lut_index(&lut, rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2])];
     xbv_seg_t a, b;

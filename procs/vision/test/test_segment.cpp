@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include "../xbv_classify.h"
 #include "../xbv_segment.h"
 #include "../../sim/render/test/check_main.hpp"
 
@@ -107,6 +108,35 @@ START_TEST(class_mask_and_min_area)
 }
 END_TEST
 
+/* Per-pixel lookup of every pixel (RGB or BGR order), the reference classes. */
+cv::Mat lookup_classes(const xbv_lut_t &lut, const cv::Mat &rgb, int order)
+{
+    cv::Mat cls(rgb.size(), CV_8U);
+    for (int y = 0; y < rgb.rows; y++)
+        for (int x = 0; x < rgb.cols; x++) {
+            cv::Vec3b p = rgb.at<cv::Vec3b>(y, x);
+            cls.at<uint8_t>(y, x) =
+                lut.table[order ? xbv_lut_index(&lut, p[2], p[1], p[0]) : xbv_lut_index(&lut, p[0], p[1], p[2])];
+        }
+    return cls;
+}
+
+/* Segmenting the RGB image must give the components of segmenting its reference classes. */
+void assert_same_segments(const xbv_lut_t &lut, const cv::Mat &rgb, const cv::Mat &cls, int order)
+{
+    xbv_seg_t a, b;
+    xbv_seg_init(&a, rgb.cols, rgb.rows, 20000, 20000);
+    xbv_seg_init(&b, rgb.cols, rgb.rows, 20000, 20000);
+    ck_assert(xbv_segment_rgb(&a, &lut, rgb.data, rgb.cols, rgb.rows, rgb.step, (xbv_order_t)order, 0x7f, 1) >= 0);
+    xbv_seg_runs_classes(&b, cls.data, cls.cols, cls.rows, cls.step, 0x7f);
+    xbv_seg_regions(&b, 1);
+    ck_assert_int_eq(a.num_regions, b.num_regions);
+    for (int c = 0; c < 7; c++)
+        ck_assert(our_components(a, c) == our_components(b, c));
+    xbv_seg_free(&a);
+    xbv_seg_free(&b);
+}
+
 START_TEST(rgb_path_matches_lookup)
 {
     xbv_lut_t lut;
@@ -115,29 +145,55 @@ START_TEST(rgb_path_matches_lookup)
         std::mt19937 rng(bits);
         for (size_t i = 0; i < lut.size; i++)
             lut.table[i] = (uint8_t)(rng() % 9 < 7 ? rng() % 7 : XBV_LUT_NONE);
-        cv::Mat rgb(50, 77, CV_8UC3), cls(50, 77, CV_8U);
+        cv::Mat rgb(50, 77, CV_8UC3);
         cv::randu(rgb, 0, 256);
-        for (int order = 0; order < 2; order++) {
-            for (int y = 0; y < rgb.rows; y++)
-                for (int x = 0; x < rgb.cols; x++) {
-                    cv::Vec3b p = rgb.at<cv::Vec3b>(y, x);
-                    cls.at<uint8_t>(y, x) = lut.table[order ? xbv_lut_index(&lut, p[2], p[1], p[0])
-                                                            : xbv_lut_index(&lut, p[0], p[1], p[2])];
-                }
-            xbv_seg_t a, b;
-            xbv_seg_init(&a, 77, 50, 5000, 5000);
-            xbv_seg_init(&b, 77, 50, 5000, 5000);
-            ck_assert_int_eq(xbv_segment_rgb(&a, &lut, rgb.data, 77, 50, rgb.step, (xbv_order_t)order, 0x7f, 1) >= 0, 1);
-            xbv_seg_runs_classes(&b, cls.data, 77, 50, cls.step, 0x7f);
-            xbv_seg_regions(&b, 1);
-            ck_assert_int_eq(a.num_regions, b.num_regions);
-            for (int c = 0; c < 7; c++)
-                ck_assert(our_components(a, c) == our_components(b, c));
-            xbv_seg_free(&a);
-            xbv_seg_free(&b);
-        }
+        for (int order = 0; order < 2; order++)
+            assert_same_segments(lut, rgb, lookup_classes(lut, rgb, order), order);
         xbv_lut_free(&lut);
     }
+}
+END_TEST
+
+/* The carpet shortcut: pixels in the LUT's NONE box, blocks of 32 skipped
+ * by the classifier and the run scanner; classes and segments must be those
+ * of the per-pixel lookup, in both channel orders, with carpet-like images
+ * (mostly inside the box, with stripes, specks and short runs outside). */
+START_TEST(none_box_matches_lookup)
+{
+    xbv_lut_t lut;
+    ck_assert_int_eq(xbv_lut_init(&lut, 5), 0);
+    std::mt19937 rng(7);
+    for (size_t i = 0; i < lut.size; i++)
+        lut.table[i] = (uint8_t)(rng() % 9 < 7 ? rng() % 7 : XBV_LUT_NONE);
+    for (int r = 4; r <= 9; r++) /* a NONE region around (56, 104, 60) */
+        for (int g = 10; g <= 15; g++)
+            for (int b = 5; b <= 9; b++)
+                lut.table[(r << 10) | (g << 5) | b] = XBV_LUT_NONE;
+    const double seed[3] = {56, 104, 60};
+    ck_assert_int_eq(xbv_lut_set_none_box(&lut, seed), 1);
+    ck_assert(lut.box_lo[0] <= 32 && lut.box_hi[0] >= 79 && lut.box_lo[1] <= 80 && lut.box_hi[1] >= 127);
+    for (int w : {34, 77, 130, 200}) {
+        int h = 40;
+        cv::Mat rgb(h, w, CV_8UC3), got(h, w, CV_8U);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                bool out = (x / 7 + y) % 11 == 0 || rng() % 50 == 0; /* stripes and specks outside */
+                rgb.at<cv::Vec3b>(y, x) = out ? cv::Vec3b(rng() % 256, rng() % 256, rng() % 256)
+                                              : cv::Vec3b(40 + rng() % 40, 85 + rng() % 40, 45 + rng() % 30);
+            }
+        for (int order = 0; order < 2; order++) {
+            cv::Mat cls = lookup_classes(lut, rgb, order);
+            ck_assert_int_eq(xbv_classify_image(&lut, rgb.data, w, h, rgb.step, (xbv_order_t)order, got.data, got.step),
+                             0);
+            ck_assert_int_eq(cv::countNonZero(got != cls), 0);
+            assert_same_segments(lut, rgb, cls, order);
+        }
+    }
+    const double not_none[3] = {250, 250, 250};
+    lut.table[xbv_lut_index(&lut, 250, 250, 250)] = 1;
+    ck_assert_int_eq(xbv_lut_set_none_box(&lut, not_none), 0); /* a seed that is not NONE: no box */
+    ck_assert_int_eq(lut.box_valid, 0);
+    xbv_lut_free(&lut);
 }
 END_TEST
 
@@ -162,4 +218,8 @@ START_TEST(capacity_and_bad_arguments)
 }
 END_TEST
 
-int main(void) { return xb_check_main("segment", {same_as_opencv, class_mask_and_min_area, rgb_path_matches_lookup, capacity_and_bad_arguments}); }
+int main(void)
+{
+    return xb_check_main("segment", {same_as_opencv, class_mask_and_min_area, rgb_path_matches_lookup,
+                                     none_box_matches_lookup, capacity_and_bad_arguments});
+}

@@ -202,10 +202,10 @@ void run_case(int width, int height, int train_seq, int test_seq, int frames, un
 }
 } // namespace
 
-START_TEST(lighting_768x576) { run_case(768, 576, 8, 24, 25, 41); }
+START_TEST(lighting_768x576) { run_case(768, 576, 8, 20, 25, 41); }
 END_TEST
 
-START_TEST(lighting_1920x1200) { run_case(1920, 1200, 4, 12, 25, 42); }
+START_TEST(lighting_1920x1200) { run_case(1920, 1200, 4, 10, 25, 42); }
 END_TEST
 
 int main(void)

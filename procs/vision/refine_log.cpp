@@ -3,6 +3,8 @@
 
 #include <lcm/eventlog.h>
 
+#include "xbv_frame_view.h"
+
 namespace xbv {
 
 /* One pass: every chosen frame through the pipeline and the refiner. */
@@ -19,7 +21,8 @@ static bool run_pass(const std::string &log, const RefineLogOptions &o, Pipeline
         if (o.channel != ev->channel || index++ % o.step)
             continue;
         xb_frame_t f;
-        if (xb_frame_t_decode(ev->data, 0, ev->datalen, &f) < 0) {
+        const char *why_not;
+        if (xbv_frame_view(ev->data, ev->datalen, &f, &why_not)) { /* in place: the event owns the pixels */
             st.bad_frames++;
             continue;
         }
@@ -35,7 +38,6 @@ static bool run_pass(const std::string &log, const RefineLogOptions &o, Pipeline
         } else if (!why.empty()) {
             st.bad_frames++;
         }
-        xb_frame_t_decode_cleanup(&f);
     }
     lcm_eventlog_destroy(ev_log);
     return true;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "capture_thread.hpp"
+#include "xb_msg_types.h"
 #include "xb_proc.h"
 
 namespace {
@@ -85,8 +86,7 @@ void publish(Capture *c, const xbv::CapturedFrame &f)
 {
     xb_frame_t msg = xbv::frame_message(f, c->opt.camera_id, xb_now_utime());
     msg.seq = c->seq++;
-    xb_frame_t_publish(c->proc.lcm, c->opt.channel.c_str(), &msg);
-    c->proc.messages_out++;
+    xb_proc_publish(&c->proc, c->opt.channel.c_str(), XB_MSG(frame_t), &msg);
     c->published++;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "xb_msg_types.h"
+
 namespace xbv {
 
 VisionLoop::VisionLoop(xb_proc_t *proc, std::unique_ptr<Pipeline> pipe, const VisionOutputs &out)
@@ -34,15 +36,13 @@ void VisionLoop::publish_results(const xb_frame_t &f)
         pipe_->fill_segments(f, &seg);
         seg.utime = now;
         seg.seq = seg_seq_++;
-        xb_segments_t_publish(proc_->lcm, out_.seg_ch.c_str(), &seg);
-        proc_->messages_out++;
+        xb_proc_publish(proc_, out_.seg_ch.c_str(), XB_MSG(segments_t), &seg);
     }
     xb_detections_t det{};
     pipe_->fill_detections(f, &det);
     det.utime = now;
     det.seq = det_seq_++;
-    xb_detections_t_publish(proc_->lcm, out_.det_ch.c_str(), &det);
-    proc_->messages_out++;
+    xb_proc_publish(proc_, out_.det_ch.c_str(), XB_MSG(detections_t), &det);
 }
 
 void VisionLoop::refine_after(int64_t utime)
@@ -95,8 +95,7 @@ void VisionLoop::maybe_publish_frame(const xb_frame_t &f)
         return;
     xb_frame_t m = f;
     m.seq = frame_seq_++;
-    xb_frame_t_publish(proc_->lcm, out_.frame_ch.c_str(), &m);
-    proc_->messages_out++;
+    xb_proc_publish(proc_, out_.frame_ch.c_str(), XB_MSG(frame_t), &m);
     next_frame_out_ = f.utime + (int64_t)(1e6 / out_.frame_rate);
 }
 

@@ -20,6 +20,7 @@
 #include "capture_thread.hpp"
 #include "teach.hpp"
 #include "vision_loop.hpp"
+#include "xb_msg_types.h"
 #include "xbv_frame_view.h"
 
 namespace {
@@ -187,22 +188,23 @@ struct Vision {
     Options opt;
     std::unique_ptr<xbv::VisionLoop> loop;
     xbv::CaptureThread cap;
-    xb_seq_t frame_seq{}, capture_seq{};
+    xb_seq_t capture_seq{};
     long frames = 0;
 };
 
-void on_frame(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+/* The harness has checked the bytes (and counted seq gaps per camera); the
+ * frame is read in place, its pixels never copied. */
+void on_frame(void *user, const char *channel, const void *data, int len, int64_t)
 {
     Vision *v = static_cast<Vision *>(user);
     xb_frame_t f;
     const char *why;
-    if (xbv_frame_view(rbuf->data, (int)rbuf->data_size, &f, &why)) {
+    if (xbv_frame_view(data, len, &f, &why)) {
         xb_proc_bad_input(&v->proc, "%s: %s", channel, why);
         return;
     }
     if (v->opt.camera_id >= 0 && f.camera_id != v->opt.camera_id)
         return; /* another camera's frame: its own vision process handles it */
-    xb_proc_seq(&v->proc, &v->frame_seq, f.seq);
     std::string err;
     if (!v->loop->frame(f, err))
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
@@ -295,18 +297,18 @@ int main(int argc, char **argv)
     v.loop = std::make_unique<xbv::VisionLoop>(&v.proc, std::move(pipe), v.opt.out);
     if (v.opt.refine)
         v.loop->enable_refine(taught, v.opt.ref);
-    lcm_subscription_t *sub = nullptr;
     if (v.opt.capture) {
         xb_proc_watch_fd(&v.proc, v.cap.fd(), on_capture, &v);
     } else {
-        /* A raw subscription: the frame is decoded in place (xbv_frame_view.h), not copied.
-         * The newest frame wins: a slow moment drops old frames instead of queueing them. */
-        sub = lcm_subscribe(v.proc.lcm, v.opt.frame_ch.c_str(), on_frame, &v);
-        lcm_subscription_set_queue_capacity(sub, 2);
+        /* Raw: the frame is decoded in place (xbv_frame_view.h), not copied. */
+        if (xb_proc_subscribe_raw(&v.proc, v.opt.frame_ch.c_str(), XB_MSG(frame_t), on_frame, &v)) {
+            xb_proc_destroy(&v.proc);
+            return 1;
+        }
+        /* The newest frame wins: a slow moment drops old frames instead of queueing them. */
+        xb_proc_queue_capacity(&v.proc, 2);
     }
     int rc = xb_proc_run(&v.proc);
-    if (sub)
-        lcm_unsubscribe(v.proc.lcm, sub); /* outside any handler, as LCM 1.3.1 needs */
     v.cap.stop();
     if (v.opt.capture && v.cap.dropped())
         fprintf(stderr, "vision: %lld captured frames dropped (processing was behind)\n", (long long)v.cap.dropped());

@@ -1,12 +1,23 @@
 /* Publishing and online refinement of vision_loop.hpp. */
 #include "vision_loop.hpp"
 
+#include <time.h>
+
 #include <cmath>
 #include <cstdio>
 
 #include "xb_msg_types.h"
 
 namespace xbv {
+
+static double clock_ms(clockid_t c)
+{
+    timespec t;
+    clock_gettime(c, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+static double mono_ms() { return clock_ms(CLOCK_MONOTONIC); }
+static double cpu_ms() { return clock_ms(CLOCK_THREAD_CPUTIME_ID); }
 
 VisionLoop::VisionLoop(xb_proc_t *proc, std::unique_ptr<Pipeline> pipe, const VisionOutputs &out)
     : proc_(proc), pipe_(std::move(pipe)), out_(out)
@@ -21,16 +32,34 @@ void VisionLoop::enable_refine(const ColourModel &taught, const OnlineRefine &r)
 
 bool VisionLoop::frame(const xb_frame_t &f, std::string &err)
 {
+    double t0 = mono_ms(), c0 = cpu_ms();
     if (!pipe_->process_frame(f, err))
         return false;
+    double t1 = mono_ms();
+    t_.pipeline += t1 - t0;
+    t_.pipeline_cpu += cpu_ms() - c0;
+    t_.frames++;
     publish_results(f);
+    double t2 = mono_ms();
     refine_after(f.utime);
+    t_.refine += mono_ms() - t2;
     return true;
+}
+
+void VisionLoop::report(FILE *out) const
+{
+    double n = t_.frames ? (double)t_.frames : 1.0;
+    fprintf(out,
+            "vision: %ld frames; mean ms per frame: handler %.3f (cpu %.3f), pipeline %.3f (cpu %.3f), SEGMENTS %.3f, "
+            "DETECTIONS %.3f, refinement %.3f, FRAME for viewers %.3f\n",
+            t_.frames, t_.handler / n, t_.handler_cpu / n, t_.pipeline / n, t_.pipeline_cpu / n, t_.segments / n,
+            t_.detections / n, t_.refine / n, t_.viewer_frames / n);
 }
 
 void VisionLoop::publish_results(const xb_frame_t &f)
 {
     int64_t now = xb_now_utime();
+    double t0 = mono_ms();
     if (out_.segments) {
         xb_segments_t seg{};
         pipe_->fill_segments(f, &seg);
@@ -38,11 +67,14 @@ void VisionLoop::publish_results(const xb_frame_t &f)
         seg.seq = seg_seq_++;
         xb_proc_publish(proc_, out_.seg_ch.c_str(), XB_MSG(segments_t), &seg);
     }
+    double t1 = mono_ms();
+    t_.segments += t1 - t0;
     xb_detections_t det{};
     pipe_->fill_detections(f, &det);
     det.utime = now;
     det.seq = det_seq_++;
     xb_proc_publish(proc_, out_.det_ch.c_str(), XB_MSG(detections_t), &det);
+    t_.detections += mono_ms() - t1;
 }
 
 void VisionLoop::refine_after(int64_t utime)
@@ -95,7 +127,9 @@ void VisionLoop::maybe_publish_frame(const xb_frame_t &f)
         return;
     xb_frame_t m = f;
     m.seq = frame_seq_++;
+    double t0 = mono_ms();
     xb_proc_publish(proc_, out_.frame_ch.c_str(), XB_MSG(frame_t), &m);
+    t_.viewer_frames += mono_ms() - t0;
     next_frame_out_ = f.utime + (int64_t)(1e6 / out_.frame_rate);
 }
 

@@ -7,6 +7,7 @@
  * in capture mode FRAME is published for viewers at a low rate. */
 #ifndef XBV_VISION_LOOP_HPP
 #define XBV_VISION_LOOP_HPP
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -40,6 +41,23 @@ class VisionLoop {
     void maybe_publish_frame(const xb_frame_t &f);
     long rebuilds() const { return rebuilds_; }
 
+    /* Where a frame's time goes (ms summed over frames, wall clock and this
+     * thread's CPU time, which a preemption does not lengthen), for the exit report. */
+    struct Times {
+        long frames = 0;
+        double pipeline = 0, segments = 0, detections = 0, refine = 0, viewer_frames = 0, handler = 0;
+        double pipeline_cpu = 0, handler_cpu = 0;
+    };
+    const Times &times() const { return t_; }
+    /* The caller's whole handling of one frame (wall, CPU ms), counted in the report. */
+    void add_handler_time(double wall_ms, double cpu_ms)
+    {
+        t_.handler += wall_ms;
+        t_.handler_cpu += cpu_ms;
+    }
+    /* One line: frames and the mean ms of each part. */
+    void report(FILE *f) const;
+
   private:
     void publish_results(const xb_frame_t &f);
     void refine_after(int64_t utime);
@@ -52,6 +70,7 @@ class VisionLoop {
     int64_t next_rebuild_ = 0, last_rebuild_ = 0, next_frame_out_ = 0;
     int64_t seg_seq_ = 0, det_seq_ = 0, frame_seq_ = 0;
     long rebuilds_ = 0;
+    Times t_;
 };
 
 } // namespace xbv

@@ -7,6 +7,7 @@
  * vision_loop.hpp and pipeline.hpp; this file is options and wiring. */
 #include <getopt.h>
 #include <malloc.h>
+#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -192,6 +193,15 @@ struct Vision {
     long frames = 0;
 };
 
+int64_t mono_us() { return xbv::capture_mono_us(); }
+
+double thread_cpu_ms()
+{
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 /* The harness has checked the bytes (and counted seq gaps per camera); the
  * frame is read in place, its pixels never copied. */
 void on_frame(void *user, const char *channel, const void *data, int len, int64_t)
@@ -205,12 +215,14 @@ void on_frame(void *user, const char *channel, const void *data, int len, int64_
     }
     if (v->opt.camera_id >= 0 && f.camera_id != v->opt.camera_id)
         return; /* another camera's frame: its own vision process handles it */
+    int64_t t0 = mono_us();
+    double c0 = thread_cpu_ms();
     std::string err;
     if (!v->loop->frame(f, err))
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
+    v->loop->add_handler_time((mono_us() - t0) * 1e-3, thread_cpu_ms() - c0);
 }
 
-int64_t mono_us() { return xbv::capture_mono_us(); }
 
 /* Capture mode: the newest captured frame through the loop; its handling
  * time goes into PROC_STATUS's loop time like an LCM handler's, and frames
@@ -219,6 +231,7 @@ void on_capture(void *ctx, int)
 {
     Vision *v = static_cast<Vision *>(ctx);
     int64_t t0 = mono_us();
+    double c0 = thread_cpu_ms();
     std::string err;
     const xbv::CapturedFrame *c = v->cap.take(err);
     if (!err.empty())
@@ -235,6 +248,7 @@ void on_capture(void *ctx, int)
         double busy = (mono_us() - t0) * 1e-6;
         v->proc.busy_sum += busy;
         v->proc.busy_max = std::max(v->proc.busy_max, busy);
+        v->loop->add_handler_time(busy * 1e3, thread_cpu_ms() - c0);
     }
     if (v->cap.done() || (v->opt.count && v->frames >= v->opt.count))
         xb_proc_stop();
@@ -310,7 +324,8 @@ int main(int argc, char **argv)
     }
     int rc = xb_proc_run(&v.proc);
     v.cap.stop();
-    if (v.opt.capture && v.cap.dropped())
+    v.loop->report(stderr);
+    if (v.opt.capture)
         fprintf(stderr, "vision: %lld captured frames dropped (processing was behind)\n", (long long)v.cap.dropped());
     xb_proc_publish_status(&v.proc, xb_now_utime());
     xb_proc_destroy(&v.proc);

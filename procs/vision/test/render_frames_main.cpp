@@ -1,5 +1,6 @@
-/* xbv-render-frames: test data for the vision integration test.
+/* xbv-render-frames: test data for the vision integration test and benches.
  *   xbv-render-frames --out DIR [--frames N] [--teach-frames N] [--seed S] [--max-speed V]
+ *                     [--width W --height H] [--light-ramp F] [--light-tint F]
  * Writes DIR/camera.yaml (the calibration the renderer used), DIR/seq/NNNN.png
  * (a 50 fps sequence of 8+8 robots and a ball), DIR/truth.csv (frame, team,
  * id, x, y, phi), DIR/teach/NNNN.png with DIR/teach.labels (truth regions in
@@ -43,13 +44,18 @@ int main(int argc, char **argv)
     std::string out, video;
     int frames = 20, teach = 3;
     unsigned seed = 1;
-    double vmax = 2.0;
+    double vmax = 2.0, ramp = 0, tint = 0;
+    int width = 0, height = 0;
     static const struct option longopts[] = {{"out", required_argument, 0, 'o'},
                                              {"frames", required_argument, 0, 'n'},
                                              {"teach-frames", required_argument, 0, 't'},
                                              {"seed", required_argument, 0, 's'},
                                              {"max-speed", required_argument, 0, 'v'},
                                              {"video", required_argument, 0, 'V'},
+                                             {"width", required_argument, 0, 'W'},
+                                             {"height", required_argument, 0, 'H'},
+                                             {"light-ramp", required_argument, 0, 'r'},
+                                             {"light-tint", required_argument, 0, 'T'},
                                              {0, 0, 0, 0}};
     for (int c; (c = getopt_long(argc, argv, "", longopts, nullptr)) != -1;) {
         switch (c) {
@@ -59,14 +65,18 @@ int main(int argc, char **argv)
         case 's': seed = (unsigned)atoi(optarg); break;
         case 'v': vmax = atof(optarg); break;
         case 'V': video = optarg; break;
+        case 'W': width = atoi(optarg); break;
+        case 'H': height = atoi(optarg); break;
+        case 'r': ramp = atof(optarg); break;
+        case 'T': tint = atof(optarg); break;
         default: fprintf(stderr, "usage: xbv-render-frames --out DIR [--frames N] [--teach-frames N]\n"); return 2;
         }
     }
-    if (out.empty() || frames < 1 || teach < 1) {
+    if (out.empty() || frames < 1 || teach < 1 || width < 0 || height < 0) {
         fprintf(stderr, "usage: xbv-render-frames --out DIR [--frames N] [--teach-frames N]\n");
         return 2;
     }
-    World w;
+    World w(width, height, 0, 0, ramp, tint);
     std::filesystem::create_directories(out + "/seq");
     std::filesystem::create_directories(out + "/teach");
     char err[256];

@@ -141,9 +141,10 @@ void Refiner::collect(const uint8_t *img, size_t stride, xbv_order_t order, cons
         double u2, v2;
         double x, y;
         if (xb_camera_backproject(&cam_, res.ball.px, res.ball.py, XB_BALL_RADIUS, &x, &y) == 0) {
-            xb_camera_project(&cam_, x + p_.marker_fraction * XB_BALL_RADIUS, y, XB_BALL_RADIUS, &u2, &v2);
-            sample_disc(XB_CLASS_ORANGE, img, stride, order, res.ball.px, res.ball.py,
-                        std::hypot(u2 - res.ball.px, v2 - res.ball.py));
+            xb_camera_project(&cam_, x + XB_BALL_RADIUS, y, XB_BALL_RADIUS, &u2, &v2);
+            double radius = std::hypot(u2 - res.ball.px, v2 - res.ball.py);
+            if (radius >= p_.ball_min_radius_px)
+                sample_disc(XB_CLASS_ORANGE, img, stride, order, res.ball.px, res.ball.py, p_.marker_fraction * radius);
         }
     }
     collect_background(img, stride, order, res);

@@ -4,7 +4,7 @@
  * residual below max_rms, not reconstructed) and that the previous frame
  * saw with the same team and ID nearby gives the pixels around its marker
  * centres (team colour, green or white by its ID bit) and two spots of its
- * black top; a confident ball gives orange; a grid over the rest of the
+ * black top; a confident ball large enough in the image gives orange; a grid over the rest of the
  * image gives carpet where the current model already finds carpet nearest.
  * The samples go into class statistics of their own, which are added to
  * the taught ones to make the next model, so the classes follow the light
@@ -25,6 +25,7 @@ struct RefineParams {
     double marker_fraction = 0.5;       /* sample disc radius / marker radius (the centre stays sharp under blur) */
     double black_max_speed = 2.0;       /* m/s: black top spots only from slower robots (blur reaches them) */
     double ball_min_confidence = 0.7;
+    double ball_min_radius_px = 3.0;    /* a smaller ball image is mostly edge pixels mixed with the carpet */
     int background_step = 0;            /* px between carpet samples; 0 = width / 48 */
     double background_clearance = 0.25; /* m from every robot and the ball */
     double background_accept = 2.0;     /* carpet sample if carpet is nearest within this x threshold */

@@ -3,6 +3,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -147,12 +148,47 @@ void Teacher::add(const cv::Mat &rgb, const std::vector<Region> &regions)
     }
 }
 
+/* The samples of one class that lie within 3 robust spreads (median and
+ * MAD per axis of the space, each at least its floor) of the median: a
+ * click on a small marker or ball also takes pixels mixed with what
+ * surrounds it, and a few of those would stretch the class toward it. */
+static std::vector<cv::Vec3d> trimmed(const std::vector<cv::Vec3b> &px, const ModelParams &p)
+{
+    std::vector<cv::Vec3d> x;
+    for (const cv::Vec3b &s : px)
+        x.push_back(to_space(p.space, s[0], s[1], s[2]));
+    if (x.size() < 4)
+        return x;
+    cv::Vec3d med, spread;
+    for (int k = 0; k < 3; k++) {
+        std::vector<double> v, dev;
+        for (const cv::Vec3d &a : x)
+            v.push_back(a[k]);
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        med[k] = v[v.size() / 2];
+        for (double a : v)
+            dev.push_back(std::fabs(a - med[k]));
+        std::nth_element(dev.begin(), dev.begin() + dev.size() / 2, dev.end());
+        double floor = (p.space == Space::CHROMA && k == 0) ? p.brightness_floor : p.floor;
+        spread[k] = std::max(1.4826 * dev[dev.size() / 2], floor);
+    }
+    std::vector<cv::Vec3d> kept;
+    for (const cv::Vec3d &a : x) {
+        bool in = true;
+        for (int k = 0; k < 3; k++)
+            in = in && std::fabs(a[k] - med[k]) <= 3 * spread[k];
+        if (in)
+            kept.push_back(a);
+    }
+    return kept;
+}
+
 ColourModel Teacher::model(const ModelParams &p) const
 {
     ColourModel m(p);
     for (int c = 0; c < 7; c++)
-        for (const cv::Vec3b &s : samples_[c])
-            m.add_rgb(c, s[0], s[1], s[2]);
+        for (const cv::Vec3d &x : trimmed(samples_[c], p))
+            m.accum()[c].add(x);
     m.update();
     return m;
 }

@@ -6,6 +6,7 @@
  * on the training pixels. */
 #include <getopt.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,8 @@
 
 namespace {
 struct Options {
+    std::string extract_log, extract_out;
+    long extract_index = -1;
     std::vector<std::string> labels;
     std::string lut, stats, image_dir, classified, classified_taught, refine_log, calibration;
     int bits = 5;
@@ -31,6 +34,8 @@ void usage(FILE *f)
 {
     fprintf(f,
             "usage: teach-colors --labels FILE [--labels FILE ...] --lut OUT.lut [options]\n"
+            "       teach-colors --extract LOG N OUT.png|OUT.jpg [--frame-channel CH]\n"
+            "  --extract LOG N OUT    write frame N (from 0) of an LCM log as an image, to find the pixels to label\n"
             "  --labels FILE          label file (format in procs/vision/teach.hpp); repeatable\n"
             "  --lut FILE             look-up table to write\n"
             "  --stats FILE           class statistics to write (YAML; vision --refine continues from it)\n"
@@ -63,7 +68,7 @@ bool number(const char *s, double *out)
 
 int parse(int argc, char **argv, Options &o)
 {
-    enum { METHOD = 256, FLOOR, BFLOOR, REFINE, CALIB, PASSES, STEP, CHANNEL, CAMERA, TAUGHT };
+    enum { METHOD = 256, FLOOR, BFLOOR, REFINE, CALIB, PASSES, STEP, CHANNEL, CAMERA, TAUGHT, EXTRACT };
     static const struct option longopts[] = {
         {"labels", required_argument, 0, 'l'},     {"lut", required_argument, 0, 'o'},
         {"stats", required_argument, 0, 's'},      {"bits", required_argument, 0, 'b'},
@@ -73,7 +78,8 @@ int parse(int argc, char **argv, Options &o)
         {"brightness-floor", required_argument, 0, BFLOOR}, {"refine", required_argument, 0, REFINE},
         {"calibration", required_argument, 0, CALIB}, {"refine-passes", required_argument, 0, PASSES},
         {"refine-step", required_argument, 0, STEP}, {"frame-channel", required_argument, 0, CHANNEL},
-        {"camera-id", required_argument, 0, CAMERA}, {"help", no_argument, 0, 'h'},
+        {"camera-id", required_argument, 0, CAMERA}, {"extract", required_argument, 0, EXTRACT},
+        {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     double threshold = 0, floor = 0, bfloor = o.model.brightness_floor, v;
     xbv::Space space = xbv::Space::CHROMA;
@@ -97,6 +103,15 @@ int parse(int argc, char **argv, Options &o)
         case STEP: ok = number(optarg, &v) && v >= 1 && v <= 1e6 && (o.refine.step = (int)v) == v; break;
         case CHANNEL: o.refine.channel = optarg; break;
         case CAMERA: ok = number(optarg, &v) && v >= 0 && v < 32768 && (o.refine.camera_id = (int)v) == v; break;
+        case EXTRACT:
+            o.extract_log = optarg;
+            ok = optind + 1 < argc && number(argv[optind], &v) && v >= 0 && v == (long)v;
+            if (ok) {
+                o.extract_index = (long)v;
+                o.extract_out = argv[optind + 1];
+                optind += 2;
+            }
+            break;
         case 'h': usage(stdout); exit(0);
         default: usage(stderr); return -1;
         }
@@ -113,6 +128,8 @@ int parse(int argc, char **argv, Options &o)
     if (space == xbv::Space::CHROMA)
         o.model.brightness_floor = bfloor;
     o.refine.bits = o.bits;
+    if (!o.extract_log.empty())
+        return 0;
     if (o.labels.empty() || o.lut.empty() || o.bits < XBV_LUT_MIN_BITS || o.bits > XBV_LUT_MAX_BITS) {
         usage(stderr);
         return -1;
@@ -153,6 +170,29 @@ void print_confusion(const xbv::Teacher &teacher, const xbv::ColourModel &model,
         if (model.cls(c).n == 0)
             fprintf(stderr, "teach-colors: warning: no samples of class %s\n", xbv::kClassNames[c]);
     }
+}
+
+/* --extract: frame N of the log as an image file. */
+int extract(const Options &o)
+{
+    xbv::LabelledImage li;
+    li.log_path = o.extract_log;
+    li.frame_index = o.extract_index;
+    li.channel = o.refine.channel;
+    cv::Mat rgb, bgr;
+    std::string err;
+    if (!xbv::load_labelled_image(li, "", rgb, err)) {
+        fprintf(stderr, "teach-colors: %s\n", err.c_str());
+        return 1;
+    }
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    if (!cv::imwrite(o.extract_out, bgr)) {
+        fprintf(stderr, "teach-colors: cannot write '%s'\n", o.extract_out.c_str());
+        return 1;
+    }
+    printf("%s: frame %ld of %s, %dx%d\n", o.extract_out.c_str(), o.extract_index, o.extract_log.c_str(), rgb.cols,
+           rgb.rows);
+    return 0;
 }
 
 /* The labelled images into the teacher; the first one into first. */
@@ -207,6 +247,8 @@ int main(int argc, char **argv)
     Options o;
     if (parse(argc, argv, o))
         return 2;
+    if (!o.extract_log.empty())
+        return extract(o);
     xbv::Teacher teacher;
     cv::Mat first;
     if (!gather(o, teacher, first))

@@ -33,6 +33,10 @@ xb_frame_t frame_message(const CapturedFrame &c, int camera_id, int64_t now_utim
 bool CaptureThread::start(const CaptureOptions &o, std::string &err)
 {
     opt_ = o;
+    if (o.queue)
+        ring_ = std::make_unique<CaptureQueue>(o.queue);
+    else
+        ring_ = std::make_unique<CaptureRing>();
     if (!src_.open(o.kind, o.source, err) || (o.preload > 0 && !src_.preload(o.preload, err)))
         return false;
     efd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
@@ -63,7 +67,7 @@ const CapturedFrame *CaptureThread::take(std::string &err)
         err.swap(pending_err_);
         pending_err_.clear();
     }
-    return ring_.take();
+    return ring_->take();
 }
 
 void CaptureThread::run()
@@ -71,7 +75,7 @@ void CaptureThread::run()
     double fps = opt_.fps > 0 ? opt_.fps : (src_.live() ? 0 : (src_.rate() > 0 ? src_.rate() : 50.0));
     int64_t period = fps > 0 ? (int64_t)std::llround(1e6 / fps) : 0, next = capture_mono_us(), index = 0;
     while (!quit_.load()) {
-        CapturedFrame &f = ring_.back();
+        CapturedFrame &f = ring_->back();
         std::string err;
         if (!src_.read(f.bgr, err)) {
             if (!err.empty()) {
@@ -89,7 +93,7 @@ void CaptureThread::run()
             f.index = index++;
             if (f.index == 0)
                 next = f.mono_us; /* the schedule starts at the first frame, not at a slow open */
-            ring_.commit();
+            ring_->commit();
         }
         uint64_t one = 1;
         if (write(efd_, &one, sizeof one) < 0)

@@ -2,10 +2,13 @@
  * when it captures itself: it reads the source into the 3-buffer ring
  * (capture_ring.hpp), paced to fps for files and directories, and signals
  * an eventfd that the LCM loop watches, so capture never waits on the
- * consumer; a frame the consumer has not taken is overwritten (dropped). */
+ * consumer; a frame the consumer has not taken in time is overwritten
+ * (dropped): the newest frame wins, or with a queue, frames come in order
+ * and only a consumer late by more than the queue loses the oldest. */
 #ifndef XBV_CAPTURE_THREAD_HPP
 #define XBV_CAPTURE_THREAD_HPP
 #include <atomic>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -22,6 +25,7 @@ struct CaptureOptions {
     double fps = 0;   /* 0 = the source's rate (images: 50) */
     bool loop = false;
     int preload = 0;  /* images: decode once, keep this many copies of each in memory (0 = read files live) */
+    int queue = 0;    /* 0: the newest frame wins (CaptureRing); N >= 3: frames in order, N buffers (CaptureQueue) */
 };
 
 class CaptureThread {
@@ -34,7 +38,7 @@ class CaptureThread {
     /* On the fd: clears it; the newest frame or nullptr, and a read error of the thread in err. */
     const CapturedFrame *take(std::string &err);
     bool done() const { return done_.load(); }
-    int64_t dropped() const { return ring_.dropped(); }
+    int64_t dropped() const { return ring_ ? ring_->dropped() : 0; }
     void stop();
 
   private:
@@ -42,7 +46,7 @@ class CaptureThread {
 
     CaptureOptions opt_;
     CaptureSource src_;
-    CaptureRing ring_;
+    std::unique_ptr<FrameBuffers> ring_;
     int efd_ = -1;
     std::thread thread_;
     std::atomic<bool> done_{false}, quit_{false};

@@ -6,7 +6,7 @@ XBV_C_OBJS := $(BUILD)/obj/procs/vision/xbv_lut.o $(BUILD)/obj/procs/vision/xbv_
 XBV_PP_OBJS := $(BUILD)/obj/procs/vision/teach.o $(BUILD)/obj/procs/vision/teach_load.o \
                $(BUILD)/obj/procs/vision/colour_model.o $(BUILD)/obj/procs/vision/refine.o \
                $(BUILD)/obj/procs/vision/refine_log.o $(BUILD)/obj/procs/vision/xbv_frame_view.o \
-               $(BUILD)/obj/procs/vision/vision_loop.o \
+               $(BUILD)/obj/procs/vision/vision_loop.o $(BUILD)/obj/procs/vision/frame_publisher.o \
                $(BUILD)/obj/procs/vision/pixel_to_field.o \
                $(BUILD)/obj/procs/vision/pipeline.o
 $(BUILD)/obj/procs/vision/%.o: CFLAGS += -O3
@@ -38,7 +38,7 @@ $(BUILD)/bench/bench_vision: $(BUILD)/obj/procs/vision/bench/bench_vision.o $(BU
                              $(XBV_TEST_LIBS) $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
-BENCHES += $(BUILD)/bench/bench_vision
+BENCHES += $(BUILD)/bench/bench_vision procs/vision/bench/bench_two_cameras.sh
 
 $(BUILD)/bin/vision: $(BUILD)/obj/procs/vision/vision_main.o $(XBV_CAPTURE_OBJS) $(XBV_LIBS) $(XB_LIBS)
 	@mkdir -p $(@D)

@@ -22,6 +22,8 @@ static double cpu_ms() { return clock_ms(CLOCK_THREAD_CPUTIME_ID); }
 VisionLoop::VisionLoop(xb_proc_t *proc, std::unique_ptr<Pipeline> pipe, const VisionOutputs &out)
     : proc_(proc), pipe_(std::move(pipe)), out_(out)
 {
+    if (out_.frame_rate > 0)
+        viewer_ = std::make_unique<FramePublisher>(proc_->lcm, out_.frame_ch);
 }
 
 void VisionLoop::enable_refine(const ColourModel &taught, const OnlineRefine &r)
@@ -126,11 +128,16 @@ void VisionLoop::maybe_publish_frame(const xb_frame_t &f)
     if (f.utime < next_frame_out_)
         return;
     xb_frame_t m = f;
-    m.seq = frame_seq_++;
+    m.seq = frame_seq_;
     double t0 = mono_ms();
-    xb_proc_publish(proc_, out_.frame_ch.c_str(), XB_MSG(frame_t), &m);
+    if (viewer_->offer(m)) {
+        frame_seq_++;
+        next_frame_out_ = f.utime + (int64_t)(1e6 / out_.frame_rate);
+    }
     t_.viewer_frames += mono_ms() - t0;
-    next_frame_out_ = f.utime + (int64_t)(1e6 / out_.frame_rate);
+    long n = viewer_->published(); /* the thread's publications, counted here where PROC_STATUS is made */
+    proc_->messages_out += n - viewer_counted_;
+    viewer_counted_ = n;
 }
 
 } // namespace xbv

@@ -4,13 +4,15 @@
  * with online refinement the refiner collects and, every refine period of
  * frame time, the LUT is rebuilt from the taught plus collected statistics
  * (older samples fading with the half-life) and optionally written out;
- * in capture mode FRAME is published for viewers at a low rate. */
+ * in capture mode FRAME is published for viewers at a low rate, by a
+ * thread of its own (frame_publisher.hpp). */
 #ifndef XBV_VISION_LOOP_HPP
 #define XBV_VISION_LOOP_HPP
 #include <cstdio>
 #include <memory>
 #include <string>
 
+#include "frame_publisher.hpp"
 #include "pipeline.hpp"
 #include "refine.hpp"
 #include "xb_proc.h"
@@ -66,6 +68,8 @@ class VisionLoop {
     std::unique_ptr<Pipeline> pipe_;
     VisionOutputs out_;
     std::unique_ptr<Refiner> refiner_;
+    std::unique_ptr<FramePublisher> viewer_; /* capture mode, frame_rate > 0 */
+    long viewer_counted_ = 0;
     OnlineRefine ref_opt_;
     int64_t next_rebuild_ = 0, last_rebuild_ = 0, next_frame_out_ = 0;
     int64_t seg_seq_ = 0, det_seq_ = 0, frame_seq_ = 0;

@@ -25,6 +25,13 @@
 #include "xbv_frame_view.h"
 
 namespace {
+xbv::CaptureOptions default_capture()
+{
+    xbv::CaptureOptions c;
+    c.queue = 8;
+    return c;
+}
+
 struct Options {
     std::string url, lut, stats, calibration, config, frame_ch = "FRAME";
     xbv::VisionOutputs out;
@@ -33,7 +40,7 @@ struct Options {
     bool refine = false;
     xbv::OnlineRefine ref;
     bool capture = false;
-    xbv::CaptureOptions cap;
+    xbv::CaptureOptions cap = default_capture();
     long count = 0;
 };
 
@@ -65,6 +72,8 @@ void usage(FILE *f)
             "  --loop                  start a file or directory again at its end\n"
             "  --preload K             images: decode them all at start, K copies each in memory (benchmarks)\n"
             "  --count N               stop after N frames\n"
+            "  --capture-queue N       N frame buffers, taken in order: a late moment catches up instead of\n"
+            "                          dropping (default 8; 0 = 3 buffers, the newest frame wins)\n"
             "  --frame-rate HZ         publish FRAME for viewers at most HZ times a second (default 0: never)\n"
             "  --lcm-url URL           LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
             "  --help\n");
@@ -80,7 +89,7 @@ bool number(const char *s, double lo, double hi, double *out)
 int parse(int argc, char **argv, Options &o)
 {
     enum { FRAME_CH = 256, SEG_CH, DET_CH, NO_SEG, CAMERA, STATS, REFINE, PERIOD, HALF, ROUT, DEVICE, VIDEO, IMAGES,
-           FPS, LOOP, PRELOAD, COUNT, FRATE };
+           FPS, LOOP, PRELOAD, COUNT, FRATE, QUEUE };
     static const struct option longopts[] = {
         {"lut", required_argument, 0, 'l'},         {"calibration", required_argument, 0, 'c'},
         {"config", required_argument, 0, 'f'},      {"classes", required_argument, 0, 'k'},
@@ -93,6 +102,7 @@ int parse(int argc, char **argv, Options &o)
         {"images", required_argument, 0, IMAGES},   {"fps", required_argument, 0, FPS},
         {"loop", no_argument, 0, LOOP},             {"preload", required_argument, 0, PRELOAD},
         {"count", required_argument, 0, COUNT},     {"frame-rate", required_argument, 0, FRATE},
+        {"capture-queue", required_argument, 0, QUEUE},
         {"lcm-url", required_argument, 0, 'u'},     {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     int sources = 0;
@@ -123,6 +133,7 @@ int parse(int argc, char **argv, Options &o)
         case PRELOAD: ok = number(optarg, 1, 1000, &v) && v == (int)v, o.cap.preload = (int)v; break;
         case COUNT: ok = number(optarg, 1, 1e15, &v) && v == (long)v, o.count = (long)v; break;
         case FRATE: ok = number(optarg, 0, 1000, &o.out.frame_rate); break;
+        case QUEUE: ok = number(optarg, 0, 64, &v) && v == (int)v && (v == 0 || v >= 3), o.cap.queue = (int)v; break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
         default: usage(stderr); return -1;
@@ -224,32 +235,41 @@ void on_frame(void *user, const char *channel, const void *data, int len, int64_
 }
 
 
-/* Capture mode: the newest captured frame through the loop; its handling
- * time goes into PROC_STATUS's loop time like an LCM handler's, and frames
- * the capture thread had to overwrite show up as sequence gaps. */
+/* Capture mode: one captured frame through the loop; its handling time
+ * goes into PROC_STATUS's loop time like an LCM handler's, and frames the
+ * capture thread had to drop show up as sequence gaps. */
+void handle_captured(Vision *v, const xbv::CapturedFrame &c)
+{
+    int64_t t0 = mono_us();
+    double c0 = thread_cpu_ms();
+    xb_frame_t f = xbv::frame_message(c, std::max(v->opt.camera_id, 0), xb_now_utime());
+    f.seq = c.index;
+    xb_proc_seq(&v->proc, &v->capture_seq, c.index);
+    std::string err;
+    if (!v->loop->frame(f, err))
+        xb_proc_bad_input(&v->proc, "%s", err.c_str());
+    v->loop->maybe_publish_frame(f);
+    v->frames++;
+    /* xb_proc times only LCM handlers: account this one the same way. */
+    double busy = (mono_us() - t0) * 1e-6;
+    v->proc.busy_sum += busy;
+    v->proc.busy_max = std::max(v->proc.busy_max, busy);
+    v->loop->add_handler_time(busy * 1e3, thread_cpu_ms() - c0);
+}
+
+/* The capture thread signalled: every frame waiting (one with the ring, any in the queue). */
 void on_capture(void *ctx, int)
 {
     Vision *v = static_cast<Vision *>(ctx);
-    int64_t t0 = mono_us();
-    double c0 = thread_cpu_ms();
     std::string err;
-    const xbv::CapturedFrame *c = v->cap.take(err);
+    for (const xbv::CapturedFrame *c; (c = v->cap.take(err)) && (!v->opt.count || v->frames < v->opt.count);) {
+        if (!err.empty())
+            xb_proc_bad_input(&v->proc, "%s", err.c_str());
+        err.clear();
+        handle_captured(v, *c);
+    }
     if (!err.empty())
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
-    if (c && (!v->opt.count || v->frames < v->opt.count)) {
-        xb_frame_t f = xbv::frame_message(*c, std::max(v->opt.camera_id, 0), xb_now_utime());
-        f.seq = c->index;
-        xb_proc_seq(&v->proc, &v->capture_seq, c->index);
-        if (!v->loop->frame(f, err))
-            xb_proc_bad_input(&v->proc, "%s", err.c_str());
-        v->loop->maybe_publish_frame(f);
-        v->frames++;
-        /* xb_proc times only LCM handlers: account this one the same way. */
-        double busy = (mono_us() - t0) * 1e-6;
-        v->proc.busy_sum += busy;
-        v->proc.busy_max = std::max(v->proc.busy_max, busy);
-        v->loop->add_handler_time(busy * 1e3, thread_cpu_ms() - c0);
-    }
     if (v->cap.done() || (v->opt.count && v->frames >= v->opt.count))
         xb_proc_stop();
 }
@@ -328,6 +348,7 @@ int main(int argc, char **argv)
     if (v.opt.capture)
         fprintf(stderr, "vision: %lld captured frames dropped (processing was behind)\n", (long long)v.cap.dropped());
     xb_proc_publish_status(&v.proc, xb_now_utime());
+    v.loop.reset(); /* its viewer thread publishes on the LCM handle: gone before the handle */
     xb_proc_destroy(&v.proc);
     return rc ? 1 : 0;
 }

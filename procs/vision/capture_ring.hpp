@@ -3,10 +3,11 @@
  * §4.6.1: the consumer always takes the newest complete frame, a frame not
  * taken in time is overwritten (dropped), never queued; lock-free, one
  * atomic holds the index of the middle buffer and whether it is fresh.
- * CaptureQueue: the consumer takes the frames in order, up to depth - 1
- * of them wait, so a consumer that falls behind for a few frame periods
- * (a loaded machine's scheduling) catches up instead of losing frames; only
- * when all are waiting is the oldest overwritten (dropped). */
+ * CaptureQueue of depth buffers: the consumer takes the frames in order;
+ * besides the one being filled and the one the consumer holds, depth - 2
+ * can wait, so a consumer that falls behind for a few frame periods (a
+ * loaded machine's scheduling) catches up instead of losing frames; only
+ * when all are taken is the oldest waiting one overwritten (dropped). */
 #ifndef XBV_CAPTURE_RING_HPP
 #define XBV_CAPTURE_RING_HPP
 #include <opencv2/core.hpp>

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <vector>
 
 #include "teach.hpp"
 
@@ -41,7 +43,8 @@ cv::Vec3d to_space(Space s, double r, double g, double b)
     if (s == Space::RGB)
         return {r, g, b};
     double lr = std::log(r + kChromaOffset), lg = std::log(g + kChromaOffset), lb = std::log(b + kChromaOffset);
-    return {(lr + lg + lb) / 3.0, lr - lg, lb - lg};
+    /* summed in the order build_lut sums its per-channel parts, so both give the same bits */
+    return {lr / 3 + lg / 3 + lb / 3, lr - lg, lb - lg};
 }
 
 void ClassAccum::add(const cv::Vec3d &x, double w)
@@ -116,40 +119,79 @@ void ColourModel::update()
     }
 }
 
-double ColourModel::distance(int c, double r, double g, double b) const
+/* Squared Mahalanobis distance (eq. 4.1) of x, a colour already in the model's space. */
+static double mahalanobis2(const ClassModel &m, const cv::Vec3d &x)
 {
-    const ClassModel &m = cls_[c];
     if (!(m.n > 0))
         return std::numeric_limits<double>::infinity();
-    cv::Vec3d d = to_space(params_.space, r, g, b) - m.mean;
-    double q = d.dot(m.inv * d);
-    return std::sqrt(q > 0 ? q : 0); /* eq. 4.1 */
+    const cv::Matx33d &k = m.inv;
+    double u = x[0] - m.mean[0], v = x[1] - m.mean[1], w = x[2] - m.mean[2];
+    double q = k(0, 0) * u * u + k(1, 1) * v * v + k(2, 2) * w * w + 2 * (k(0, 1) * u * v + k(0, 2) * u * w + k(1, 2) * v * w);
+    return q > 0 ? q : 0;
 }
 
-int ColourModel::classify(double r, double g, double b, double *dist) const
+double ColourModel::distance(int c, double r, double g, double b) const
+{
+    return std::sqrt(mahalanobis2(cls_[c], to_space(params_.space, r, g, b)));
+}
+
+/* The class of minimum distance and its squared distance (infinity if no class). */
+static int nearest(const std::array<ClassModel, 7> &cls, const cv::Vec3d &x, double *d2)
 {
     double best = std::numeric_limits<double>::infinity();
     int arg = -1;
     for (int c = 0; c < 7; c++) {
-        double d = distance(c, r, g, b);
+        double d = mahalanobis2(cls[c], x);
         if (d < best) {
             best = d;
             arg = c;
         }
     }
+    *d2 = best;
+    return arg;
+}
+
+int ColourModel::classify(double r, double g, double b, double *dist) const
+{
+    double d2;
+    int c = nearest(cls_, to_space(params_.space, r, g, b), &d2);
     if (dist)
-        *dist = best;
-    return best <= params_.threshold ? arg : -1;
+        *dist = std::sqrt(d2);
+    return d2 <= params_.threshold * params_.threshold ? c : -1;
 }
 
 void ColourModel::build_lut(xbv_lut_t *lut) const
 {
-    for (size_t i = 0; i < lut->size; i++) {
+    /* Every cell centre takes one of 2^bits values per channel: their parts of the coordinates in
+     * the space (the logs of chroma) are worked out once per value, not per cell. */
+    const int n = 1 << lut->bits;
+    std::vector<cv::Vec3d> axis_r(n), axis_g(n), axis_b(n);
+    for (int i = 0; i < n; i++) {
         double rgb[3];
-        xbv_lut_cell_rgb(lut, i, rgb);
-        int c = classify(rgb[0], rgb[1], rgb[2]);
-        lut->table[i] = c >= 0 ? (uint8_t)c : XBV_LUT_NONE;
+        xbv_lut_cell_rgb(lut, ((size_t)i << (2 * lut->bits)) | ((size_t)i << lut->bits) | (size_t)i, rgb);
+        double v = rgb[0]; /* the same centre in every channel */
+        if (params_.space == Space::RGB) {
+            axis_r[i] = {v, 0, 0};
+            axis_g[i] = {0, v, 0};
+            axis_b[i] = {0, 0, v};
+        } else { /* Y = (lr + lg + lb) / 3, u = lr - lg, v = lb - lg */
+            double l = std::log(v + kChromaOffset);
+            axis_r[i] = {l / 3, l, 0};
+            axis_g[i] = {l / 3, -l, -l};
+            axis_b[i] = {l / 3, 0, l};
+        }
     }
+    const double t2 = params_.threshold * params_.threshold;
+    size_t i = 0;
+    for (int r = 0; r < n; r++)
+        for (int g = 0; g < n; g++) {
+            cv::Vec3d rg = axis_r[r] + axis_g[g];
+            for (int b = 0; b < n; b++, i++) {
+                double d2;
+                int c = nearest(cls_, rg + axis_b[b], &d2);
+                lut->table[i] = c >= 0 && d2 <= t2 ? (uint8_t)c : XBV_LUT_NONE;
+            }
+        }
 }
 
 bool ColourModel::save(const std::string &path, std::string &err) const
@@ -167,10 +209,22 @@ bool ColourModel::save(const std::string &path, std::string &err) const
                << cv::Mat(cls_[c].cov) << "sum" << cv::Mat(acc_[c].sum) << "sxx" << cv::Mat(acc_[c].sxx) << "}";
         fs << "]";
     } catch (const cv::Exception &e) {
-        err = "cannot write class statistics '" + path + "': " + e.what();
+        err = "cannot write class statistics '" + path + "': " + e.err;
         return false;
     }
     return true;
+}
+
+/* An OpenCV exception's message on one line (it ends in a newline and may hold more). */
+static std::string one_line(const cv::Exception &e)
+{
+    std::string m = e.err.empty() ? e.what() : e.err;
+    for (char &c : m)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    while (!m.empty() && m.back() == ' ')
+        m.pop_back();
+    return m;
 }
 
 static bool finite_mat(const cv::Mat &m, int rows, int cols)
@@ -187,6 +241,10 @@ static bool finite_mat(const cv::Mat &m, int rows, int cols)
 bool ColourModel::load(const std::string &path, std::string &err)
 {
     std::string where = "class statistics '" + path + "': ";
+    if (!std::ifstream(path)) { /* before OpenCV, which would log a line of its own */
+        err = "cannot open class statistics '" + path + "'";
+        return false;
+    }
     try {
         cv::FileStorage fs(path, cv::FileStorage::READ);
         if (!fs.isOpened()) {
@@ -236,7 +294,7 @@ bool ColourModel::load(const std::string &path, std::string &err)
         params_ = p;
         acc_ = acc;
     } catch (const cv::Exception &e) {
-        err = where + e.what();
+        err = where + "not a statistics file (" + one_line(e) + ")";
         return false;
     }
     update();

@@ -56,7 +56,7 @@ $(BUILD)/test/xbv-render-frames: $(BUILD)/obj/procs/vision/test/render_frames_ma
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/obj/procs/vision/test/scenes.o $(XBV_TEST_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 BINS += $(BUILD)/test/xbv-render-frames
-INTEG_TESTS += procs/vision/test/integ_vision.sh procs/vision/test/integ_capture.sh
+INTEG_TESTS += procs/vision/test/integ_vision.sh procs/vision/test/integ_capture.sh procs/vision/test/integ_vision_capture.sh
 
 $(BUILD)/fuzz/fuzz_segment: procs/vision/test/fuzz_segment.c procs/vision/xbv_segment.c procs/vision/xbv_classify.c \
                             procs/vision/xbv_lut.c procs/vision/*.h

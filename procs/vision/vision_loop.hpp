@@ -42,6 +42,8 @@ class VisionLoop {
     /* Capture mode: publishes f on FRAME if the viewer rate allows (f.data must be valid). */
     void maybe_publish_frame(const xb_frame_t &f);
     long rebuilds() const { return rebuilds_; }
+    /* The last frame's result (what DETECTIONS and SEGMENTS were made of). */
+    const Result &result() const { return pipe_->result(); }
 
     /* Where a frame's time goes (ms summed over frames, wall clock and this
      * thread's CPU time, which a preemption does not lengthen), for the exit report. */

@@ -72,8 +72,8 @@ void usage(FILE *f)
             "  --loop                  start a file or directory again at its end\n"
             "  --preload K             images: decode them all at start, K copies each in memory (benchmarks)\n"
             "  --count N               stop after N frames\n"
-            "  --capture-queue N       N frame buffers, taken in order: a late moment catches up instead of\n"
-            "                          dropping (default 8; 0 = 3 buffers, the newest frame wins)\n"
+            "  --capture-queue N       N frame buffers, taken in order: N-2 frames may wait, so a late moment\n"
+            "                          catches up instead of dropping (default 8; 0 = a ring of 3, the newest wins)\n"
             "  --frame-rate HZ         publish FRAME for viewers at most HZ times a second (default 0: never)\n"
             "  --lcm-url URL           LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
             "  --help\n");

@@ -119,14 +119,8 @@ int main(int argc, char **argv)
     }
     /* One FRAME that announces 768x576 RGB8 but carries only 1000 bytes. */
     std::vector<uint8_t> data(1000, 0);
-    xb_frame_t f{};
+    xb_frame_t f = rgb_frame(w, data, 0);
     f.seq = 10; /* after a 10-frame capture: no sequence gap */
-    f.width = w.cam.width;
-    f.height = w.cam.height;
-    f.stride = w.cam.width * 3;
-    f.pixel_format = XB_FRAME_T_PIXEL_RGB8;
-    f.size = (int32_t)data.size();
-    f.data = data.data();
     std::vector<uint8_t> enc(xb_frame_t_encoded_size(&f));
     xb_frame_t_encode(enc.data(), 0, (int)enc.size(), &f);
     std::ofstream(out + "/bad-frame.lcm", std::ios::binary).write((const char *)enc.data(), (std::streamsize)enc.size());

@@ -45,5 +45,14 @@ typedef std::function<cv::Mat(std::vector<uint8_t> &rgb)> Convert;
 xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits = 5, double threshold = 6.0,
                          const Convert &convert = nullptr);
 
+/* An RGB8 FRAME of the camera's size over img (no copy), at utime. */
+xb_frame_t rgb_frame(const World &w, std::vector<uint8_t> &img, int64_t utime);
+
+/* Two robots (yellow 9, blue 6) and the ball near the centre, at rest: what a user puts down to teach. */
+xb_render_scene_t teaching_scene();
+/* One click per class on the teaching scene (discs of radius 2 px, carpet 4 px): the two team
+ * markers, a green and a white bit, a black spot, the ball and the carpet. */
+std::vector<xbv::Region> clicks(const World &w, const xb_render_scene_t &s);
+
 } // namespace xbv_test
 #endif

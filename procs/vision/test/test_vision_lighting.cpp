@@ -31,46 +31,6 @@ using namespace xbv_test;
 namespace {
 constexpr double kRamp = 0.30, kTint = 0.15;
 
-/* Two robots and the ball near the centre, at rest: what a user puts down to teach. */
-xb_render_scene_t teaching_scene()
-{
-    xb_render_scene_t s{};
-    s.num_robots = 2;
-    s.robots[0] = {0, 9, -0.22, 0.12, 0.3, 0, 0, 0};  /* yellow 9: bits 0, 3 green, 1, 2 white */
-    s.robots[1] = {1, 6, 0.22, -0.10, -1.0, 0, 0, 0}; /* blue 6 */
-    s.ball = {1, 0.02, -0.32, XB_BALL_RADIUS, 0, 0};
-    s.seed = 99;
-    return s;
-}
-
-xbv::Region clicked(const World &w, int cls, double x, double y, double z, int radius = xbv::kPointRadius)
-{
-    double u, v;
-    xb_camera_project(&w.cam, x, y, z, &u, &v);
-    xbv::Region r;
-    r.cls = cls;
-    cv::ellipse2Poly(cv::Point((int)std::lround(u), (int)std::lround(v)), cv::Size(radius, radius), 0, 0, 360, 10,
-                     r.poly);
-    return r;
-}
-
-/* One click per class on the teaching scene: marker centres, the ball, a black spot, a carpet spot. */
-std::vector<xbv::Region> clicks(const World &w, const xb_render_scene_t &s)
-{
-    auto on_robot = [&](const xb_render_robot_t &r, double lx, double ly, int cls) {
-        double c = std::cos(r.phi), sn = std::sin(r.phi);
-        return clicked(w, cls, r.x + c * lx - sn * ly, r.y + sn * lx + c * ly, XB_ROBOT_TOP);
-    };
-    const xb_render_robot_t &y = s.robots[0], &b = s.robots[1];
-    return {on_robot(y, 0, 0, XB_CLASS_YELLOW),
-            on_robot(b, 0, 0, XB_CLASS_BLUE),
-            on_robot(y, XB_BIT_MARKER_POS[0][0], XB_BIT_MARKER_POS[0][1], XB_CLASS_GREEN),
-            on_robot(y, XB_BIT_MARKER_POS[1][0], XB_BIT_MARKER_POS[1][1], XB_CLASS_WHITE),
-            on_robot(y, 0.06, 0, XB_CLASS_BLACK),
-            clicked(w, XB_CLASS_ORANGE, s.ball.x, s.ball.y, s.ball.z),
-            clicked(w, XB_CLASS_CARPET, 0.0, 0.40, 0.0, 2 * xbv::kPointRadius)};
-}
-
 xbv_lut_t lut_of(const xbv::ColourModel &m)
 {
     xbv_lut_t lut;

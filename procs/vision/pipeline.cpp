@@ -4,6 +4,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 #include "../sim/render/jersey_layout.h"
 
 namespace xbv {
@@ -73,26 +75,29 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
 
 void Pipeline::fold_unsegmented()
 {
-    /* The carpet's colour, the mean of its cells, seeds the NONE box the classifier skips. */
-    double seed[3] = {0, 0, 0}, n = 0;
-    for (size_t i = 0; i < lut_.size; i++)
-        if (lut_.table[i] == XB_CLASS_CARPET) {
-            double rgb[3];
-            xbv_lut_cell_rgb(&lut_, i, rgb);
-            for (int k = 0; k < 3; k++)
-                seed[k] += rgb[k];
-            n++;
-        }
     /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
     for (size_t i = 0; i < lut_.size; i++)
         if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
             lut_.table[i] = XBV_LUT_NONE;
     lut_.box_valid = 0;
-    if (n > 0) {
-        for (int k = 0; k < 3; k++)
-            seed[k] /= n;
-        xbv_lut_set_none_box(&lut_, seed);
-    }
+    box_age_ = kBoxEvery; /* a new box from the next frame */
+}
+
+void Pipeline::seed_box(const uint8_t *img, size_t stride, xbv_order_t order)
+{
+    /* The NONE pixels on a sparse grid: mostly the carpet as the camera sees it now. */
+    const int step = std::max(4, cam_.width / 48);
+    box_px_.clear();
+    for (int v = step / 2; v < cam_.height; v += step)
+        for (int u = step / 2; u < cam_.width; u += step) {
+            const uint8_t *p = img + (size_t)v * stride + 3 * (size_t)u;
+            std::array<uint8_t, 3> c = {p[order == XBV_BGR ? 2 : 0], p[1], p[order == XBV_BGR ? 0 : 2]};
+            if (lut_.table[xbv_lut_index(&lut_, c[0], c[1], c[2])] == XBV_LUT_NONE)
+                box_px_.push_back(c);
+        }
+    lut_.box_valid = 0;
+    if (box_px_.size() >= 16)
+        xbv_lut_fit_none_box(&lut_, reinterpret_cast<const uint8_t(*)[3]>(box_px_.data()), box_px_.size());
 }
 
 void Pipeline::set_lut(const xbv_lut_t &lut)
@@ -117,6 +122,10 @@ Pipeline::~Pipeline()
 const Result &Pipeline::process_rgb(const uint8_t *img, size_t stride, xbv_order_t order)
 {
     img_ = {img, stride, order};
+    if (++box_age_ >= kBoxEvery) {
+        seed_box(img, stride, order);
+        box_age_ = 0;
+    }
     xbv_segment_rgb(&seg_, &lut_, img, cam_.width, cam_.height, stride, order, opt_.class_mask, opt_.min_area);
     res_.regions = seg_.regions;
     res_.num_regions = seg_.num_regions;

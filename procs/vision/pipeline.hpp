@@ -1,12 +1,14 @@
 /* One frame through the vision (§4.6): check the frame against what was
  * announced, convert YUYV / Bayer / JPEG to RGB with OpenCV (RGB8 and BGR8
- * are classified in place), classify + segment (xbv_segment.h), find the
- * robots and the ball (xbv_jersey.h), and fill SEGMENTS and DETECTIONS.
+ * are classified in place), classify + segment (xbv_segment.h; every 64
+ * frames the classifier's carpet box is seeded anew from the frame), find
+ * the robots and the ball (xbv_jersey.h), and fill SEGMENTS and DETECTIONS.
  * No LCM I/O here: messages in, messages out. */
 #ifndef XBV_PIPELINE_HPP
 #define XBV_PIPELINE_HPP
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,11 +79,16 @@ class Pipeline {
 
   private:
     void fold_unsegmented();
+    /* The classifier's NONE box (xbv_lut_set_none_box) around the carpet of this frame. */
+    void seed_box(const uint8_t *img, size_t stride, xbv_order_t order);
+    static constexpr int kBoxEvery = 64; /* frames between new boxes: the light changes slowly */
 
     xb_camera_model_t cam_;
     xbv_lut_t lut_;
     PipelineOptions opt_;
     Image img_;
+    int box_age_ = kBoxEvery;
+    std::vector<std::array<uint8_t, 3>> box_px_;
     PixelToField p2f_;
     xbv_jersey_params_t jp_;
     xbv_jersey_state_t js_{};

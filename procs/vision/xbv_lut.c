@@ -75,6 +75,67 @@ int xbv_lut_set_none_box(xbv_lut_t *lut, const double seed[3])
     return 1;
 }
 
+/* Pixels of px whose cells lie in the slab [lo, hi]. */
+static size_t count_in(const uint8_t (*px)[3], size_t n, int s, const int lo[3], const int hi[3])
+{
+    size_t c = 0;
+    for (size_t i = 0; i < n; i++) {
+        int in = 1;
+        for (int k = 0; k < 3 && in; k++)
+            in = (px[i][k] >> s) >= lo[k] && (px[i][k] >> s) <= hi[k];
+        c += in;
+    }
+    return c;
+}
+
+int xbv_lut_fit_none_box(xbv_lut_t *lut, const uint8_t (*px)[3], size_t n)
+{
+    int nc = 1 << lut->bits, s = 8 - lut->bits, lo[3], hi[3];
+    lut->box_valid = 0;
+    if (n == 0)
+        return 0;
+    for (int k = 0; k < 3; k++) { /* the median of each channel, by counting */
+        size_t hist[256] = {0}, seen = 0;
+        for (size_t i = 0; i < n; i++)
+            hist[px[i][k]]++;
+        int v = 0;
+        while ((seen += hist[v]) <= n / 2)
+            v++;
+        lo[k] = hi[k] = v >> s;
+    }
+    if (!box_none(lut, lo, hi))
+        return 0;
+    for (;;) {
+        int best = -1;
+        size_t gain = 0;
+        for (int side = 0; side < 6; side++) {
+            int k = side / 2, slab_lo[3], slab_hi[3];
+            if (side % 2 ? hi[k] + 1 >= nc : lo[k] == 0)
+                continue;
+            for (int j = 0; j < 3; j++)
+                slab_lo[j] = lo[j], slab_hi[j] = hi[j];
+            slab_lo[k] = slab_hi[k] = side % 2 ? hi[k] + 1 : lo[k] - 1;
+            size_t g = count_in(px, n, s, slab_lo, slab_hi);
+            if (g > gain && box_none(lut, slab_lo, slab_hi)) {
+                gain = g;
+                best = side;
+            }
+        }
+        if (best < 0)
+            break;
+        if (best % 2)
+            hi[best / 2]++;
+        else
+            lo[best / 2]--;
+    }
+    for (int k = 0; k < 3; k++) {
+        lut->box_lo[k] = (uint8_t)(lo[k] << s);
+        lut->box_hi[k] = (uint8_t)((hi[k] << s) | ((1 << s) - 1));
+    }
+    lut->box_valid = 1;
+    return 1;
+}
+
 void xbv_lut_cell_rgb(const xbv_lut_t *lut, size_t index, double rgb[3])
 {
     int b = lut->bits;

@@ -42,6 +42,11 @@ static inline size_t xbv_lut_index(const xbv_lut_t *lut, unsigned r, unsigned g,
  * each side) around the cell of colour seed (R, G, B), typically the
  * carpet's: 1 if there is one, 0 if the seed's cell is not NONE (no box). */
 int xbv_lut_set_none_box(xbv_lut_t *lut, const double seed[3]);
+/* The same for the colours the camera shows: n NONE pixels (R, G, B) of a
+ * frame; the box starts at their median and grows, a slab at a time, to the
+ * side that takes in the most of them, while any side still takes some.
+ * 1 if there is a box. */
+int xbv_lut_fit_none_box(xbv_lut_t *lut, const uint8_t (*px)[3], size_t n);
 
 /* Centre of a LUT cell in RGB (the colour the cell is classified as). */
 void xbv_lut_cell_rgb(const xbv_lut_t *lut, size_t index, double rgb[3]);

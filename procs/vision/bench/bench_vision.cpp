@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "../test/scenes.hpp"
+#include "../xbv_frame_view.h"
+#include "xb_msg_types.h"
 
 using namespace xbv_test;
 using Clock = std::chrono::steady_clock;
@@ -97,10 +99,10 @@ int opencv_reference(const cv::Mat &rgb, const xbv_lut_t &lut, uint32_t mask, cv
     return n;
 }
 
-void bench_size(int w, int h)
+void bench_size(int w, int h, xbv::Space space)
 {
     World world(w, h);
-    xbv_lut_t lut = teach_rendered(world, 2, 3);
+    xbv_lut_t lut = teach_rendered(world, 2, 3, xbv::default_params(space));
     xbv_lut_t lut_ref;
     xbv_lut_init(&lut_ref, lut.bits);
     std::memcpy(lut_ref.table, lut.table, lut.size);
@@ -142,8 +144,9 @@ void bench_size(int w, int h)
     });
     Stats c = stats(t_copy.cpu), o = stats(t_ours.cpu), r = stats(t_ref.cpu), cw = stats(t_copy.wall),
           ow = stats(t_ours.wall), k = stats(t_cached.cpu);
-    printf("%dx%d, 16 robots + ball, two pools of %zu frames (%.0f MB each > LLC %.0f MB), single thread, 3 passes\n",
-           w, h, pool, pool * frame / 1e6, llc_bytes() / 1e6);
+    printf("%dx%d, 16 robots + ball, %s LUT, two pools of %zu frames (%.0f MB each > LLC %.0f MB), single thread, "
+           "3 passes\n",
+           w, h, space == xbv::Space::RGB ? "thesis RGB" : "chroma", pool, pool * frame / 1e6, llc_bytes() / 1e6);
     printf("  memcpy of one frame           cpu median %7.3f ms  p95 %7.3f ms   wall median %7.3f ms\n", c.median,
            c.p95, cw.median);
     printf("  classify+segment+jersey+ball  cpu median %7.3f ms  p95 %7.3f ms   wall median %7.3f ms  %6.0f fps"
@@ -161,6 +164,49 @@ void bench_size(int w, int h)
     xbv_lut_free(&lut_ref);
 }
 } // namespace
+
+/* FRAME received over LCM at 1920x1200: the generated decoder's copy of
+ * the pixels (checked first, as the harness does) and the pipeline on that
+ * copy, against the pipeline on the encoded bytes in place
+ * (xbv_frame_view.h); each from a pool of encoded frames larger than the
+ * cache, taking turns. */
+void bench_frame_decode(int w, int h)
+{
+    World world(w, h);
+    xbv::Pipeline pipe(world.cam, teach_rendered(world, 2, 3), xbv::PipelineOptions{});
+    std::mt19937 rng(99);
+    std::vector<uint8_t> img = world.render(random_scene(rng, 8, 0.0, 3.0, true));
+    xb_frame_t f = rgb_frame(world, img, 1);
+    size_t n = (size_t)xb_frame_t_encoded_size(&f), pool = std::max<size_t>(8, (size_t)(1.3 * llc_bytes()) / n + 1);
+    std::vector<std::vector<uint8_t>> copy_pool(pool, std::vector<uint8_t>(n)), view_pool(pool, std::vector<uint8_t>(n));
+    for (size_t i = 0; i < pool; i++) {
+        xb_frame_t_encode(copy_pool[i].data(), 0, (int)n, &f);
+        xb_frame_t_encode(view_pool[i].data(), 0, (int)n, &f);
+    }
+    Times t_copy, t_view;
+    long robots = 0;
+    std::string err;
+    for (size_t k = 0; k < 2 * pool; k++) {
+        time_each(k, 1, pool, t_copy, [&](size_t i) {
+            xb_frame_t d;
+            char why[128];
+            if (xb_msg_decode(XB_MSG(frame_t), copy_pool[i].data(), (int)n, &d, why, sizeof why) == 0) {
+                robots += pipe.process_frame(d, err) ? (long)pipe.result().robots.size() : 0;
+                xb_msg_free(XB_MSG(frame_t), &d);
+            }
+        });
+        time_each(k, 1, pool, t_view, [&](size_t i) {
+            xb_frame_t v;
+            const char *why;
+            if (xbv_frame_view(view_pool[i].data(), (int)n, &v, &why) == 0)
+                robots += pipe.process_frame(v, err) ? (long)pipe.result().robots.size() : 0;
+        });
+    }
+    Stats c = stats(t_copy.cpu), v = stats(t_view.cpu);
+    printf("FRAME %dx%d from LCM's buffer, pool of %zu encoded frames: checked decode (copy) + pipeline cpu median %.3f ms,"
+           " pipeline in place %.3f ms (%.2f robots per frame)\n",
+           w, h, pool, c.median, v.median, (double)robots / (4 * pool));
+}
 
 /* The renderer the simulator publishes FRAME with: 12 robots and a ball, default blur. */
 void bench_render()
@@ -182,7 +228,11 @@ void bench_render()
 int main()
 {
     bench_render();
-    bench_size(768, 576);
-    bench_size(1920, 1200);
+    /* The speed depends on the LUT (how much of the carpet the classifier's NONE box holds): both methods. */
+    for (xbv::Space sp : {xbv::Space::CHROMA, xbv::Space::RGB}) {
+        bench_size(768, 576, sp);
+        bench_size(1920, 1200, sp);
+    }
+    bench_frame_decode(1920, 1200);
     return 0;
 }

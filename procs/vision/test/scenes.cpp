@@ -152,7 +152,8 @@ std::vector<xbv::Region> truth_regions(const World &w, const xb_render_scene_t &
     return out;
 }
 
-xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits, double threshold, const Convert &convert)
+xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, const xbv::ModelParams &mp, int bits,
+                         const Convert &convert)
 {
     std::mt19937 rng(seed);
     xbv::Teacher t;
@@ -165,8 +166,6 @@ xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits, do
     xbv_lut_t lut;
     if (xbv_lut_init(&lut, bits))
         throw std::runtime_error("lut");
-    xbv::ModelParams mp = xbv::default_params(xbv::Space::RGB);
-    mp.threshold = threshold;
     t.model(mp).build_lut(&lut);
     return lut;
 }

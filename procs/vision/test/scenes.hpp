@@ -38,11 +38,12 @@ void advance(xb_render_scene_t &s, double dt, const xb_field_params_t &f);
 /* Regions inside the markers, the robot tops, the ball and free carpet. */
 std::vector<xbv::Region> truth_regions(const World &w, const xb_render_scene_t &s);
 
-/* LUT taught (teach.hpp, RGB Mahalanobis of the thesis) on a few rendered
+/* LUT taught (teach.hpp, by default the chroma model) on a few rendered
  * frames of slow robots with truth labels everywhere, each passed through
  * convert (e.g. to another pixel format and back) if given. */
 typedef std::function<cv::Mat(std::vector<uint8_t> &rgb)> Convert;
-xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed, int bits = 5, double threshold = 6.0,
+xbv_lut_t teach_rendered(const World &w, int frames, unsigned seed,
+                         const xbv::ModelParams &mp = xbv::default_params(xbv::Space::CHROMA), int bits = 5,
                          const Convert &convert = nullptr);
 
 /* An RGB8 FRAME of the camera's size over img (no copy), at utime. */

@@ -228,7 +228,7 @@ START_TEST(pixel_formats)
         std::vector<uint8_t> buf;
         cv::Mat back;
         std::string err;
-        xbv_lut_t lut = teach_rendered(w, 3, 4, 5, 6.0, [&](std::vector<uint8_t> &img) {
+        xbv_lut_t lut = teach_rendered(w, 3, 4, xbv::default_params(xbv::Space::RGB), 5, [&](std::vector<uint8_t> &img) {
             xb_frame_t f = encode(img, W, H, fmt, buf);
             ck_assert(xbv::frame_to_rgb(f, back, err));
             return back;

@@ -225,4 +225,59 @@ START_TEST(deterministic)
 }
 END_TEST
 
-int main(void) { return xb_check_main("render", {yaml_round_trip, markers_static, markers_blurred, markers_distorted, deterministic}); }
+/* The uneven light: off by default (the frames of before, byte for byte);
+ * with a ramp the carpet is 1+F in the upper left and 1-F in the lower
+ * right corner against the centre (times the radial fall-off), with a tint
+ * red/blue rises on the left and falls on the right; out-of-range options
+ * are refused. */
+START_TEST(uneven_light)
+{
+    Fixture f = load();
+    char err[256];
+    xb_render_options_t opt;
+    xb_render_options_default(&opt);
+    ck_assert(opt.light_ramp == 0 && opt.light_tint == 0);
+    opt.noise_sigma = 0;
+    xb_render_scene_t sc{};
+    size_t n = (size_t)f.cam.width * f.cam.height * 3;
+    std::vector<uint8_t> flat(n), lit(n);
+    xb_renderer_t *r0 = xb_renderer_create(&f.cam, &f.field, &opt, err, sizeof err);
+    opt.light_ramp = 0.3;
+    opt.light_tint = 0.15;
+    xb_renderer_t *r1 = xb_renderer_create(&f.cam, &f.field, &opt, err, sizeof err);
+    ck_assert(r0 && r1);
+    xb_renderer_render(r0, &sc, flat.data(), f.cam.width * 3);
+    xb_renderer_render(r1, &sc, lit.data(), f.cam.width * 3);
+    auto px = [&](const std::vector<uint8_t> &img, int u, int v) { return &img[3 * ((size_t)v * f.cam.width + u)]; };
+    int w = f.cam.width - 1, h = f.cam.height - 1, cu = w / 2 + 20, cv_ = h / 2 + 20; /* carpet inside the centre circle */
+    double g_ul = px(lit, 2, 2)[1], g_lr = px(lit, w - 2, h - 2)[1], g_c = px(lit, cu, cv_)[1];
+    /* the light of render.h at pixel (u, v): radial fall-off, ramp along the diagonal, a third of the tint in green */
+    auto green_light = [&](int u, int v) {
+        double du = u - f.cam.cx, dv = v - f.cam.cy, r2 = (du * du + dv * dv) / (f.cam.cx * f.cam.cx + f.cam.cy * f.cam.cy);
+        double diag = 1.0 - (double)u / w - (double)v / h, warm = 1.0 - 2.0 * u / w;
+        return (1 - 0.15 * r2) * (1 + 0.3 * diag) * (1 + 0.15 * warm / 3);
+    };
+    double want_ul = green_light(2, 2) / green_light(cu, cv_), want_lr = green_light(w - 2, h - 2) / green_light(cu, cv_);
+    printf("green of the carpet: upper left %.0f, centre %.0f, lower right %.0f; ratios %.3f %.3f, of the light %.3f %.3f\n",
+           g_ul, g_c, g_lr, g_ul / g_c, g_lr / g_c, want_ul, want_lr);
+    ck_assert(std::fabs(g_ul / g_c - want_ul) < 0.02 && std::fabs(g_lr / g_c - want_lr) < 0.02);
+    ck_assert(want_ul > 1.1 && want_lr < 0.6);
+    const uint8_t *l = px(lit, 2, cv_), *rr = px(lit, w - 2, cv_);
+    double warm = (double)l[0] / l[2], cool = (double)rr[0] / rr[2], neutral = (double)px(flat, 2, cv_)[0] / px(flat, 2, cv_)[2];
+    printf("red/blue of the carpet: left %.2f, right %.2f, without tint %.2f\n", warm, cool, neutral);
+    ck_assert(warm > 1.25 * neutral && cool < 0.8 * neutral);
+    xb_renderer_destroy(r0);
+    xb_renderer_destroy(r1);
+    for (double bad : {1.5, -1.0, (double)NAN}) {
+        opt.light_ramp = bad;
+        ck_assert(xb_renderer_create(&f.cam, &f.field, &opt, err, sizeof err) == nullptr);
+        ck_assert(strstr(err, "ramp") != nullptr);
+    }
+}
+END_TEST
+
+int main(void)
+{
+    return xb_check_main("render",
+                         {yaml_round_trip, markers_static, markers_blurred, markers_distorted, deterministic, uneven_light});
+}

@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <type_traits>
 #include <string>
 
 #include "log_replay.h"
@@ -42,16 +44,24 @@ struct App {
         if (!a->decode(data, len, chan, &d))
             return;
         std::vector<std::string> problems;
+        std::vector<int64_t> answered;
         int64_t now = a->wall_clock ? xb_now_utime() : d.utime;
-        xbt::tracker_feed(a->tracker, d, now, &problems, [a](const char *channel, const auto &msg) {
+        xbt::tracker_feed(a->tracker, d, now, &problems, [a, &answered](const char *channel, const auto &msg) {
             std::vector<uint8_t> buf(msg.getEncodedSize());
             msg.encode(buf.data(), 0, (int)buf.size());
-            lcm_publish(a->proc.lcm, channel, buf.data(), (unsigned)buf.size());
-            a->proc.messages_out++;
+            xb_proc_publish_raw(&a->proc, channel, buf.data(), (int)buf.size());
+            if constexpr (std::is_same_v<std::decay_t<decltype(msg)>, xb::objects_t>)
+                answered.push_back(msg.frame_utime);
         });
         for (const std::string &p : problems)
             xb_proc_bad_input(&a->proc, "DETECTIONS %s", p.c_str());
+        /* What went into these OBJECTS, for an exact replay; then the lockstep answers. */
+        if (!answered.empty())
+            xb_proc_inputs_flush(&a->proc);
+        for (int64_t f : answered)
+            xb_proc_answered(&a->proc, f);
     }
+
 
     static void on_commands(void *ctx, const char *chan, const void *data, int len, int64_t)
     {
@@ -76,7 +86,10 @@ void usage(FILE *f)
             "  --lcm-url URL    LCM provider (default: LCM_DEFAULT_URL)\n"
             "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
             "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
-            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM\n"
+            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  Where the log\n"
+            "                   holds the live tracker's INPUTS, exactly the messages it consumed, in its order\n"
+            "  --log-order      with --replay: ignore INPUTS, take the log's order\n"
+            XB_PROC_TIME_USAGE
             "  --help           this text\n");
 }
 
@@ -89,10 +102,13 @@ int main(int argc, char **argv)
                                          {"wall-clock", no_argument, nullptr, 'w'},
                                          {"replay", required_argument, nullptr, 'r'},
                                          {"out", required_argument, nullptr, 'o'},
+                                         {"log-order", no_argument, nullptr, 'L'},
                                          {"help", no_argument, nullptr, 'h'},
+                                         XB_PROC_TIME_LONGOPTS,
                                          {nullptr, 0, nullptr, 0}};
     const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
+    xbt::ReplayOptions ropt;
     for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
         switch (c) {
         case 'c': config_path = optarg; break;
@@ -100,8 +116,13 @@ int main(int argc, char **argv)
         case 'w': wall = true; break;
         case 'r': replay_in = optarg; break;
         case 'o': replay_out = optarg; break;
+        case 'L': ropt.use_inputs = false; break;
         case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     if (optind < argc) {
@@ -120,12 +141,17 @@ int main(int argc, char **argv)
             return 2;
         }
         xbt::ReplayCounts n;
-        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err) != 0) {
+        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err, ropt) != 0) {
             fprintf(stderr, "tracker: %s\n", err.c_str());
             return 1;
         }
-        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad\n", n.detections,
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad; ", n.detections,
                n.commands, n.objects, n.paths, n.bad);
+        if (n.instances)
+            printf("as consumed by %ld live tracker(s) (INPUTS): %ld input(s) not in the log, %ld INPUTS lost\n",
+                   n.instances, n.missing, n.inputs_lost);
+        else
+            printf("in log order\n");
         return 0;
     }
     App app{};
@@ -135,10 +161,13 @@ int main(int argc, char **argv)
     app.tracker = &tracker;
     app.wall_clock = wall;
     if (xb_proc_subscribe_raw(&app.proc, "DETECTIONS", XB_MSG(detections_t), App::on_detections, &app) ||
-        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app)) {
+        xb_proc_record_inputs(&app.proc) ||
+        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app) ||
+        xb_proc_record_inputs(&app.proc)) {
         xb_proc_destroy(&app.proc);
         return 1;
     }
+    xb_proc_lockstep_join(&app.proc, "DETECTIONS", "OBJECTS,PATHS,INPUTS");
     int rc = xb_proc_run(&app.proc);
     xb_proc_destroy(&app.proc);
     return rc == 0 ? 0 : 1;

@@ -60,7 +60,7 @@ void VisionLoop::report(FILE *out) const
 
 void VisionLoop::publish_results(const xb_frame_t &f)
 {
-    int64_t now = xb_now_utime();
+    int64_t now = xb_proc_now(proc_);
     double t0 = mono_ms();
     if (out_.segments) {
         xb_segments_t seg{};

@@ -76,6 +76,7 @@ void usage(FILE *f)
             "                          catches up instead of dropping (default 8; 0 = a ring of 3, the newest wins)\n"
             "  --frame-rate HZ         publish FRAME for viewers at most HZ times a second (default 0: never)\n"
             "  --lcm-url URL           LCM provider (default $LCM_DEFAULT_URL; frames need recv_buf_size)\n"
+            XB_PROC_TIME_USAGE
             "  --help\n");
 }
 
@@ -104,7 +105,7 @@ int parse(int argc, char **argv, Options &o)
         {"count", required_argument, 0, COUNT},     {"frame-rate", required_argument, 0, FRATE},
         {"capture-queue", required_argument, 0, QUEUE},
         {"lcm-url", required_argument, 0, 'u'},     {"help", no_argument, 0, 'h'},
-        {0, 0, 0, 0}};
+        XB_PROC_TIME_LONGOPTS, {0, 0, 0, 0}};
     int sources = 0;
     double v;
     int idx = 0;
@@ -136,7 +137,11 @@ int parse(int argc, char **argv, Options &o)
         case QUEUE: ok = number(optarg, 0, 64, &v) && v == (int)v && (v == 0 || v >= 3), o.cap.queue = (int)v; break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return -1;
         }
         if (!ok) {
             fprintf(stderr, "vision: bad value '%s' for --%s\n", optarg, longopts[idx].name);
@@ -220,17 +225,20 @@ void on_frame(void *user, const char *channel, const void *data, int len, int64_
     Vision *v = static_cast<Vision *>(user);
     xb_frame_t f;
     const char *why;
-    if (xbv_frame_view(data, len, &f, &why)) {
+    if (xbv_frame_view(data, len, &f, &why)) { /* the harness checked it: this does not happen */
         xb_proc_bad_input(&v->proc, "%s: %s", channel, why);
         return;
     }
-    if (v->opt.camera_id >= 0 && f.camera_id != v->opt.camera_id)
-        return; /* another camera's frame: its own vision process handles it */
+    if (v->opt.camera_id >= 0 && f.camera_id != v->opt.camera_id) {
+        xb_proc_answered(&v->proc, f.utime); /* another camera's frame: nothing for us to do */
+        return;
+    }
     int64_t t0 = mono_us();
     double c0 = thread_cpu_ms();
     std::string err;
     if (!v->loop->frame(f, err))
         xb_proc_bad_input(&v->proc, "%s", err.c_str());
+    xb_proc_answered(&v->proc, f.utime);
     v->loop->add_handler_time((mono_us() - t0) * 1e-3, thread_cpu_ms() - c0);
 }
 
@@ -341,6 +349,8 @@ int main(int argc, char **argv)
         }
         /* The newest frame wins: a slow moment drops old frames instead of queueing them. */
         xb_proc_queue_capacity(&v.proc, 2);
+        std::string outs = v.opt.out.det_ch + (v.opt.out.segments ? "," + v.opt.out.seg_ch : "");
+        xb_proc_lockstep_join(&v.proc, v.opt.frame_ch.c_str(), outs.c_str());
     }
     int rc = xb_proc_run(&v.proc);
     v.cap.stop();

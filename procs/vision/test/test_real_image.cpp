@@ -48,8 +48,8 @@ struct Taught {
     xbv_seg_t seg;
 };
 
-/* Teaches on the committed labels with the given rejection threshold and segments the frame. */
-void teach_and_segment(double threshold, Taught &t)
+/* Teaches on the committed labels with the given model and segments the frame. */
+void teach_and_segment(const xbv::ModelParams &mp, Taught &t)
 {
     std::string dir = data_dir(), err;
     std::vector<xbv::LabelledImage> labels;
@@ -63,8 +63,6 @@ void teach_and_segment(double threshold, Taught &t)
     teacher.add(t.rgb, labels[0].regions);
     xbv_lut_t lut;
     xbv_lut_init(&lut, 5);
-    xbv::ModelParams mp = xbv::default_params(xbv::Space::RGB); /* the thesis's eq. 4.1 */
-    mp.threshold = threshold;
     teacher.model(mp).build_lut(&lut);
     xbv_seg_init(&t.seg, t.rgb.cols, t.rgb.rows, 200000, 50000);
     ck_assert_int_gt(xbv_segment_rgb(&t.seg, &lut, t.rgb.data, t.rgb.cols, t.rgb.rows, t.rgb.step, XBV_RGB, 0x7e, 3), 0);
@@ -98,12 +96,18 @@ xbv_jersey_params_t real_params()
 
 /* The outer field lines, measured in the image (the carpet beyond them is not the field). */
 const double kBoundary[4][2] = {{62, 40}, {690, 40}, {702, 520}, {72, 530}};
-} // namespace
+/* The thesis's RGB Mahalanobis (eq. 4.1) at a rejection threshold. */
+xbv::ModelParams rgb(double threshold)
+{
+    xbv::ModelParams mp = xbv::default_params(xbv::Space::RGB);
+    mp.threshold = threshold;
+    return mp;
+}
 
-START_TEST(markers_and_ball_at_reference_points)
+void markers_and_ball(const xbv::ModelParams &mp)
 {
     Taught t;
-    teach_and_segment(6.0, t);
+    teach_and_segment(mp, t);
     for (const Ref &r : kRefs) {
         double d;
         const xbv_region_t *g = nearest(t.seg, r.cls, r.x, r.y, &d);
@@ -119,6 +123,16 @@ START_TEST(markers_and_ball_at_reference_points)
     ck_assert(std::hypot(ball.px - 487.5, ball.py - 455.8) <= 2.0);
     xbv_seg_free(&t.seg);
 }
+} // namespace
+
+START_TEST(markers_and_ball_at_reference_points) { markers_and_ball(rgb(6.0)); }
+END_TEST
+
+/* The same with the default chroma model. */
+START_TEST(markers_and_ball_chroma)
+{
+    markers_and_ball(xbv::default_params(xbv::Space::CHROMA));
+}
 END_TEST
 
 /* Loosely taught (threshold 10) the object at (44, 459) and reddish jersey
@@ -127,7 +141,7 @@ END_TEST
 START_TEST(ball_not_the_object_outside)
 {
     Taught t;
-    teach_and_segment(10.0, t);
+    teach_and_segment(rgb(10.0), t);
     double d;
     const xbv_region_t *obj = nearest(t.seg, XB_CLASS_ORANGE, 44, 459, &d);
     ck_assert_msg(obj && d < 6 && obj->area >= 10, "the object outside the field is no orange candidate here");
@@ -145,4 +159,8 @@ START_TEST(ball_not_the_object_outside)
 }
 END_TEST
 
-int main(void) { return xb_check_main("real_image", {markers_and_ball_at_reference_points, ball_not_the_object_outside}); }
+int main(void)
+{
+    return xb_check_main("real_image",
+                         {markers_and_ball_at_reference_points, markers_and_ball_chroma, ball_not_the_object_outside});
+}

@@ -50,7 +50,7 @@ __attribute__((target("avx2"))) static inline void in_box32(const uint8_t *q, co
 
 /* How far ahead the classifier prefetches: about two rows at 768 px, and
  * enough lines in flight to hide DRAM latency at a frame's streaming rate. */
-#ifndef PREFETCH_AHEAD
+#ifndef PREFETCH_AHEAD /* -DPREFETCH_AHEAD=N builds try other distances */
 #define PREFETCH_AHEAD 4096
 #endif
 

@@ -98,8 +98,16 @@ float rc_dyn_limit(const rc_params_t *p, const float f[3], const float v_r[3], f
 
 void rc_dyn_voltages(const rc_params_t *p, const float f[3], const float v_r[3], const float dv_r[3], float u[3])
 {
-    for (int i = 0; i < 3; i++)
-        u[i] = (f[i] + p->k_omega * v_r[i] + p->k_j * dv_r[i] + coulomb(p, v_r[i] + RC_COULOMB_LEAD * dv_r[i])) / p->k_u;
+    /* The measured rim speed lags the real one by the speed filter, and the
+     * voltage acts over the coming cycle: the back-EMF is taken that far
+     * ahead (at 2 m/s^2 the lag cost 0.1 N per wheel, 10 % too little force,
+     * and the slip the estimator expected from the commanded force was too
+     * large by as much). */
+    float lead = p->speed_tau + 0.5f * p->dt;
+    for (int i = 0; i < 3; i++) {
+        float v = v_r[i] + lead * dv_r[i];
+        u[i] = (f[i] + p->k_omega * v + p->k_j * dv_r[i] + coulomb(p, v_r[i] + RC_COULOMB_LEAD * dv_r[i])) / p->k_u;
+    }
 }
 
 float rc_dyn_hold_voltage(const rc_params_t *p, float wheel_speed)
@@ -133,7 +141,7 @@ float rc_dyn_expected_slip(const rc_params_t *p, float f, float f_z)
 
 /* Ground speed under a rim moving at v_r with slip s (eq. 3.30 solved for
  * v_b): drive slip leaves |v_b| < |v_r|, brake slip |v_b| > |v_r|. */
-static float ground_speed(float v_r, float s)
+float rc_ground_speed(float v_r, float s)
 {
     float k = fmaxf(1.0f - fabsf(s), 1e-3f); /* |s| <= slip_peak, which a PARAM could make ~1 */
     return s * v_r >= 0.0f ? v_r * k : v_r / k;
@@ -162,7 +170,7 @@ void rc_dyn_estimate(rc_dyn_t *d, const rc_params_t *p, const float wheel_speed[
     for (int i = 0; i < 3; i++) {
         d->slip_exp[i] += RC_EST_SLIP_LP * (rc_dyn_expected_slip(p, d->force[i], fz[i]) - d->slip_exp[i]);
         float s = d->slip_exp[i];
-        w_b[i] = ground_speed(v_r[i], s) / p->wheel_r;
+        w_b[i] = rc_ground_speed(v_r[i], s) / p->wheel_r;
         /* Relative slip means nothing for a wheel near rest (encoder
          * quantisation, a wheel reversing): compare at RC_EST_V_FLOOR at least. */
         float n = fmaxf(fmaxf(fabsf(v_r[i]), fabsf(v_b[i])), RC_EST_V_FLOOR);

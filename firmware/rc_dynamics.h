@@ -51,6 +51,8 @@ float rc_dyn_hold_voltage(const rc_params_t *p, float wheel_speed);
 /* Slip (eq. 3.30) at which a wheel under load f_z transmits the rim force f:
  * the inverse of mu(s) below its peak, slip_peak at or beyond mu_peak f_z. */
 float rc_dyn_expected_slip(const rc_params_t *p, float f, float f_z);
+/* Ground speed under a rim moving at v_r with slip s (eq. 3.30 solved for v_b). */
+float rc_ground_speed(float v_r, float s);
 /* Slip of eq. 3.30; 0 when both speeds are ~0. */
 float rc_slip(float v_r, float v_b);
 /* The estimator step of rc_dyn_step: v_est, slip, slip_exp from the wheel

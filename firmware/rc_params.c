@@ -27,6 +27,7 @@ void rc_params_default(rc_params_t *p)
     p->rad_per_count = RC_TWO_PI / ((float)XB_ROBOT_ENCODER_CPR * gear);
     p->battery_nominal = XB_ROBOT_BATTERY_VOLTAGE;
     p->dt = XB_ROBOT_LOOP_PERIOD;
+    p->speed_tau = 0.004f; /* chosen: 2.5 control cycles */
     p->cycle_us = (uint32_t)lroundf(XB_ROBOT_LOOP_PERIOD * 1e6f);
     p->generator_us = (uint32_t)lroundf(XB_ROBOT_GENERATOR_PERIOD * 1e6f);
     p->wheel_kp = XB_ROBOT_WHEEL_KP;

@@ -21,6 +21,7 @@ typedef struct {
     float battery_nominal;    /* V, used while the measured battery reads implausibly low */
     /* control */
     float dt;                 /* s, control cycle (1.6 ms) */
+    float speed_tau;          /* s, low-pass of the measured wheel speeds */
     uint32_t cycle_us, generator_us;
     float wheel_kp, wheel_ki; /* V per rad/s, V per rad */
     float position_kp;        /* 1/s */

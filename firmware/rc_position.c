@@ -17,21 +17,73 @@ void rc_position_hold(rc_position_t *c, rc_pose_t target)
 {
     c->target = target;
     c->ff[0] = c->ff[1] = c->ff[2] = 0.0f;
+    for (int i = 0; i < 4; i++)
+        c->knot[i] = target;
+    c->tau = 0.0f;
+    c->path = c->waiting = false;
 }
 
-void rc_position_follow(rc_position_t *c, rc_pose_t from, rc_pose_t next, float T)
+void rc_position_start(rc_position_t *c, rc_pose_t from, float period)
 {
-    c->target = from;
-    c->ff[0] = (next.x - from.x) / T;
-    c->ff[1] = (next.y - from.y) / T;
-    c->ff[2] = (next.phi - from.phi) / T;
+    rc_position_hold(c, from);
+    c->period = period;
+    c->path = c->waiting = true; /* the first segment begins with the first set-point */
+}
+
+/* Catmull-Rom segment from p1 to p2 (tangents from the neighbours) at
+ * u = tau / T: value and derivative per time. */
+static float spline(float p0, float p1, float p2, float p3, float u, float T, float *rate)
+{
+    float m1 = 0.5f * (p2 - p0), m2 = 0.5f * (p3 - p1), d = p2 - p1;
+    float u2 = u * u, u3 = u2 * u;
+    *rate = ((6.0f * u - 6.0f * u2) * d + (3.0f * u2 - 4.0f * u + 1.0f) * m1 + (3.0f * u2 - 2.0f * u) * m2) / T;
+    return p1 + (3.0f * u2 - 2.0f * u3) * d + (u3 - 2.0f * u2 + u) * m1 + (u3 - u2) * m2;
+}
+
+static void evaluate(rc_position_t *c)
+{
+    const rc_pose_t *k = c->knot;
+    /* Bounded: a set-point later than a control cycle would extrapolate. */
+    float u = fmaxf(-0.1f, fminf(c->tau / c->period, 1.1f));
+    c->target.x = spline(k[0].x, k[1].x, k[2].x, k[3].x, u, c->period, &c->ff[0]);
+    c->target.y = spline(k[0].y, k[1].y, k[2].y, k[3].y, u, c->period, &c->ff[1]);
+    c->target.phi = spline(k[0].phi, k[1].phi, k[2].phi, k[3].phi, u, c->period, &c->ff[2]);
+}
+
+void rc_position_push(rc_position_t *c, rc_pose_t next)
+{
+    if (!c->path)
+        rc_position_start(c, c->target, c->period > 0.0f ? c->period : 0.02f);
+    for (int i = 0; i < 3; i++)
+        c->knot[i] = c->knot[i + 1];
+    c->knot[3] = next;
+    /* The generator ticks every 12 or 13 control cycles (20 ms = 12.5
+     * cycles): keeping the remainder keeps the target's time continuous. */
+    c->tau = c->waiting ? 0.0f : c->tau - c->period;
+    c->waiting = false;
+    evaluate(c);
+}
+
+static bool same(rc_pose_t a, rc_pose_t b) { return a.x == b.x && a.y == b.y && a.phi == b.phi; }
+
+bool rc_position_settle(rc_position_t *c)
+{
+    if (!c->path)
+        return true;
+    if (same(c->knot[1], c->knot[3]) && same(c->knot[2], c->knot[3])) {
+        rc_position_hold(c, c->knot[3]);
+        return true;
+    }
+    rc_position_push(c, c->knot[3]);
+    return false;
 }
 
 void rc_position_advance(rc_position_t *c, float dt)
 {
-    c->target.x += c->ff[0] * dt;
-    c->target.y += c->ff[1] * dt;
-    c->target.phi += c->ff[2] * dt;
+    if (!c->path || c->waiting)
+        return;
+    c->tau += dt;
+    evaluate(c);
 }
 
 static void limit2(float *x, float *y, float lim)

@@ -1,10 +1,11 @@
 #include "robocon.h"
 
+#include "rc_pathspeed.h"
+#include "xb_geom.h"
+
 #include <math.h>
 #include <string.h>
 
-/* Wheel speed filter time constant (chosen: 2.5 control cycles). */
-#define RC_SPEED_TAU_S 0.004f
 /* Below this the battery reading is taken as absent (a board without the ADC wired, QEMU). */
 #define RC_BATTERY_MIN_V 5.0f
 
@@ -39,6 +40,8 @@ static void send_ack(robocon_t *rc, const xb_packet_t *p, bool ok)
     m.u.ack.accepted = ok ? 1u : 0u;
     send_msg(rc, &m);
 }
+
+static float generator_period(const robocon_t *rc) { return (float)rc->prm.generator_us * 1e-6f; }
 
 static float clamp_range(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
@@ -99,9 +102,13 @@ static void stop_motion(robocon_t *rc)
 }
 
 /* Levels from BODY_VELOCITY up run on the dynamics controller; entering
- * it from below starts its estimator at the measured wheel speeds. */
+ * it from below starts its estimator at the measured wheel speeds.  The
+ * body-velocity level holds the heading its omega commands turn to from
+ * where it was entered. */
 static void enter_level(robocon_t *rc, uint8_t level)
 {
+    if (level == XB_LEVEL_BODY_VELOCITY && rc->level != XB_LEVEL_BODY_VELOCITY)
+        rc->heading_ref = rc->odom.pose.phi;
     if (level >= XB_LEVEL_BODY_VELOCITY && rc->level < XB_LEVEL_BODY_VELOCITY) {
         float w[3];
         for (int i = 0; i < RC_MOTORS; i++)
@@ -123,7 +130,7 @@ static bool start_track(robocon_t *rc, const xb_track_params_t *e)
         return false;
     if (entering) {
         rc->path_sp = rc->track.sp;
-        rc_position_hold(&rc->position, rc->path_sp);
+        rc_position_start(&rc->position, rc->path_sp, generator_period(rc));
         enter_level(rc, XB_LEVEL_TRACK);
     }
     return true;
@@ -158,13 +165,17 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
         enter_level(rc, XB_LEVEL_LOCAL_POSITION);
         return true;
     }
-    case XB_CMD_LISSAJOUS:
+    case XB_CMD_LISSAJOUS: {
         if (!rc_liss_start(&rc->liss, &m->u.liss))
             return false;
+        float sigma_max, ramp;
+        rc_liss_speed(&rc->liss, &rc->prm, &sigma_max, &ramp);
+        rc_liss_profile(&rc->liss, sigma_max, ramp);
         rc->path_origin = rc->path_sp = rc->odom.pose;
-        rc_position_hold(&rc->position, rc->path_sp);
+        rc_position_start(&rc->position, rc->path_sp, generator_period(rc));
         enter_level(rc, XB_LEVEL_LISSAJOUS);
         return true;
+    }
     case XB_CMD_TRACK:
         return start_track(rc, &m->u.track);
     case XB_CMD_AUX:
@@ -175,6 +186,33 @@ static bool execute(robocon_t *rc, const xb_msg_t *m)
     default:
         return false;
     }
+}
+
+/* A re-anchored odometry: everything kept in the odometry frame moves with
+ * it, so the running motion continues relative to the robot. */
+static void reframe(robocon_t *rc, const rc_frame_map_t *map)
+{
+    rc->path_origin = rc_frame_apply(map, rc->path_origin);
+    rc->path_sp = rc_frame_apply(map, rc->path_sp);
+    rc_position_t *c = &rc->position;
+    c->target = rc_frame_apply(map, c->target);
+    for (int i = 0; i < 4; i++)
+        c->knot[i] = rc_frame_apply(map, c->knot[i]);
+    xb_vec2_t ff = xb_rotate((xb_vec2_t){c->ff[0], c->ff[1]}, map->to.phi - map->from.phi);
+    c->ff[0] = ff.x;
+    c->ff[1] = ff.y;
+    rc->track.origin = rc_frame_apply(map, rc->track.origin);
+    rc->track.sp = rc_frame_apply(map, rc->track.sp);
+    rc->heading_ref += map->to.phi - map->from.phi;
+}
+
+static bool correct_pose(robocon_t *rc, const xb_pose_params_t *m)
+{
+    rc_frame_map_t map;
+    int r = rc_fusion_correct(&rc->fusion, rc->now_ms, m, &rc->odom.pose, &map);
+    if (r == RC_FUSE_ANCHORED)
+        reframe(rc, &map);
+    return r == RC_FUSE_BLENDED || r == RC_FUSE_ANCHORED;
 }
 
 static void on_packet(robocon_t *rc, const xb_packet_t *p)
@@ -194,6 +232,12 @@ static void on_packet(robocon_t *rc, const xb_packet_t *p)
     if (m.code == XB_CMD_STATUS_REQUEST) {
         if (answer)
             send_status(rc, m.u.status_page);
+        return;
+    }
+    if (m.code == XB_CMD_POSE) { /* a measurement, not a command: like a poll, it leaves the watchdog flag */
+        bool used = correct_pose(rc, &m.u.pose);
+        if (m.want_ack && answer)
+            send_ack(rc, p, used);
         return;
     }
     uint8_t tag = (uint8_t)XB_PARAM_TAG(p->param);
@@ -230,7 +274,7 @@ static void radio_poll(robocon_t *rc)
 
 static void path_next(robocon_t *rc, rc_pose_t next)
 {
-    rc_position_follow(&rc->position, rc->path_sp, next, (float)rc->prm.generator_us * 1e-6f);
+    rc_position_push(&rc->position, next);
     rc->path_sp = next;
 }
 
@@ -252,7 +296,7 @@ static void generator_tick(robocon_t *rc)
         if (more)
             path_next(rc, rc_pose_offset(rc->path_origin, rc->liss.x, rc->liss.y, rc->liss.phi));
     } else if (rc->level == XB_LEVEL_TRACK) {
-        more = rc_track_tick(&rc->track, (float)rc->prm.generator_us * 1e-6f, rc->prm.max_speed, rc->prm.max_accel);
+        more = rc_track_tick(&rc->track, generator_period(rc), rc->prm.max_speed, rc->prm.max_accel);
         if (more)
             path_next(rc, rc->track.sp);
         arm_track_aux(rc);
@@ -262,14 +306,15 @@ static void generator_tick(robocon_t *rc)
         return;
     }
     if (!more)
-        rc_position_hold(&rc->position, rc->path_sp);
+        rc_position_settle(&rc->position);
 }
 
 /* Light barrier: a dribble element ends on the ball; stop_on_ball brakes. */
 static void on_ball(robocon_t *rc)
 {
     if (rc->level == XB_LEVEL_TRACK && rc->track.running && rc->track.cur.kind == XB_TRACK_DRIBBLE) {
-        rc->track.sp = rc->path_sp;
+        /* Stop where the target is now (it runs behind the set-points). */
+        rc->track.sp = rc->path_sp = rc->position.target;
         rc_track_finish_here(&rc->track, rc->prm.max_speed, rc->prm.max_accel);
         rc_position_hold(&rc->position, rc->path_sp);
         arm_track_aux(rc);
@@ -288,11 +333,14 @@ static void measure(robocon_t *rc)
     for (int i = 0; i < RC_MOTORS; i++) {
         rc_wheel_t *w = &rc->wheel[i];
         float before = w->angle;
-        rc_wheel_measure(w, rc->hal->encoder(rc->hal->ctx, i), rc->prm.rad_per_count, rc->prm.dt, RC_SPEED_TAU_S);
+        rc_wheel_measure(w, rc->hal->encoder(rc->hal->ctx, i), rc->prm.rad_per_count, rc->prm.dt, rc->prm.speed_tau);
         dangle[i] = w->angle - before;
+        if (rc->level >= XB_LEVEL_BODY_VELOCITY)
+            dangle[i] = rc_ground_speed(dangle[i], rc->dyn.slip_exp[i]);
         speed[i] = w->speed;
     }
     rc_odom_update(&rc->odom, &rc->prm, dangle, speed);
+    rc_fusion_record(&rc->fusion, rc->now_ms, rc->odom.pose);
 }
 
 static void wheel_speed_loop(robocon_t *rc, float u_bat, float volts[3])
@@ -312,6 +360,27 @@ static void body_velocity_loop(robocon_t *rc, const float body[3], float u_bat, 
     rc_dyn_step(&rc->dyn, &rc->prm, body, w, u_bat, volts);
 }
 
+/* Body velocity with the heading held: the commanded omega turns the
+ * reference, a proportional term keeps the odometry heading on it (without
+ * it the residual omega error of the estimator integrated into a drift of
+ * the heading, and with it of the direction of travel in the field).  A
+ * robot held back (blocked turning) drags the reference along. */
+#define RC_HEADING_GAIN 10.0f   /* 1/s (chosen: a fifth of the velocity loop's 50/s) */
+#define RC_HEADING_WINDOW 0.3f  /* rad the reference may lead the heading */
+
+static void hold_heading(robocon_t *rc, float body[3])
+{
+    rc->heading_ref += rc->body_ref[2] * rc->prm.dt;
+    float e = rc->heading_ref - rc->odom.pose.phi;
+    if (fabsf(e) > RC_HEADING_WINDOW) {
+        e = copysignf(RC_HEADING_WINDOW, e);
+        rc->heading_ref = rc->odom.pose.phi + e;
+    }
+    body[0] = rc->body_ref[0];
+    body[1] = rc->body_ref[1];
+    body[2] = rc->body_ref[2] + RC_HEADING_GAIN * e;
+}
+
 static void control(robocon_t *rc)
 {
     float u_bat = battery(rc), volts[3] = {0.0f, 0.0f, 0.0f};
@@ -329,9 +398,12 @@ static void control(robocon_t *rc)
             rc_wheel_position_step(&rc->wheel[i], rc->prm.position_kp, rc->prm.max_speed / rc->prm.wheel_r);
         wheel_speed_loop(rc, u_bat, volts);
         break;
-    case XB_LEVEL_BODY_VELOCITY:
-        body_velocity_loop(rc, rc->body_ref, u_bat, volts);
+    case XB_LEVEL_BODY_VELOCITY: {
+        float body[3];
+        hold_heading(rc, body);
+        body_velocity_loop(rc, body, u_bat, volts);
         break;
+    }
     case XB_LEVEL_LISSAJOUS:
     case XB_LEVEL_TRACK:
     case XB_LEVEL_LOCAL_POSITION: {
@@ -368,6 +440,7 @@ void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr)
     rc->hal = hal;
     rc->addr = addr;
     rc_params_default(&rc->prm);
+    rc_fusion_reset(&rc->fusion);
     xb_deframer_init(&rc->deframer);
     xb_assembler_init(&rc->assembler);
     rc_aux_init(&rc->aux);

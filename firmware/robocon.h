@@ -7,6 +7,8 @@
  *      priorities of §3.5.1 (stop pre-empts, direct commands replace each
  *      other, track elements queue and chain); status requests and ACK
  *      requests are answered at once (hal->radio_write, framed);
+ *      a POSE packet corrects the odometry (rc_fusion.h); the odometry frame
+ *      is then the field frame;
  *   2. the radio watchdog: no valid packet for watchdog_ms -> level STOP;
  *   3. every 20 ms the path generator (Lissajous, track catalogue);
  *   4. the selected control level down to the PWM duty of each motor;
@@ -24,6 +26,7 @@
 #include "hal/hal.h"
 #include "rc_aux.h"
 #include "rc_dynamics.h"
+#include "rc_fusion.h"
 #include "rc_lissajous.h"
 #include "rc_params.h"
 #include "rc_odometry.h"
@@ -44,8 +47,10 @@ typedef struct {
     uint8_t level;            /* xb_level in force */
     float wheel_cmd[3];       /* VOLTAGE (V) or WHEEL_SPEED (rad/s) set-points */
     float body_ref[3];        /* body velocity set-point: vx, vy (m/s, robot frame), omega */
+    float heading_ref;        /* BODY_VELOCITY: heading the commanded omega has turned to, odometry frame */
     rc_wheel_t wheel[3];
     rc_odom_t odom;
+    rc_fusion_t fusion;       /* pose corrections into the odometry (XB_CMD_POSE) */
     rc_dyn_t dyn;
     rc_position_t position;
     rc_liss_t liss;

@@ -40,7 +40,8 @@ enum xb_cmd_code {
     XB_CMD_AUX = 0x08,
     XB_CMD_PARAM = 0x09,
     XB_CMD_STATUS_REQUEST = 0x0A,
-    XB_CMD_LAST_MASTER = 0x0A, /* codes up to here go master -> robot */
+    XB_CMD_POSE = 0x0B,        /* pose correction: tracked pose and its age (§4.7.3) */
+    XB_CMD_LAST_MASTER = 0x0B, /* codes up to here go master -> robot */
     XB_CMD_STATUS = 0x40,      /* robot -> master */
     XB_CMD_ACK = 0x41,         /* robot -> master */
 };

@@ -152,6 +152,16 @@ static int encode_single(const xb_msg_t *m, uint8_t *param, uint8_t *d)
         return put3_i16(d, v, S_MM, S_MM, S_ANGLE);
     }
     case XB_CMD_AUX: return encode_aux(&m->u.aux, d);
+    case XB_CMD_POSE: {
+        /* The heading goes out wrapped, so any unwrapped angle fits. */
+        float phi = m->u.pose.phi;
+        if (!isfinite(phi))
+            return XB_ERR_RANGE;
+        phi = remainderf(phi, 6.28318531f);
+        float v[3] = {m->u.pose.x, m->u.pose.y, phi};
+        *param = m->u.pose.age_ms;
+        return put3_i16(d, v, S_MM, S_MM, S_ANGLE);
+    }
     case XB_CMD_PARAM: {
         if (m->u.param.id >= XB_PARAM_COUNT)
             return XB_ERR_PARAM;
@@ -301,6 +311,13 @@ static int decode_single(const xb_packet_t *p, xb_msg_t *m)
         m->u.aux.dribbler = d[3];
         m->u.aux.stop_on_ball = d[4] != 0;
         return 1;
+    case XB_CMD_POSE:
+        m->u.pose.x = get_i16(d, S_MM);
+        m->u.pose.y = get_i16(d + 2, S_MM);
+        m->u.pose.phi = get_i16(d + 4, S_ANGLE);
+        m->u.pose.age_ms = p->param;
+        /* |phi| <= pi on the wire: 31416 of the int16 range. */
+        return fabsf(m->u.pose.phi) <= 3.1416f ? 1 : XB_ERR_RANGE;
     case XB_CMD_PARAM: {
         if (p->param >= XB_PARAM_COUNT)
             return XB_ERR_PARAM;
@@ -351,9 +368,9 @@ int xb_decode(xb_assembler_t *a, const xb_packet_t *p, xb_msg_t *out)
     out->want_ack = (p->cmd & XB_CMD_ACK_FLAG) != 0;
     if (out->code == XB_CMD_LISSAJOUS || out->code == XB_CMD_TRACK)
         return decode_multipart(a, p, out);
-    /* Single-packet commands other than PARAM and STATUS* leave the parameter byte 0. */
+    /* Single-packet commands other than PARAM, POSE and STATUS* leave the parameter byte 0. */
     if (p->param != 0 && out->code != XB_CMD_PARAM && out->code != XB_CMD_STATUS_REQUEST &&
-        out->code != XB_CMD_STATUS)
+        out->code != XB_CMD_STATUS && out->code != XB_CMD_POSE)
         return XB_ERR_PARAM;
     return decode_single(p, out);
 }

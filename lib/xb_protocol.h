@@ -92,6 +92,14 @@ typedef struct {
     float speed;          /* m/s, 0 .. 5.1 */
 } xb_track_params_t;
 
+/* POSE: where the camera saw the robot, field frame, and how long ago
+ * (capture -> this packet's transmission). */
+typedef struct {
+    float x, y;           /* m, -32.767 .. 32.767 */
+    float phi;            /* rad, wrapped into (-pi, pi] by the encoder */
+    uint8_t age_ms;       /* 0 .. 255 */
+} xb_pose_params_t;
+
 typedef struct {
     uint8_t kick_mode;    /* xb_kick_mode */
     float kick_speed;     /* m/s, 0 .. 6.5535 */
@@ -121,6 +129,7 @@ typedef struct {
         xb_lissajous_params_t liss;
         xb_track_params_t track;
         xb_aux_params_t aux;
+        xb_pose_params_t pose;            /* POSE */
         struct { uint8_t id; float value; } param; /* PARAM */
         uint8_t status_page;              /* STATUS_REQUEST */
         struct {

@@ -109,7 +109,7 @@ double radio_airtime(size_t bytes, int baud) { return baud > 0 ? (double)bytes *
 
 static const char *const code_names[RADIO_CODES] = {
     "stop", "voltage", "wheel_speed", "wheel_position", "body_velocity", "local_position",
-    "lissajous", "track", "aux", "param", "status_request",
+    "lissajous", "track", "aux", "param", "status_request", "pose",
 };
 
 static size_t put(char *buf, size_t len, size_t at, const char *key, int64_t v)

@@ -36,6 +36,7 @@ static const protocol_vector_t protocol_vectors[] = {
                                        .dribbler = XB_DRIBBLER_AUTO, .stop_on_ball = true}}, 0},
     {"param-watchdog", {.code = XB_CMD_PARAM, .dst = Y3, .src = M,
                         .u.param = {.id = XB_PARAM_WATCHDOG_MS, .value = 200.0f}}, 0},
+    {"pose", {.code = XB_CMD_POSE, .dst = Y3, .src = M, .u.pose = {.x = 1.234f, .y = -2.5f, .phi = 3.0f, .age_ms = 42}}, 0},
     {"status-request", {.code = XB_CMD_STATUS_REQUEST, .dst = B12, .src = M, .u.status_page = 1}, 0},
     {"status-basic", {.code = XB_CMD_STATUS, .dst = M, .src = B12,
                       .u.status = {.page = 0, .basic = {.level = XB_LEVEL_BODY_VELOCITY,

@@ -169,7 +169,7 @@ START_TEST(every_single_bit_flip_rejected)
                     ck_assert_int_ne(xb_packet_unpack(w, &p), XB_OK);
                     flips++;
                 }
-    ck_assert_int_eq(flips, 19 * 12 * 8 + 0 * n); /* 19 packets in the vectors */
+    ck_assert_int_eq(flips, 20 * 12 * 8 + 0 * n); /* 20 packets in the vectors */
 }
 END_TEST
 

@@ -25,6 +25,11 @@
 /* Share of the force limits the set-point ramp may use; the rest is the
  * feedback's (chosen). */
 #define RC_RAMP_MARGIN 0.9f
+/* Jerk with which the set-point ramp lands on the command (chosen: 4 m/s^2
+ * to 0 in 40 ms). */
+#define RC_RAMP_JERK 200.0f
+/* Bound of the velocity feedback's acceleration, share of max_accel (chosen). */
+#define RC_FEEDBACK_SHARE 0.5f
 
 static float clampf(float v, float lo, float hi) { return v < lo ? lo : (v > hi ? hi : v); }
 static xb_wheel_geom_t geom(const rc_params_t *p) { return (xb_wheel_geom_t){p->a, p->b, p->wheel_r}; }
@@ -98,12 +103,12 @@ float rc_dyn_limit(const rc_params_t *p, const float f[3], const float v_r[3], f
 
 void rc_dyn_voltages(const rc_params_t *p, const float f[3], const float v_r[3], const float dv_r[3], float u[3])
 {
-    /* The measured rim speed lags the real one by the speed filter, and the
-     * voltage acts over the coming cycle: the back-EMF is taken that far
-     * ahead (at 2 m/s^2 the lag cost 0.1 N per wheel, 10 % too little force,
+    /* The measured rim speed lags the real one by the speed filter and half
+     * a cycle (the encoder difference), and the voltage acts over the coming
+     * cycle: the back-EMF is taken that far ahead (at 2 m/s^2 the lag cost 0.1 N per wheel, 10 % too little force,
      * and the slip the estimator expected from the commanded force was too
      * large by as much). */
-    float lead = p->speed_tau + 0.5f * p->dt;
+    float lead = p->speed_tau + p->dt;
     for (int i = 0; i < 3; i++) {
         float v = v_r[i] + lead * dv_r[i];
         u[i] = (f[i] + p->k_omega * v + p->k_j * dv_r[i] + coulomb(p, v_r[i] + RC_COULOMB_LEAD * dv_r[i])) / p->k_u;
@@ -188,21 +193,36 @@ void rc_dyn_estimate(rc_dyn_t *d, const rc_params_t *p, const float wheel_speed[
  * left for the feedback; a_ff is that acceleration.  Beyond the adhesion
  * limit the PI then corrects a small tracking error in every direction
  * instead of the whole step (whose direction hardly turns when the forces
- * come out wrong), so the velocity keeps the commanded direction. */
+ * come out wrong), so the velocity keeps the commanded direction.
+ * The bound is on the inertial acceleration: v_sp is first turned with the
+ * robot's rotation (a velocity constant in the field turns in the robot
+ * frame at no cost), then ramped; a_ff is the local derivative, as
+ * rc_dyn_inverse takes it.  (Bounding the local derivative spent the ramp on
+ * the frame's rotation: a robot turning at 1.5 rad/s at 2 m/s had 3 of its
+ * 4 m/s^2 used up and fell 0.2 m behind a track element.) */
 static void ramp(rc_dyn_t *d, const rc_params_t *p, const float ref[3], const float v_r[3], float u_bat,
                  float a_ff[3])
 {
+    float w = d->v_est[2];
+    float turn[2] = {w * d->v_sp[1], -w * d->v_sp[0]}; /* -omega x v_sp */
+    d->v_sp[0] += turn[0] * p->dt;
+    d->v_sp[1] += turn[1] * p->dt;
     float dx = ref[0] - d->v_sp[0], dy = ref[1] - d->v_sp[1], n = sqrtf(dx * dx + dy * dy);
-    float a = n > 0.0f ? fminf(p->max_accel, n / p->dt) / n : 0.0f;
+    /* The acceleration comes down to zero with a bounded jerk where the
+     * ramp reaches the command (a <= sqrt(2 J n)): a sudden drop of the
+     * forces at full acceleration shifted the loads and slips faster than
+     * the estimator's slip model follows, and the robot turned. */
+    float a = n > 0.0f ? fminf(fminf(p->max_accel, sqrtf(2.0f * RC_RAMP_JERK * n)), n / p->dt) / n : 0.0f;
     float acc[3] = {a * dx, a * dy, clampf((ref[2] - d->v_sp[2]) / p->dt, -p->max_alpha, p->max_alpha)}, f[3];
-    rc_dyn_inverse(p, acc, d->v_est, f);
+    float local[3] = {acc[0] + turn[0], acc[1] + turn[1], acc[2]};
+    rc_dyn_inverse(p, local, d->v_est, f);
     d->ramp_lambda = rc_dyn_limit(p, f, v_r, u_bat);
     for (int i = 0; i < 3; i++)
         f[i] /= RC_RAMP_MARGIN;
     float s = rc_dyn_limit(p, f, v_r, u_bat);
     for (int i = 0; i < 3; i++) {
-        a_ff[i] = s * acc[i];
-        d->v_sp[i] += a_ff[i] * p->dt;
+        d->v_sp[i] += s * acc[i] * p->dt;
+        a_ff[i] = s * acc[i] + (i < 2 ? turn[i] : 0.0f);
     }
 }
 
@@ -217,25 +237,30 @@ void rc_dyn_step(rc_dyn_t *d, const rc_params_t *p, const float ref_body[3], con
     xb_kin_from_robot(ref_body, ref);
     ramp(d, p, ref, v_r, u_bat, a_ff);
 
-    /* PI per local axis on the ramped set-point, plus its acceleration.  The
-     * translation is limited as a vector (a per-axis clamp would turn the
-     * direction); the integrators hold while any limit, or last cycle's
-     * force scaling, is active (anti-windup). */
-    float acc[3], e[3];
+    /* PI per local axis on the ramped set-point, plus the ramp's
+     * acceleration.  The ramp alone is held to max_accel; the feedback comes
+     * on top, limited as a vector (a per-axis clamp would turn the
+     * direction) to RC_FEEDBACK_SHARE of it, so it can make up what the
+     * model lacks (the rollers' drag across a wheel, the wheels' own
+     * inertia: 0.3 m/s^2 at 4 m/s^2) and the robot still accelerates at
+     * max_accel; the adhesion and motor limit below bounds the sum.  The
+     * integrators hold while any limit, or last cycle's force scaling, is
+     * active (anti-windup). */
+    float acc[3], e[3], fb[3];
     for (int i = 0; i < 3; i++) {
         e[i] = d->v_sp[i] - d->v_est[i];
-        acc[i] = a_ff[i] + p->body_kp * e[i] + d->integ[i];
+        fb[i] = p->body_kp * e[i] + d->integ[i];
     }
-    float n = sqrtf(acc[0] * acc[0] + acc[1] * acc[1]);
-    float s = n > p->max_accel ? p->max_accel / n : 1.0f;
+    float n = sqrtf(fb[0] * fb[0] + fb[1] * fb[1]), fb_max = RC_FEEDBACK_SHARE * p->max_accel;
+    float s = n > fb_max ? fb_max / n : 1.0f;
+    for (int i = 0; i < 3; i++)
+        acc[i] = a_ff[i] + (i < 2 ? s : 1.0f) * fb[i];
     bool saturated = s < 1.0f || fabsf(acc[2]) > p->max_alpha || d->lambda < 0.999f;
     if (!saturated)
         for (int i = 0; i < 3; i++) {
-            float lim = i < 2 ? p->max_accel : p->max_alpha;
+            float lim = i < 2 ? fb_max : p->max_alpha;
             d->integ[i] = clampf(d->integ[i] + p->body_ki * e[i] * p->dt, -lim, lim);
         }
-    acc[0] *= s;
-    acc[1] *= s;
     acc[2] = clampf(acc[2], -p->max_alpha, p->max_alpha);
 
     float f[3], dv_r[3];

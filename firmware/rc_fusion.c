@@ -94,9 +94,14 @@ int rc_fusion_correct(rc_fusion_t *f, uint32_t now_ms, const xb_pose_params_t *m
             f->h[i].pose = rc_frame_apply(map, f->h[i].pose);
         f->anchored = true;
         f->anchors++;
+        f->since_anchor = 1;
         return RC_FUSE_ANCHORED;
     }
-    float d[3] = {RC_FUSION_GAIN * e[0], RC_FUSION_GAIN * e[1], RC_FUSION_GAIN * e[2]};
+    /* Right after anchoring on one measurement, average the next ones in
+     * (gain 1/n) until the running gain is reached. */
+    float n = 1.0f / (float)(++f->since_anchor);
+    float k = fmaxf(RC_FUSION_GAIN, n), kphi = fmaxf(RC_FUSION_GAIN_PHI, n);
+    float d[3] = {k * e[0], k * e[1], kphi * e[2]};
     pose->x += d[0];
     pose->y += d[1];
     pose->phi += d[2];

@@ -10,8 +10,10 @@
  *    everything it keeps in that frame, so a running motion goes on
  *    unchanged relative to the robot.
  *  - Every other correction moves the odometry pose (and the history) by
- *    RC_FUSION_GAIN of the difference; the position controller then drives
- *    the real robot back onto its path.
+ *    RC_FUSION_GAIN of the difference (RC_FUSION_GAIN_PHI for the heading;
+ *    1/n for the n-th after an anchoring
+ *    while that is larger: the first ones are averaged); the position
+ *    controller then drives the real robot back onto its path.
  *  - A correction older than the history is stale and ignored. */
 #ifndef RC_FUSION_H
 #define RC_FUSION_H
@@ -23,7 +25,12 @@
 
 #define RC_FUSION_HISTORY 128   /* poses kept, one every RC_FUSION_DECIM cycles (~0.4 s) */
 #define RC_FUSION_DECIM 2
-#define RC_FUSION_GAIN 0.2f     /* share of the difference per correction (chosen: ~0.1 s at 50 Hz) */
+/* Share of the difference taken per correction (chosen): position 0.2 (about
+ * 0.1 s at 50 Hz; 1.5 mm tracker noise leaves 0.5 mm), heading 0.05 (0.4 s:
+ * a heading error carries over a whole element, 0.5 deg of noise leaves
+ * 0.09 deg, 1.6 mm at 1 m). */
+#define RC_FUSION_GAIN 0.2f
+#define RC_FUSION_GAIN_PHI 0.05f
 #define RC_FUSION_JUMP_M 0.3f   /* differences beyond these are not blended (chosen) */
 #define RC_FUSION_JUMP_RAD 0.5f
 #define RC_FUSION_JUMP_COUNT 3
@@ -47,6 +54,7 @@ typedef struct {
     uint8_t decim;
     bool anchored;
     uint8_t jumps;        /* consecutive corrections beyond the jump limits */
+    uint16_t since_anchor; /* corrections since the last anchoring, the first counted 1 */
     uint32_t blended, anchors, ignored, stale;
     float err[3];         /* difference at the last correction: x, y (m), phi (rad) */
 } rc_fusion_t;

@@ -43,7 +43,12 @@ void rc_params_default(rc_params_t *p)
     /* Body velocity PI (chosen): 20 ms time constant, integral for model error. */
     p->body_kp = 50.0f;
     p->body_ki = 400.0f;
-    p->mu = XB_ROBOT_MU_MAX;
+    /* Chosen: the dynamics controller keeps 10 % below the peak of mu(s).
+     * Near the peak the slip grows without bound for a little more force,
+     * so the slip the estimator expects from the forces is ill-determined
+     * there; at the peak one frontal wheel ran away during a 4 m/s^2 start
+     * and the robot turned by 2.3 degrees. */
+    p->mu = 0.9f * XB_ROBOT_MU_MAX;
     p->mu_peak = XB_ROBOT_MU_MAX;
     p->slip_peak = XB_ROBOT_SLIP_AT_MAX;
     p->watchdog_ms = XB_ROBOT_WATCHDOG_MS;

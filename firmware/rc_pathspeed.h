@@ -12,7 +12,7 @@
 #include "rc_params.h"
 
 /* Share of the reachable acceleration a path may use (chosen). */
-#define RC_PATH_SHARE 0.8f
+#define RC_PATH_SHARE 0.9f
 /* Share of the weakest direction's reach for speeding up and slowing down
  * along the path at its start and end (chosen). */
 #define RC_PATH_RAMP_SHARE 0.3f

@@ -2,6 +2,7 @@
 
 #include <math.h>
 
+#include "rc_pathspeed.h"
 #include "xb_geom.h"
 
 #define RC_PI 3.14159265f
@@ -68,42 +69,77 @@ rc_pose_t rc_track_point(const xb_track_params_t *e, float u)
     return (rc_pose_t){p.x, p.y, e->end_phi * fminf(u, 1.0f)};
 }
 
-/* Arc-length table, cruise speed, acceleration and duration of the profile. */
+/* Largest speed at table point i that the curvature there allows. */
+static float curve_speed(const rc_track_t *t, int i, const rc_pose_t *prev, const rc_pose_t *at, const rc_pose_t *next)
+{
+    float ax = at->x - prev->x, ay = at->y - prev->y, bx = next->x - at->x, by = next->y - at->y;
+    float turn = atan2f(ax * by - ay * bx, ax * bx + ay * by);
+    float ds = 0.5f * (t->s_table[i + 1] - t->s_table[i - 1]);
+    float kappa = ds > 1e-6f ? fabsf(turn) / ds : 0.0f;
+    if (kappa < 1e-3f)
+        return INFINITY;
+    /* Normal direction, into the robot frame as the robot is turned there. */
+    float h = atan2f(ay + by, ax + bx) + copysignf(RC_PI / 2.0f, turn);
+    xb_vec2_t n = xb_rotate((xb_vec2_t){cosf(h), sinf(h)}, -at->phi);
+    return sqrtf(RC_PATH_SHARE * rc_accel_reach(t->limits, n.x, n.y) / kappa);
+}
+
+/* Arc-length table, cruise speed, acceleration and the speed profile: the
+ * caps of the curvature, then a forward pass (speeding up) and a backward
+ * pass (braking in time) at the profile's acceleration, at rest at both ends. */
 static void plan(rc_track_t *t, float max_speed, float max_accel)
 {
-    rc_pose_t prev = rc_track_point(&t->cur, 0.0f);
+    rc_pose_t pt[RC_TRACK_TABLE + 1];
     t->s_table[0] = 0.0f;
-    for (int i = 1; i <= RC_TRACK_TABLE; i++) {
-        rc_pose_t p = rc_track_point(&t->cur, (float)i / RC_TRACK_TABLE);
-        t->s_table[i] = t->s_table[i - 1] + hypotf(p.x - prev.x, p.y - prev.y);
-        prev = p;
+    for (int i = 0; i <= RC_TRACK_TABLE; i++) {
+        pt[i] = rc_track_point(&t->cur, (float)i / RC_TRACK_TABLE);
+        if (i > 0)
+            t->s_table[i] = t->s_table[i - 1] + hypotf(pt[i].x - pt[i - 1].x, pt[i].y - pt[i - 1].y);
     }
-    float S = t->s_table[RC_TRACK_TABLE];
     t->v = t->cur.speed > 0.0f ? fminf(t->cur.speed, max_speed) : max_speed;
     /* Half the controller's limit: leaves it the margin to catch up with
      * the set-point it lags, instead of overshooting the end. */
     t->a = 0.5f * max_accel;
-    if (S < t->v * t->v / t->a) /* triangle: never reaches cruise speed */
-        t->v = sqrtf(S * t->a);
-    t->t_end = t->v > 0.0f ? S / t->v + t->v / t->a : 0.0f;
-    t->t = 0.0f;
+    float *v = t->v_table;
+    for (int i = 0; i <= RC_TRACK_TABLE; i++)
+        v[i] = (i == 0 || i == RC_TRACK_TABLE) ? 0.0f : t->v;
+    if (t->limits)
+        for (int i = 1; i < RC_TRACK_TABLE; i++)
+            v[i] = fminf(v[i], curve_speed(t, i, &pt[i - 1], &pt[i], &pt[i + 1]));
+    for (int i = 1; i <= RC_TRACK_TABLE; i++)
+        v[i] = fminf(v[i], sqrtf(v[i - 1] * v[i - 1] + 2.0f * t->a * (t->s_table[i] - t->s_table[i - 1])));
+    for (int i = RC_TRACK_TABLE - 1; i >= 0; i--)
+        v[i] = fminf(v[i], sqrtf(v[i + 1] * v[i + 1] + 2.0f * t->a * (t->s_table[i + 1] - t->s_table[i])));
+    t->s = t->speed = 0.0f;
 }
 
-/* Distance along the path at time t of the trapezoid. */
-static float profile(const rc_track_t *t, float time)
+/* Advances the generator by dt along the profile: within a table segment
+ * the acceleration is constant (v^2 linear in s). */
+static void advance(rc_track_t *t, float dt)
 {
-    float S = t->s_table[RC_TRACK_TABLE], ta = t->v / t->a;
-    if (time <= 0.0f)
-        return 0.0f;
-    if (time >= t->t_end)
-        return S;
-    if (time < ta)
-        return 0.5f * t->a * time * time;
-    if (time > t->t_end - ta) {
-        float r = t->t_end - time;
-        return S - 0.5f * t->a * r * r;
+    const float S = t->s_table[RC_TRACK_TABLE];
+    int i = 0;
+    while (dt > 0.0f && t->s < S) {
+        while (i < RC_TRACK_TABLE - 1 && t->s >= t->s_table[i + 1])
+            i++;
+        float ds = t->s_table[i + 1] - t->s_table[i], v1 = t->v_table[i + 1];
+        float a = ds > 0.0f ? (v1 * v1 - t->v_table[i] * t->v_table[i]) / (2.0f * ds) : 0.0f;
+        float left = t->s_table[i + 1] - t->s, v = t->speed;
+        /* Time to the segment's end: left = v tau + a tau^2 / 2. */
+        float tau = fabsf(a) > 1e-6f ? (sqrtf(fmaxf(v * v + 2.0f * a * left, 0.0f)) - v) / a
+                                     : (v > 1e-6f ? left / v : INFINITY);
+        if (!(tau >= 0.0f))
+            tau = 0.0f; /* rounding at a segment's end */
+        if (tau >= dt) {
+            t->s += fmaxf(v * dt + 0.5f * a * dt * dt, 0.0f);
+            t->speed = fmaxf(v + a * dt, 0.0f);
+            return;
+        }
+        t->s = t->s_table[i + 1];
+        t->speed = v1;
+        dt -= tau;
+        i++;
     }
-    return 0.5f * t->a * ta * ta + t->v * (time - ta);
 }
 
 static float u_of_s(const rc_track_t *t, float s)
@@ -132,6 +168,8 @@ static void begin(rc_track_t *t, const xb_track_params_t *e, rc_pose_t from, flo
     t->started++;
     plan(t, max_speed, max_accel);
 }
+
+void rc_track_limits(rc_track_t *t, const rc_params_t *p) { t->limits = p; }
 
 void rc_track_reset(rc_track_t *t, rc_pose_t at)
 {
@@ -174,10 +212,10 @@ bool rc_track_tick(rc_track_t *t, float dt, float max_speed, float max_accel)
 {
     if (!t->running)
         return false;
-    t->t += dt;
-    float u = t->t >= t->t_end ? 1.0f : u_of_s(t, profile(t, t->t));
-    t->sp = to_odom(t->origin, rc_track_point(&t->cur, u));
-    if (t->t >= t->t_end)
+    advance(t, dt);
+    bool end = t->s >= t->s_table[RC_TRACK_TABLE] - 1e-5f;
+    t->sp = to_odom(t->origin, rc_track_point(&t->cur, end ? 1.0f : u_of_s(t, t->s)));
+    if (end)
         next_element(t, max_speed, max_accel);
     return true;
 }

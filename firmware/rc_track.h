@@ -10,9 +10,14 @@
  *                 the bulge peaks at 29 % of the chord
  *   AVOID_LATE    x = L sin(pi u/2), y = w sin(pi u): peak at 71 %
  *   AVOID_LONG    segment sequence (0,0) (L/4,w) (3L/4,w) (L,0)
- * The generator moves along the path with a trapezoidal speed profile
- * (cruise `speed`, or max_speed when 0; max_accel / 2) at the 20 ms cycle; the
- * last set-point is the end pose exactly.  Chained elements start where the
+ * The generator moves along the path at the 20 ms cycle with a speed
+ * profile over the arc-length table: at most the cruise `speed` (or
+ * max_speed when 0), accelerating and braking at max_accel / 2, from rest
+ * to rest; with rc_track_limits the speed at each table point is also held
+ * to what the curvature there allows (the normal acceleration v^2 kappa
+ * within RC_PATH_SHARE of the robot's reach in that direction, the robot
+ * turned as it is there: track fidelity first, §3.5.5).  The last set-point
+ * is the end pose exactly.  Chained elements start where the
  * previous one's set-points ended, so a chain composes exactly.  DRIBBLE
  * ends early when the ball breaks the light barrier; SHOT arms the kicker
  * for the barrier (done by the aux automatics). */
@@ -21,6 +26,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "rc_params.h"
 #include "rc_pose.h"
 #include "xb_protocol.h"
 
@@ -34,13 +40,18 @@ typedef struct {
     xb_track_params_t cur;
     rc_pose_t origin;         /* start pose of the running element, odometry frame */
     float s_table[RC_TRACK_TABLE + 1]; /* arc length at u = i / RC_TRACK_TABLE */
-    float v, a, t, t_end;     /* profile: cruise speed, acceleration, time, duration */
+    float v_table[RC_TRACK_TABLE + 1]; /* speed profile at those points */
+    float v, a;               /* profile: cruise speed, acceleration */
+    float s, speed;           /* generator: distance along the path, speed there */
+    const rc_params_t *limits; /* robot for the curvature limits, or none */
     rc_pose_t sp;             /* current set-point, odometry frame */
     uint32_t done;            /* elements completed */
     uint32_t started;         /* elements begun */
 } rc_track_t;
 
 void rc_track_reset(rc_track_t *t, rc_pose_t at);
+/* Curvature limits from this robot's reach (kept as a pointer; NULL: none). */
+void rc_track_limits(rc_track_t *t, const rc_params_t *p);
 /* Point of the element's path at u in [0,1], element start frame. */
 rc_pose_t rc_track_point(const xb_track_params_t *e, float u);
 /* A new element: chain -> queue behind the running one (false if full);

@@ -441,6 +441,7 @@ void robocon_init(robocon_t *rc, const rc_hal_t *hal, uint8_t addr)
     rc->addr = addr;
     rc_params_default(&rc->prm);
     rc_fusion_reset(&rc->fusion);
+    rc_track_limits(&rc->track, &rc->prm);
     xb_deframer_init(&rc->deframer);
     xb_assembler_init(&rc->assembler);
     rc_aux_init(&rc->aux);

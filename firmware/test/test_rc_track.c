@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "rc_test_rig.h"
+#include "rc_pathspeed.h"
 #include "rc_track.h"
 #include "xb_geom.h"
 
@@ -38,6 +39,7 @@ START_TEST(every_element_ends_at_its_pose)
     for (uint8_t kind = 0; kind < XB_TRACK_KINDS; kind++) {
         xb_track_params_t e = element(kind, 1.2f, 0.5f, 1.2f, kind == XB_TRACK_ARC ? -0.3f : 0.25f, 1.0f);
         rc_track_t t;
+        rc_track_limits(&t, NULL); /* the pure generator: no robot's curvature limits */
         rc_track_reset(&t, origin);
         ck_assert(rc_track_add(&t, &e, origin, VMAX, AMAX));
         rc_pose_t prev = origin;
@@ -69,6 +71,45 @@ START_TEST(every_element_ends_at_its_pose)
         else
             ck_assert_float_eq_tol(bulge, e.width, 1e-4f);
     }
+}
+END_TEST
+
+/* With the robot's limits the profile slows down where the curvature asks
+ * more than the reach: an arc of radius 1.25 m at 2 m/s would need 3.2
+ * m/s^2; the speed at every table point keeps v^2 kappa within
+ * RC_PATH_SHARE of the reach, and the element still ends at its pose. */
+START_TEST(curvature_limits_the_speed)
+{
+    rc_params_t prm;
+    rc_params_default(&prm);
+    xb_track_params_t e = element(XB_TRACK_ARC, 2.0f, 0.0f, 0.0f, 0.5f, 2.0f);
+    const float R = (1.0f + 0.5f * 0.5f) / (2.0f * 0.5f); /* (L^2/4 + h^2) / 2h */
+    rc_track_t t, free_run;
+    rc_track_limits(&t, &prm);
+    rc_track_limits(&free_run, NULL);
+    rc_track_reset(&t, (rc_pose_t){0, 0, 0});
+    rc_track_reset(&free_run, (rc_pose_t){0, 0, 0});
+    ck_assert(rc_track_add(&t, &e, t.sp, VMAX, AMAX));
+    ck_assert(rc_track_add(&free_run, &e, free_run.sp, VMAX, AMAX));
+    float reach = prm.max_accel, peak = 0.0f, peak_free = 0.0f;
+    for (int d = 0; d < 360; d += 5)
+        reach = fminf(reach, rc_accel_reach(&prm, cosf(d * 0.0174533f), sinf(d * 0.0174533f)));
+    for (int i = 1; i < RC_TRACK_TABLE; i++) {
+        peak = fmaxf(peak, t.v_table[i]);
+        peak_free = fmaxf(peak_free, free_run.v_table[i]);
+    }
+    int n = 0, n_free = 0;
+    while (rc_track_tick(&t, T, VMAX, AMAX))
+        n++;
+    while (rc_track_tick(&free_run, T, VMAX, AMAX))
+        n_free++;
+    printf("arc R %.2f m at 2 m/s: peak speed %.2f m/s (free %.2f; the weakest direction reaches %.2f m/s^2), "
+           "%d ticks (free %d)\n", (double)R, (double)peak, (double)peak_free, (double)reach, n, n_free);
+    ck_assert_float_eq_tol(peak_free, 2.0f, 1e-4f);
+    ck_assert_float_lt(peak * peak / R, RC_PATH_SHARE * prm.max_accel + 1e-3f);
+    ck_assert_float_ge(peak * peak / R, RC_PATH_SHARE * reach * 0.95f); /* no slower than the reach asks */
+    ck_assert_int_gt(n, n_free);
+    ck_assert_float_lt(hypotf(t.sp.x - 2.0f, t.sp.y), 1e-4f);
 }
 END_TEST
 
@@ -288,6 +329,7 @@ int main(void)
     TCase *tc = tcase_create("catalogue");
     tcase_add_test(tc, every_element_ends_at_its_pose);
     tcase_add_test(tc, arc_from_start_tangent);
+    tcase_add_test(tc, curvature_limits_the_speed);
     tcase_add_test(tc, chain_runs_in_order);
     tcase_add_test(tc, stop_preempts_track);
     tcase_add_test(tc, retransmission_not_replayed);

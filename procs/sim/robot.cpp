@@ -164,7 +164,10 @@ void forces(const RobotModel &m, const Mat3 &Jb, const Mat3 &Jp, const Vec6 &z, 
 
 // Backward Euler in the six velocities, solved by Newton's method: the slip
 // curve saturates, so a single linearisation would overshoot the adhesion
-// limit on a voltage step.
+// limit on a voltage step.  Beyond its peak mu(s) falls, so the implicit
+// equations can have other roots far from the current state (a wheel at
+// rest was thrown to -1.3 m/s in one step by 0.15 V); a backtracking line
+// search on the residual keeps Newton on the root next to the state.
 void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
 {
     const Mat3 Jb = ground_jacobian(m, s.phi, false);
@@ -173,16 +176,31 @@ void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
     z0 << s.v_r, s.cog_vel, s.omega;
     Vec6 mass;
     mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
-    Vec6 z = z0, phi_v;
+    Vec6 phi_v;
     Mat6 jac;
-    for (int it = 0; it < 6; it++) {
-        forces(m, Jb, Jp, z, u, s, &phi_v, &jac);
-        const Vec6 g = mass.cwiseProduct(z - z0) - dt * phi_v;
-        const Vec6 dz = (Mat6(mass.asDiagonal()) - dt * jac).partialPivLu().solve(-g);
-        z += dz;
-        if (dz.cwiseAbs().maxCoeff() < 1e-9)
+    // Residual in velocity units (each row over its mass), so rows compare.
+    auto residual = [&](const Vec6 &z, bool with_jac) {
+        Mat6 j;
+        forces(m, Jb, Jp, z, u, s, &phi_v, with_jac ? &jac : &j);
+        return Vec6((mass.cwiseProduct(z - z0) - dt * phi_v).cwiseQuotient(mass));
+    };
+    Vec6 z = z0;
+    Vec6 g = residual(z, true);
+    for (int it = 0; it < 20 && g.cwiseAbs().maxCoeff() > 1e-10; it++) {
+        const Vec6 dz = (Mat6(mass.asDiagonal()) - dt * jac).partialPivLu().solve(-g.cwiseProduct(mass));
+        double alpha = 1;
+        Vec6 z1 = z + dz, g1 = residual(z1, false);
+        while (g1.norm() >= g.norm() && alpha > 1e-3) {
+            alpha *= 0.5;
+            z1 = z + alpha * dz;
+            g1 = residual(z1, false);
+        }
+        z = z1;
+        g = residual(z, true);
+        if (alpha * dz.cwiseAbs().maxCoeff() < 1e-9)
             break;
     }
+    residual(z, false);  // the step's forces and slips at the solution
     const Vec3 body0 = z0.tail<3>(), body1 = z.tail<3>();
     s.v_r = z.head<3>();
     s.cog_vel = body1.head<2>();

@@ -44,14 +44,22 @@ static inline int run_suite(Suite *s)
     return failed ? 1 : 0;
 }
 
-// The whole main() of a test binary: one suite, one case, these tests.
+// The whole main() of a test binary: one suite, one case, these tests;
+// each test may take `timeout` seconds (Check's default is 4).
 template <typename... Tests>
-static inline int run_tests(const char *name, Tests... tests)
+static inline int run_tests_timeout(const char *name, double timeout, Tests... tests)
 {
     Suite *s = suite_create(name);
     TCase *tc = tcase_create("core");
+    tcase_set_timeout(tc, timeout);
     (tcase_add_test(tc, tests), ...);
     suite_add_tcase(s, tc);
     return run_suite(s);
+}
+
+template <typename... Tests>
+static inline int run_tests(const char *name, Tests... tests)
+{
+    return run_tests_timeout(name, 4.0, tests...);
 }
 #endif

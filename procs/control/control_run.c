@@ -17,6 +17,25 @@ void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime)
     r->robot_utime = utime;
 }
 
+void control_run_observe_fix(control_run_t *r, xb_pose_t robot, int64_t utime, int64_t pose_utime)
+{
+    r->have_fix = true;
+    r->fix = robot;
+    r->fix_seen = utime;
+    r->fix_utime = pose_utime;
+}
+
+void control_run_attach_pose(const control_run_t *r, int64_t now, xb_robot_command_t *out)
+{
+    out->pose_valid = r->have_fix && (double)(now - r->fix_seen) * 1e-6 <= r->stale_s;
+    if (!out->pose_valid)
+        return;
+    out->pose_x = r->fix.x;
+    out->pose_y = r->fix.y;
+    out->pose_phi = r->fix.phi;
+    out->pose_utime = r->fix_utime;
+}
+
 static void start_step(control_run_t *r, int64_t now)
 {
     r->step_start = now;
@@ -67,6 +86,7 @@ bool control_run_tick(control_run_t *r, int64_t now, xb_robot_command_t *out)
         pose_command(r, now, out);
     else
         *out = st->cmd;
+    control_run_attach_pose(r, now, out);
     return true;
 }
 

@@ -71,8 +71,13 @@ static void on_objects(void *user, const char *channel, const void *m, int64_t r
     const xb_objects_t *msg = m;
     for (int i = 0; i < msg->num_robots; i++) {
         const xb_robot_state_t *r = &msg->robots[i];
-        if (r->team == c->team && r->id == c->id)
-            control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, xb_now_utime());
+        if (r->team != c->team || r->id != c->id)
+            continue;
+        xb_pose_t pose = {r->x, r->y, r->phi};
+        control_run_observe(&c->run, pose, xb_now_utime());
+        /* Only a pose measured in this frame corrects the odometry, not a coasted one. */
+        if (r->track_state == XB_ROBOT_STATE_T_TRACK_CONFIRMED && r->last_seen_utime == msg->frame_utime)
+            control_run_observe_fix(&c->run, pose, xb_now_utime(), msg->predict_utime);
     }
 }
 
@@ -82,6 +87,7 @@ static void on_tick(void *ctx, int64_t now)
     xb_robot_command_t cmd;
     if (c->use_teleop) {
         teleop_command(&c->teleop, &cmd);
+        control_run_attach_pose(&c->run, now, &cmd);
         publish(c, &cmd, now);
         if (c->teleop.quit)
             xb_proc_stop();

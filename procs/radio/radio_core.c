@@ -163,6 +163,18 @@ size_t radio_core_cycle(radio_core_t *c, int64_t now, uint8_t *buf)
         if (put_msg(&b, &m))
             r->last_tx_utime = now;
     }
+    /* Pose corrections right behind: their age is stamped now. */
+    for (int i = 0; i < RADIO_ROBOTS; i++) {
+        radio_robot_t *r = &c->robot[i];
+        if (!r->active || !r->pose_due)
+            continue;
+        r->pose_due = false;
+        xb_msg_t m = r->pose;
+        if (radio_map_pose_age(&m, r->pose_utime, now) != XB_OK)
+            c->st.poses_stale++;
+        else if (put_msg(&b, &m))
+            r->last_tx_utime = now;
+    }
     for (int i = 0; i < RADIO_ROBOTS; i++) {
         radio_robot_t *r = &c->robot[i];
         emit_slot(c, &b, r, &r->stop, now);

@@ -30,6 +30,7 @@ typedef struct {
     int64_t timeouts;           /* robots stopped because their agent went quiet */
     int64_t polls, status_out, replies, replies_bad, unexpected, deferred;
     int64_t path_restarts;      /* paths resent because the firmware watchdog had stopped them */
+    int64_t poses_stale;        /* tracked poses not sent: older than a POSE can say (255 ms) */
 } radio_stats_t;
 
 /* Report sink: count bad-input events described by msg (0: a notice, not bad input). */

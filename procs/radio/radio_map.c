@@ -125,6 +125,31 @@ static int map_aux(const xb_robot_command_t *c, xb_msg_t *m, const char **why)
     return XB_OK;
 }
 
+static int map_pose(const xb_robot_command_t *c, radio_want_t *w, const char **why)
+{
+    w->have_pose = c->pose_valid != 0;
+    if (!w->have_pose)
+        return XB_OK;
+    *why = "pose (x, y within 32.7 m, finite phi, pose_utime > 0)";
+    if (!(fabs(c->pose_x) <= 32.7 && fabs(c->pose_y) <= 32.7 && isfinite(c->pose_phi) && c->pose_utime > 0))
+        return XB_ERR_RANGE;
+    w->pose.code = XB_CMD_POSE;
+    w->pose.u.pose.x = (float)c->pose_x;
+    w->pose.u.pose.y = (float)c->pose_y;
+    w->pose.u.pose.phi = (float)remainder(c->pose_phi, 2.0 * M_PI);
+    w->pose_utime = c->pose_utime;
+    return XB_OK;
+}
+
+int radio_map_pose_age(xb_msg_t *pose, int64_t pose_utime, int64_t now)
+{
+    int64_t ms = (now - pose_utime + 500) / 1000;
+    if (now < pose_utime || ms > 255)
+        return XB_ERR_RANGE;
+    pose->u.pose.age_ms = (uint8_t)ms;
+    return XB_OK;
+}
+
 /* Encoding is the range check: the codec refuses what its fields cannot hold. */
 static int check_encodes(const xb_msg_t *m, const char **why, const char *field)
 {
@@ -144,14 +169,16 @@ int radio_map_command(const xb_robot_command_t *c, uint8_t dst, radio_want_t *w,
         return XB_ERR_CMD;
     }
     int rc = map_aux(c, &w->aux, why);
+    if (rc == XB_OK)
+        rc = map_pose(c, w, why);
     if (rc == XB_OK && radio_level_is_path(c->level))
         rc = map_path(c, w, why);
     else if (rc == XB_OK && radio_level_is_motion(c->level))
         map_motion(c, &w->motion);
-    xb_msg_t *all[2 + RADIO_MAX_TRACK] = {&w->aux, &w->motion};
+    xb_msg_t *all[3 + RADIO_MAX_TRACK] = {&w->aux, &w->motion, &w->pose};
     for (int i = 0; i < w->num_path; i++)
-        all[2 + i] = &w->path[i];
-    for (int i = 0; i < 2 + w->num_path; i++) {
+        all[3 + i] = &w->path[i];
+    for (int i = 0; i < 3 + w->num_path; i++) {
         all[i]->dst = dst;
         all[i]->src = XB_ADDR_MASTER;
     }

@@ -50,6 +50,11 @@ void radio_robot_apply(radio_robot_t *r, const radio_want_t *w, int64_t now)
         slot_load(&r->path, w->path, w->num_path);
     }
     r->level = w->level;
+    if (w->have_pose) {
+        r->pose = w->pose;
+        r->pose_utime = w->pose_utime;
+        r->pose_due = true;
+    }
     if (!r->have_aux || !same_wire(&r->want_aux, &w->aux)) {
         r->want_aux = w->aux;
         r->have_aux = true;
@@ -77,6 +82,7 @@ void radio_robot_timeout(radio_robot_t *r)
     r->path.state = RADIO_SLOT_IDLE;
     r->aux.state = RADIO_SLOT_IDLE;
     r->have_aux = false;
+    r->pose_due = false;
     r->level = XB_LEVEL_STOP;
     slot_load(&r->stop, &stop, 1);
 }

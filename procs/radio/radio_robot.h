@@ -34,6 +34,9 @@ typedef struct {
     xb_msg_t motion, want_aux;
     radio_slot_t path, aux, stop;
     uint8_t next_tag;
+    bool pose_due;        /* a tracked pose not yet sent (each is sent once) */
+    xb_msg_t pose;
+    int64_t pose_utime;
     float wheel_speed[3]; /* from the last status page 1 */
 } radio_robot_t;
 

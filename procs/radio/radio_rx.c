@@ -135,6 +135,7 @@ void radio_stats_format(const radio_stats_t *s, char *buf, size_t len)
         at = put(buf, len, at, key, s->acked[i]);
     }
     at = put(buf, len, at, "nacked", s->nacked);
+    at = put(buf, len, at, "poses_stale", s->poses_stale);
     at = put(buf, len, at, "ack_lost", s->ack_lost);
     at = put(buf, len, at, "resent", s->resent);
     at = put(buf, len, at, "refused", s->refused);

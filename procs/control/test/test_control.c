@@ -168,6 +168,38 @@ START_TEST(script_runs_steps_in_order)
 }
 END_TEST
 
+/* Every command carries the last measured pose (for the firmware's
+ * odometry correction) while it is fresh; a coasted pose moves the pose
+ * sequence but is no correction; a stale fix is not sent. */
+START_TEST(commands_carry_the_measured_pose)
+{
+    script_t sc;
+    char err[256];
+    const char *path = write_script("10 circle 1.0 4\n");
+    ck_assert_msg(script_load(path, &sc, err, sizeof err) == 0, "%s", err);
+    unlink(path);
+    control_run_t r;
+    control_run_init(&r, &sc);
+    xb_robot_command_t c;
+    const int64_t t0 = 1000000;
+    ck_assert(control_run_tick(&r, t0, &c));
+    ck_assert(!c.pose_valid); /* nothing seen yet */
+    control_run_observe(&r, (xb_pose_t){0.5, 0.2, 0.1}, t0 + 10000); /* coasted: no fix */
+    ck_assert(control_run_tick(&r, t0 + 20000, &c));
+    ck_assert(!c.pose_valid);
+    control_run_observe_fix(&r, (xb_pose_t){0.51, 0.21, 0.12}, t0 + 30000, t0 + 28000);
+    ck_assert(control_run_tick(&r, t0 + 40000, &c));
+    ck_assert_int_eq(c.level, XB_ROBOT_COMMAND_T_LEVEL_LISSAJOUS);
+    ck_assert(c.pose_valid);
+    ck_assert_double_eq(c.pose_x, 0.51);
+    ck_assert_double_eq(c.pose_y, 0.21);
+    ck_assert_double_eq(c.pose_phi, 0.12);
+    ck_assert_int_eq(c.pose_utime, t0 + 28000); /* the time the pose refers to, not its arrival */
+    ck_assert(control_run_tick(&r, t0 + 30000 + (int64_t)(r.stale_s * 1e6) + 1, &c));
+    ck_assert(!c.pose_valid); /* stale */
+}
+END_TEST
+
 START_TEST(script_errors_name_the_line)
 {
     script_t sc;
@@ -218,6 +250,7 @@ int main(void)
     tcase_add_test(tc, pose_sequence_reaches_every_pose_with_latency);
     tcase_add_test(tc, script_runs_steps_in_order);
     tcase_add_test(tc, script_errors_name_the_line);
+    tcase_add_test(tc, commands_carry_the_measured_pose);
     tcase_add_test(tc, teleop_keys);
     suite_add_tcase(s, tc);
     return xb_check_run(s);

@@ -340,9 +340,46 @@ START_TEST(path_robot_gets_keepalive)
 }
 END_TEST
 
+/* A command's tracked pose goes out once, right behind the motion packets,
+ * with its age at transmission; a pose older than a POSE can carry is
+ * counted and not sent. */
+START_TEST(pose_sent_once_with_its_age)
+{
+    xb_robot_cmd_t m;
+    xb_robot_command_t c[1];
+    rt_cmd_init(&m, c, 1, 0, XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY);
+    c[0].vx = 0.5;
+    c[0].pose_valid = true;
+    c[0].pose_x = 1.25;
+    c[0].pose_y = -0.5;
+    c[0].pose_phi = 4.0; /* unwrapped: goes out wrapped */
+    c[0].pose_utime = T0 - 31 * MS;
+    ck_assert_int_eq(radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0), 0);
+    const rt_decoded_t *d = cycle(T0 + 5 * MS);
+    int k = rt_find(d, XB_CMD_POSE, 0);
+    ck_assert_int_eq(k, 1); /* behind the velocity */
+    ck_assert_int_eq(d->msg[0].code, XB_CMD_BODY_VELOCITY);
+    ck_assert_int_eq(d->msg[k].u.pose.age_ms, 36);
+    ck_assert_float_eq_tol(d->msg[k].u.pose.x, 1.25f, 1e-3f);
+    ck_assert_float_eq_tol(d->msg[k].u.pose.y, -0.5f, 1e-3f);
+    ck_assert_float_eq_tol(d->msg[k].u.pose.phi, (float)(4.0 - 2 * M_PI), 1e-4f);
+    ck_assert_int_eq(rt_count(cycle(T0 + 25 * MS), XB_CMD_POSE, 0), 0); /* once */
+    /* The next command's pose, too old by the time of the cycle. */
+    c[0].pose_utime = T0 + 25 * MS - 300 * MS;
+    radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 30 * MS);
+    ck_assert_int_eq(rt_count(cycle(T0 + 45 * MS), XB_CMD_POSE, 0), 0);
+    ck_assert_int_eq(core.st.poses_stale, 1);
+    /* A pose a value the wire cannot hold refuses the command. */
+    c[0].pose_utime = T0;
+    c[0].pose_x = NAN;
+    ck_assert_int_eq(radio_core_commands(&core, "COMMANDS_YELLOW", &m, T0 + 50 * MS), 1);
+}
+END_TEST
+
 int main(void)
 {
     const TTest *tests[] = {
+        pose_sent_once_with_its_age,
         push_sixteen_robots_motion_first,
         ownership_refuses_other_team_and_foreign_ids,
         lissajous_sent_once_resent_until_acked,

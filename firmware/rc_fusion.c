@@ -7,6 +7,33 @@
 
 void rc_fusion_reset(rc_fusion_t *f) { memset(f, 0, sizeof *f); }
 
+static void shift_history(rc_fusion_t *f, const float d[3])
+{
+    for (unsigned i = 0; i < f->count; i++) {
+        rc_pose_t *p = &f->h[i].pose;
+        p->x += d[0];
+        p->y += d[1];
+        p->phi += d[2];
+    }
+}
+
+void rc_fusion_step(rc_fusion_t *f, uint32_t now_ms, rc_pose_t *pose)
+{
+    /* A share of the pending correction per cycle: the odometry moves
+     * smoothly, not by a step at every POSE (a step of a millimetre made the
+     * position controller jerk the robot at every camera frame). */
+    float d[3];
+    for (int i = 0; i < 3; i++) {
+        d[i] = RC_FUSION_SPREAD * f->pending[i];
+        f->pending[i] -= d[i];
+    }
+    pose->x += d[0];
+    pose->y += d[1];
+    pose->phi += d[2];
+    shift_history(f, d);
+    rc_fusion_record(f, now_ms, *pose);
+}
+
 void rc_fusion_record(rc_fusion_t *f, uint32_t now_ms, rc_pose_t pose)
 {
     if (f->decim++ % RC_FUSION_DECIM != 0)
@@ -59,16 +86,6 @@ rc_pose_t rc_frame_apply(const rc_frame_map_t *map, rc_pose_t x)
     return (rc_pose_t){map->to.x + d.x, map->to.y + d.y, x.phi + dphi};
 }
 
-static void shift_history(rc_fusion_t *f, const float d[3])
-{
-    for (unsigned i = 0; i < f->count; i++) {
-        rc_pose_t *p = &f->h[i].pose;
-        p->x += d[0];
-        p->y += d[1];
-        p->phi += d[2];
-    }
-}
-
 int rc_fusion_correct(rc_fusion_t *f, uint32_t now_ms, const xb_pose_params_t *m, rc_pose_t *pose,
                       rc_frame_map_t *map)
 {
@@ -77,7 +94,9 @@ int rc_fusion_correct(rc_fusion_t *f, uint32_t now_ms, const xb_pose_params_t *m
         f->stale++;
         return RC_FUSE_STALE;
     }
-    float e[3] = {m->x - then.x, m->y - then.y, xb_wrap_angle(m->phi - then.phi)};
+    /* Against the history as it will be once the pending share is in. */
+    float e[3] = {m->x - then.x - f->pending[0], m->y - then.y - f->pending[1],
+                  xb_wrap_angle(m->phi - then.phi - f->pending[2])};
     memcpy(f->err, e, sizeof e);
     bool jump = hypotf(e[0], e[1]) > RC_FUSION_JUMP_M || fabsf(e[2]) > RC_FUSION_JUMP_RAD;
     if (f->anchored && jump && ++f->jumps < RC_FUSION_JUMP_COUNT) {
@@ -95,17 +114,16 @@ int rc_fusion_correct(rc_fusion_t *f, uint32_t now_ms, const xb_pose_params_t *m
         f->anchored = true;
         f->anchors++;
         f->since_anchor = 1;
+        f->pending[0] = f->pending[1] = f->pending[2] = 0.0f;
         return RC_FUSE_ANCHORED;
     }
     /* Right after anchoring on one measurement, average the next ones in
      * (gain 1/n) until the running gain is reached. */
     float n = 1.0f / (float)(++f->since_anchor);
     float k = fmaxf(RC_FUSION_GAIN, n), kphi = fmaxf(RC_FUSION_GAIN_PHI, n);
-    float d[3] = {k * e[0], k * e[1], kphi * e[2]};
-    pose->x += d[0];
-    pose->y += d[1];
-    pose->phi += d[2];
-    shift_history(f, d);
+    f->pending[0] += k * e[0];
+    f->pending[1] += k * e[1];
+    f->pending[2] += kphi * e[2];
     f->blended++;
     return RC_FUSE_BLENDED;
 }

@@ -12,8 +12,9 @@
  *  - Every other correction moves the odometry pose (and the history) by
  *    RC_FUSION_GAIN of the difference (RC_FUSION_GAIN_PHI for the heading;
  *    1/n for the n-th after an anchoring
- *    while that is larger: the first ones are averaged); the position
- *    controller then drives the real robot back onto its path.
+ *    while that is larger: the first ones are averaged), applied to the
+ *    odometry over the next cycles; the position controller then drives
+ *    the real robot back onto its path.
  *  - A correction older than the history is stale and ignored. */
 #ifndef RC_FUSION_H
 #define RC_FUSION_H
@@ -29,11 +30,12 @@
  * 0.1 s at 50 Hz; 1.5 mm tracker noise leaves 0.5 mm), heading 0.05 (0.4 s:
  * a heading error carries over a whole element, 0.5 deg of noise leaves
  * 0.09 deg, 1.6 mm at 1 m). */
-#define RC_FUSION_GAIN 0.2f
-#define RC_FUSION_GAIN_PHI 0.05f
+#define RC_FUSION_GAIN 0.02f
+#define RC_FUSION_GAIN_PHI 0.02f
 #define RC_FUSION_JUMP_M 0.3f   /* differences beyond these are not blended (chosen) */
 #define RC_FUSION_JUMP_RAD 0.5f
 #define RC_FUSION_JUMP_COUNT 3
+#define RC_FUSION_SPREAD 0.1f   /* share of the pending correction applied per cycle (chosen: ~16 ms) */
 #define RC_FUSION_TRANSIT_MS 1u /* transmission of the packet after the master stamped its age (chosen) */
 
 typedef struct {
@@ -57,10 +59,14 @@ typedef struct {
     uint16_t since_anchor; /* corrections since the last anchoring, the first counted 1 */
     uint32_t blended, anchors, ignored, stale;
     float err[3];         /* difference at the last correction: x, y (m), phi (rad) */
+    float pending[3];     /* blended correction not yet applied to the odometry */
 } rc_fusion_t;
 
 void rc_fusion_reset(rc_fusion_t *f);
-/* Called every control cycle with the odometry pose. */
+/* Called every control cycle with the odometry pose: applies a share of
+ * the pending correction to it, then records it. */
+void rc_fusion_step(rc_fusion_t *f, uint32_t now_ms, rc_pose_t *pose);
+/* Records a pose in the history (rc_fusion_step does; tests feed it directly). */
 void rc_fusion_record(rc_fusion_t *f, uint32_t now_ms, rc_pose_t pose);
 /* The odometry pose at time ms, interpolated; false if outside the history. */
 bool rc_fusion_at(const rc_fusion_t *f, uint32_t ms, rc_pose_t *out);

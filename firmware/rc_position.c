@@ -7,7 +7,8 @@
 /* Below these errors the characteristic is linear (chosen: 5 mm, 3 degrees). */
 #define RC_POS_LIN_M 0.005f
 #define RC_POS_LIN_RAD 0.05f
-/* Speed limit of the output, times max_speed (chosen). */
+/* Speed limit of the output behind a set-point moving at max_speed, times
+ * max_speed (chosen). */
 #define RC_POS_SPEED_MARGIN 1.2f
 
 float rc_sqrt_characteristic(float d, float k, float d_lin)
@@ -107,10 +108,12 @@ void rc_position_step(const rc_position_t *c, const rc_params_t *p, rc_pose_t po
         vx += v * ex / d;
         vy += v * ey / d;
     }
-    /* A path may run at max_speed itself: the feedback gets a share on top,
-     * or a robot that fell behind its set-point could never catch up (it
-     * trailed a 2 m/s element by 0.2 m and overshot its end). */
-    limit2(&vx, &vy, RC_POS_SPEED_MARGIN * p->max_speed);
+    /* A path may run at max_speed itself: the feedback gets a share on top
+     * of a moving set-point, or a robot that fell behind could never catch
+     * up (it trailed a 2 m/s element by 0.2 m and overshot its end).  A
+     * fixed target is approached at max_speed at most. */
+    float ff = fminf(hypotf(c->ff[0], c->ff[1]), p->max_speed);
+    limit2(&vx, &vy, p->max_speed + (RC_POS_SPEED_MARGIN - 1.0f) * ff);
     xb_vec2_t local = xb_rotate((xb_vec2_t){vx, vy}, -pose.phi);
     float eph = c->target.phi - pose.phi; /* both unwrapped */
     float w = c->ff[2] + copysignf(rc_sqrt_characteristic(fabsf(eph), p->local_gain, RC_POS_LIN_RAD), eph);

@@ -340,7 +340,7 @@ static void measure(robocon_t *rc)
         speed[i] = w->speed;
     }
     rc_odom_update(&rc->odom, &rc->prm, dangle, speed);
-    rc_fusion_record(&rc->fusion, rc->now_ms, rc->odom.pose);
+    rc_fusion_step(&rc->fusion, rc->now_ms, &rc->odom.pose);
 }
 
 static void wheel_speed_loop(robocon_t *rc, float u_bat, float volts[3])

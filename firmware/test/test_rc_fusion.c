@@ -104,28 +104,48 @@ START_TEST(blending_jumps_and_stale)
     xb_pose_params_t z = {0, 0, 0, 20};
     uint32_t ms = (uint32_t)(now * 1000.0);
     ck_assert_int_eq(rc_fusion_correct(&f, ms, &z, &pose, &map), RC_FUSE_ANCHORED);
-    /* A steady 10 mm, 0.02 rad disagreement is taken in share by share. */
+    /* A steady 10 mm, 0.02 rad disagreement is taken in share by share, each
+     * spread over the control cycles up to the next POSE (12.5 at 50 Hz);
+     * no cycle moves the odometry by more than a share of the step. */
     z = (xb_pose_params_t){0.010f, 0, 0.02f, 20};
-    for (int k = 0; k < 40; k++) {
-        ck_assert_int_eq(rc_fusion_correct(&f, ms, &z, &pose, &map), RC_FUSE_BLENDED);
-        rc_fusion_record(&f, ms, pose);
-        rc_fusion_record(&f, ms, pose);
+    float biggest = 0.0f;
+    double clock_ms = ms;
+    for (int k = 0; k < 400; k++) {
+        ck_assert_int_eq(rc_fusion_correct(&f, (uint32_t)clock_ms, &z, &pose, &map), RC_FUSE_BLENDED);
+        for (int c = 0; c < 12; c++) {
+            float before = pose.x;
+            clock_ms += 1.6;
+            rc_fusion_step(&f, (uint32_t)clock_ms, &pose);
+            biggest = fmaxf(biggest, fabsf(pose.x - before));
+        }
     }
+    ms = (uint32_t)clock_ms;
+    printf("blending: odometry at %.2f mm (of 10) after 400 corrections, at most %.3f mm per cycle\n",
+           (double)(pose.x * 1e3f), (double)(biggest * 1e3f));
     ck_assert_float_eq_tol(pose.x, 0.010f, 2e-4f);
-    ck_assert_float_eq_tol(pose.phi, 0.02f, 0.003f);
+    ck_assert_float_eq_tol(pose.phi, 0.02f, 0.001f);
+    ck_assert_float_lt(biggest, 0.5f * 0.010f * 0.2f); /* the first share of 10 mm is 1/2 of it; spread */
     /* One second of corrections 1 m off: ignored twice, then taken (the robot was moved). */
+    for (int c = 0; c < 100; c++) { /* the pending share in */
+        clock_ms += 1.6;
+        rc_fusion_step(&f, (uint32_t)clock_ms, &pose);
+    }
+    ms = (uint32_t)clock_ms;
     z = (xb_pose_params_t){1.010f, 0, 0.02f, 20};
     ck_assert_int_eq(rc_fusion_correct(&f, ms, &z, &pose, &map), RC_FUSE_IGNORED);
     ck_assert_int_eq(rc_fusion_correct(&f, ms, &z, &pose, &map), RC_FUSE_IGNORED);
     ck_assert_float_eq_tol(pose.x, 0.010f, 2e-4f);
     ck_assert_int_eq(rc_fusion_correct(&f, ms, &z, &pose, &map), RC_FUSE_ANCHORED);
     ck_assert_float_eq_tol(pose.x, 1.010f, 1e-4f);
-    /* Older than the history: stale. */
-    z.age_ms = 250;
-    ck_assert_int_eq(rc_fusion_correct(&f, ms, &z, &pose, &map), RC_FUSE_STALE);
-    ck_assert_uint_eq(f.stale, 1);
     ck_assert_uint_eq(f.ignored, 2);
     ck_assert_uint_eq(f.anchors, 2);
+    /* Older than the history (0.4 s; here 50 ms after power-up): stale. */
+    static rc_fusion_t young;
+    rc_fusion_reset(&young);
+    double now2 = record(&young, &m, 31);
+    z.age_ms = 200;
+    ck_assert_int_eq(rc_fusion_correct(&young, (uint32_t)(now2 * 1000.0), &z, &pose, &map), RC_FUSE_STALE);
+    ck_assert_uint_eq(young.stale, 1);
 }
 END_TEST
 

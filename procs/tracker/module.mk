@@ -22,6 +22,13 @@ $(BUILD)/test/test_tracker_cmds: $(BUILD)/obj/procs/tracker/test/test_tracker_cm
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(BUILD)/test/test_tracker_cmds
 
+# The tracker in the closed loop with the simulator's world and firmware (libsim), against its truth.
+$(BUILD)/obj/procs/tracker/test/test_tracker_sim.o: CXXFLAGS += -Iprocs/tracker -Iprocs/sim -Iprocs/sim/render -Iprocs/sim/test $(ROBOCON_CFLAGS)
+$(BUILD)/test/test_tracker_sim: $(BUILD)/obj/procs/tracker/test/test_tracker_sim.o $(BUILD)/libtracker.a $(SIM_DEPS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(BUILD)/libtracker.a $(SIM_LINK) $(CHECK_LIBS)
+UNIT_TESTS += $(BUILD)/test/test_tracker_sim
+
 $(BUILD)/bin/tracker-scene-log: $(BUILD)/obj/procs/tracker/test/scene_log.o $(TRACKER_SCENE_OBJ) $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CXX) $(LDFLAGS) -o $@ $^ $(XB_LDLIBS)

@@ -89,11 +89,17 @@ BodyCommand Tracker::command_for(int team, int id, int64_t t) const
     return {true, c.vx, c.vy, c.omega};
 }
 
-void Tracker::predict_track(RobotTrack *tr, int team, int id, int64_t t)
+void Tracker::advance(RobotKF *kf, const RobotTrack &tr, int team, int id, int64_t t) const
 {
-    if (t > tr->kf.t)
-        robot_kf_predict(&tr->kf, t, command_for(team, id, t), tr->q_scale, tr->a_scale, cfg_.robot);
+    const int64_t limit = tr.last_seen + (int64_t)std::llround(cfg_.robot.coast_limit * 1e6);
+    const int64_t to = std::min(t, limit);
+    if (to > kf->t)
+        robot_kf_predict(kf, to, command_for(team, id, to), tr.q_scale, tr.a_scale, cfg_.robot);
+    if (t > kf->t)
+        robot_kf_hold(kf, t, cfg_.robot);
 }
+
+void Tracker::predict_track(RobotTrack *tr, int team, int id, int64_t t) { advance(&tr->kf, *tr, team, id, t); }
 
 /* Innovations of one sign for several frames mean the model lags (a curve
  * or an acceleration without a command, a robot not following its command):
@@ -126,14 +132,14 @@ void Tracker::apply(RobotTrack *tr, const RobotMeas &zin, int64_t t, double prev
     double s_var;
     double chi2 = robot_kf_pos_chi2(tr->kf, z, &y, &s_var);
     if (chi2 > rc.maneuver_chi2)
-        robot_kf_widen(&tr->kf, z, prev_dt);
+        robot_kf_widen(&tr->kf, z, prev_dt, rc);
     adapt(tr, y, s_var, z);
     robot_kf_update(&tr->kf, z);
     tr->hits++;
     tr->gate_misses = 0;
     if (t > tr->last_seen)
         tr->last_seen = t;
-    Eigen::Vector3d v = tr->kf.s.tail<3>();
+    Eigen::Vector3d v = tr->kf.s.segment<3>(3);
     if (tr->last_v_t > 0 && tr->kf.t > tr->last_v_t) {
         double dt = (double)(tr->kf.t - tr->last_v_t) * 1e-6;
         double k = 1.0 - std::exp(-dt / cfg_.robot.accel_tau);

@@ -1,9 +1,15 @@
-/* Kalman filter of one robot: state (x, y, phi, vx, vy, omega) in the field
- * frame.  Without a command the model is constant velocity with white-noise
- * acceleration; with a commanded body velocity the velocity follows the
- * command as a first-order lag (time constant cmd_tau), so turning and
- * accelerating robots are predicted without lag.  phi is kept wrapped to
- * (-pi, pi] and every angle innovation is wrapped. */
+/* Kalman filter of one robot: state (x, y, phi, vx, vy, omega, ax, ay) in
+ * the field frame.  The translation is a constant-acceleration model whose
+ * acceleration decays with the correlation time accel_corr (Singer), driven
+ * by white-noise jerk (jerk_noise) and white-noise acceleration
+ * (accel_noise); the rotation is constant rate.  With a constant-velocity
+ * model the velocity of a robot on a circle lagged the truth (0.11-0.15 m/s
+ * on a 1 m circle at 1 m/s, and predicted over the 30 ms camera latency the
+ * velocity is another 3.4 degrees behind); with the acceleration in the
+ * state the velocity turns with the circle.  With a commanded body velocity
+ * the velocity follows the command as a first-order lag (time constant
+ * cmd_tau), so turning and accelerating robots are predicted without lag.
+ * phi is kept wrapped to (-pi, pi] and every angle innovation is wrapped. */
 #ifndef ROBOT_FILTER_H
 #define ROBOT_FILTER_H
 #include <Eigen/Dense>
@@ -13,8 +19,9 @@
 
 namespace xbt {
 
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
+constexpr int kRobotStates = 8; // x, y, phi, vx, vy, omega, ax, ay
+using RobotVec = Eigen::Matrix<double, kRobotStates, 1>;
+using RobotMat = Eigen::Matrix<double, kRobotStates, kRobotStates>;
 
 /* A commanded body velocity (robot frame: +x forward, +y left). */
 struct BodyCommand {
@@ -23,8 +30,8 @@ struct BodyCommand {
 };
 
 struct RobotKF {
-    Vec6 s;
-    Mat6 P;
+    RobotVec s;
+    RobotMat P;
     int64_t t; // utime the state refers to
 };
 
@@ -40,9 +47,16 @@ void robot_kf_init(RobotKF *kf, const RobotMeas &z, int64_t t, const RobotConfig
  * acceleration / angular acceleration noise. */
 void robot_kf_predict(RobotKF *kf, int64_t t, const BodyCommand &u, double q_scale, double a_scale,
                       const RobotConfig &c);
+/* Moves kf to time t without moving the robot: an unseen robot is no longer
+ * extrapolated.  Velocity and acceleration become unknown (zero, with the
+ * variances of a robot that may do anything); the position keeps its
+ * variance (the published pos_sigma says how far it may have gone). */
+void robot_kf_hold(RobotKF *kf, int64_t t, const RobotConfig &c);
 /* A manoeuvre the model did not expect: the velocity variance grows by the
- * squared innovation rate, so the next measurements set the new velocity. */
-void robot_kf_widen(RobotKF *kf, const RobotMeas &z, double dt);
+ * squared innovation rate, at most by (maneuver_accel dt)^2, so the next
+ * measurements set the new velocity (unbounded, a lag built up over many
+ * frames came out as one velocity jump: 0.77 m/s spikes). */
+void robot_kf_widen(RobotKF *kf, const RobotMeas &z, double dt, const RobotConfig &c);
 /* Squared Mahalanobis distance of the position innovation of z; the
  * innovation and its mean variance per axis in *y and *s if given. */
 double robot_kf_pos_chi2(const RobotKF &kf, const RobotMeas &z, Eigen::Vector2d *y = nullptr, double *s = nullptr);

@@ -17,17 +17,23 @@ Config tracker_config_defaults()
     r.pos_sigma = 0.004;
     r.phi_sigma = 0.0175;
     r.accel_noise = 0.001;
+    r.jerk_noise = 0.05;
+    r.accel_corr = 2.0;
+    r.max_speed = 3.0;
+    r.max_accel = 5.0;
+    r.maneuver_accel = 20.0;
     r.alpha_noise = 0.005;
     r.gate_chi2 = 25.0;
     r.gate_min = 0.05;
     r.maneuver_chi2 = 16.0;
-    r.adapt_chi2 = 4.0;
+    r.adapt_chi2 = 3.0;
     r.adapt_max = 100.0;
     r.spare_dist = 0.09;
     r.reinit_frames = 3;
     r.confirm_frames = 3;
     r.coast_after = 0.03;
-    r.drop_timeout = 1.0;
+    r.coast_limit = 0.3;
+    r.drop_timeout = 5.0;
     r.new_drop_timeout = 0.1;
     r.cmd_tau = 0.1;
     r.cmd_timeout = 0.1;
@@ -82,6 +88,11 @@ std::vector<Entry> entries(Config *c)
         {"robot", "pos_sigma", &r.pos_sigma, nullptr},
         {"robot", "phi_sigma", &r.phi_sigma, nullptr},
         {"robot", "accel_noise", &r.accel_noise, nullptr},
+        {"robot", "jerk_noise", &r.jerk_noise, nullptr},
+        {"robot", "accel_corr", &r.accel_corr, nullptr},
+        {"robot", "max_speed", &r.max_speed, nullptr},
+        {"robot", "max_accel", &r.max_accel, nullptr},
+        {"robot", "maneuver_accel", &r.maneuver_accel, nullptr},
         {"robot", "alpha_noise", &r.alpha_noise, nullptr},
         {"robot", "gate_chi2", &r.gate_chi2, nullptr},
         {"robot", "gate_min", &r.gate_min, nullptr},
@@ -92,6 +103,7 @@ std::vector<Entry> entries(Config *c)
         {"robot", "reinit_frames", nullptr, &r.reinit_frames},
         {"robot", "confirm_frames", nullptr, &r.confirm_frames},
         {"robot", "coast_after", &r.coast_after, nullptr},
+        {"robot", "coast_limit", &r.coast_limit, nullptr},
         {"robot", "drop_timeout", &r.drop_timeout, nullptr},
         {"robot", "new_drop_timeout", &r.new_drop_timeout, nullptr},
         {"robot", "cmd_tau", &r.cmd_tau, nullptr},

@@ -13,6 +13,11 @@ struct RobotConfig {
     double pos_sigma;        // detection position noise, m (at confidence 1)
     double phi_sigma;        // detection orientation noise, rad
     double accel_noise;      // white-noise acceleration spectral density, m^2/s^3
+    double jerk_noise;       // white-noise jerk spectral density, m^2/s^5
+    double accel_corr;       // correlation time of the acceleration state, s
+    double max_speed;        // a robot's top speed (uncertainty of an unseen one), m/s
+    double max_accel;        // a robot's top acceleration (prior of a new track), m/s^2
+    double maneuver_accel;   // a manoeuvre widens the velocity by at most this times dt, m/s^2
     double alpha_noise;      // same for the angle, rad^2/s^3
     double gate_chi2;        // Mahalanobis gate on the position innovation
     double gate_min;         // innovations below this distance always pass, m
@@ -23,6 +28,7 @@ struct RobotConfig {
     int reinit_frames;       // consecutive gate misses before a track is moved
     int confirm_frames;      // hits before NEW -> CONFIRMED
     double coast_after;      // s without a detection before COASTING
+    double coast_limit;      // s: extrapolated at most this long past the last detection; then INVISIBLE, held
     double drop_timeout;     // s without a detection before a confirmed track is dropped
     double new_drop_timeout; // same for a track still NEW
     double cmd_tau;          // time constant of the velocity following the command, s

@@ -67,7 +67,7 @@ std::vector<RobotView> Tracker::robot_views(int64_t t) const
             const RobotTrack &tr = robots_[team][id];
             if (!tr.active || t - tr.last_seen > us(cfg_.robot.drop_timeout))
                 continue;
-            const Vec6 &s = tr.kf.s;
+            const RobotVec &s = tr.kf.s;
             v.push_back({team, id, s(0), s(1), s(2), s(3), s(4)});
         }
     return v;

@@ -32,7 +32,7 @@ constexpr int kTeams = 2, kIds = 16;
 
 struct RobotTrack {
     bool active = false;
-    RobotKF kf{Vec6::Zero(), Mat6::Zero(), 0};
+    RobotKF kf{RobotVec::Zero(), RobotMat::Zero(), 0};
     int hits = 0, gate_misses = 0;
     int64_t created = 0, last_seen = 0;
     Eigen::Vector3d acc = Eigen::Vector3d::Zero(); // low-passed (ax, ay, alpha)
@@ -114,6 +114,9 @@ private:
     void drop_stale(int64_t t);
     BodyCommand command_for(int team, int id, int64_t t) const;
     void predict_track(RobotTrack *tr, int team, int id, int64_t t);
+    /* Moves kf (of tr) to t: extrapolated up to coast_limit past the last
+     * detection, held beyond. */
+    void advance(RobotKF *kf, const RobotTrack &tr, int team, int id, int64_t t) const;
     void apply(RobotTrack *tr, const RobotMeas &z, int64_t t, double prev_dt);
     void adapt(RobotTrack *tr, const Eigen::Vector2d &y, double s_var, const RobotMeas &z);
     void start_track(int team, int id, const RobotMeas &z, int64_t t);

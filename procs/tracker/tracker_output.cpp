@@ -1,5 +1,6 @@
 /* OBJECTS and PATHS from the tracks: each state predicted from its filter
  * time to the publication time plus the actuation latency. */
+#include <algorithm>
 #include <cmath>
 
 #include "tracker_core.h"
@@ -8,6 +9,8 @@ namespace xbt {
 
 static int8_t track_state(const RobotTrack &tr, int64_t frame_t, const Config &c)
 {
+    if ((double)(frame_t - tr.last_seen) * 1e-6 > c.robot.coast_limit)
+        return xb::robot_state_t::TRACK_INVISIBLE;
     if ((double)(frame_t - tr.last_seen) * 1e-6 > c.robot.coast_after)
         return xb::robot_state_t::TRACK_COASTING;
     return tr.hits >= c.robot.confirm_frames ? xb::robot_state_t::TRACK_CONFIRMED : xb::robot_state_t::TRACK_NEW;
@@ -48,7 +51,9 @@ void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
     out->seq = seq_objects_++;
     out->frame_utime = frame_t_;
     out->predict_utime = predict_t;
-    out->latency = (double)(publish_utime - frame_t_) * 1e-6;
+    /* A capture clock ahead of ours (a simulator after a stall) is no
+     * negative latency: nothing is predicted backwards. */
+    out->latency = std::max(0.0, (double)(publish_utime - frame_t_) * 1e-6);
     out->robots.clear();
     for (int team = 0; team < kTeams; team++)
         for (int id = 0; id < kIds; id++) {
@@ -56,9 +61,7 @@ void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
             if (!tr.active)
                 continue;
             RobotKF kf = tr.kf;
-            if (predict_cap > kf.t)
-                robot_kf_predict(&kf, predict_cap, command_for(team, id, predict_cap), tr.q_scale, tr.a_scale,
-                                 cfg_.robot);
+            advance(&kf, tr, team, id, predict_cap);
             xb::robot_state_t r;
             r.team = (int8_t)team;
             r.id = (int8_t)id;
@@ -69,10 +72,15 @@ void Tracker::objects(int64_t publish_utime, xb::objects_t *out)
             r.vx = kf.s(3);
             r.vy = kf.s(4);
             r.omega = kf.s(5);
-            r.ax = tr.acc(0);
-            r.ay = tr.acc(1);
+            r.ax = kf.s(6);
+            r.ay = kf.s(7);
             r.alpha = tr.acc(2);
             r.pos_sigma = std::sqrt(0.5 * (kf.P(0, 0) + kf.P(1, 1)));
+            /* Held, not extrapolated: the robot may have gone as far as its
+             * top speed takes it since. */
+            const double held_s = (double)(predict_cap - tr.last_seen) * 1e-6 - cfg_.robot.coast_limit;
+            if (held_s > 0)
+                r.pos_sigma = std::hypot(r.pos_sigma, cfg_.robot.max_speed * held_s);
             r.phi_sigma = std::sqrt(kf.P(2, 2));
             r.last_seen_utime = tr.last_seen;
             r.age = (double)(frame_t_ - tr.created) * 1e-6;

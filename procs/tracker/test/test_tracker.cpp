@@ -345,11 +345,32 @@ START_TEST(test_removed_robot_dropped)
     s.removed_id = 7;
     s.removed_from = 60;
     xbt::Config cfg = xbt::tracker_config_defaults();
+    cfg.robot.drop_timeout = 1.0; /* the default (5 s) outlasts the scene */
     Run r = run(s, cfg, 160, 5, false);
     int last = -1;
-    for (size_t f = 0; f < r.objs.size(); f++)
-        if (find(r.objs[f], 0, 7))
-            last = (int)f;
+    const int invisible_from = 59 + (int)std::ceil(cfg.robot.coast_limit * s.fps + 1e-9);
+    const xb::robot_state_t *held = nullptr;
+    for (size_t f = 0; f < r.objs.size(); f++) {
+        const xb::robot_state_t *st = find(r.objs[f], 0, 7);
+        if (!st)
+            continue;
+        last = (int)f;
+        /* Past coast_limit: INVISIBLE, held where the extrapolation stopped, not moving. */
+        if ((int)f > invisible_from) {
+            ck_assert_int_eq(st->track_state, xb::robot_state_t::TRACK_INVISIBLE);
+            ck_assert_double_eq(st->vx, 0.0);
+            ck_assert_double_eq(st->vy, 0.0);
+            if (held) {
+                ck_assert_double_eq(st->x, held->x);
+                ck_assert_double_eq(st->y, held->y);
+                ck_assert_double_gt(st->pos_sigma, held->pos_sigma); /* where it may be grows */
+            }
+            held = st;
+        } else if (((int)f - 59) / s.fps > cfg.robot.coast_after && (int)f < invisible_from) {
+            ck_assert_int_eq(st->track_state, xb::robot_state_t::TRACK_COASTING);
+        }
+    }
+    ck_assert_ptr_nonnull(held);
     /* Last seen in frame 59; gone once more than drop_timeout has passed. */
     int expect = 59 + (int)std::lround(cfg.robot.drop_timeout * s.fps);
     ck_assert_int_eq(last, expect);
@@ -710,6 +731,39 @@ START_TEST(test_config)
 }
 END_TEST
 
+/* A capture clock 11 ms ahead of ours (the simulator after a stall): the
+ * DETECTIONS arrive "before" they were taken.  The latency is reported as
+ * 0, never negative, and no state is predicted back behind its frame. */
+START_TEST(test_clock_ahead_no_negative_latency)
+{
+    xbt::Tracker tr(xbt::tracker_config_defaults());
+    std::vector<std::string> problems;
+    xb::objects_t o;
+    const int64_t t0 = 1700000000000000;
+    for (int f = 0; f < 60; f++) {
+        xb::detections_t d{};
+        d.frame_utime = t0 + f * 20000;
+        d.utime = d.frame_utime - 11000;
+        xb::robot_detection_t r{};
+        r.team = 0;
+        r.id = 2;
+        r.x = 1.0 * f * 0.02; /* 1 m/s along x */
+        r.confidence = 1;
+        r.markers_seen = 0x1F;
+        d.robots.push_back(r);
+        d.num_robots = 1;
+        tr.add_detections(d, &problems);
+        ck_assert(tr.frame_complete());
+        tr.objects(d.utime, &o);
+        ck_assert_double_ge(o.latency, 0.0);
+        ck_assert_int_eq(o.num_robots, 1);
+        if (f > 20) /* predicted forward or not at all: never behind the frame's detection */
+            ck_assert_double_ge(o.robots[0].x, r.x - 0.01);
+    }
+    ck_assert(problems.empty());
+}
+END_TEST
+
 START_TEST(test_shipped_config)
 {
     xbt::Config c = xbt::tracker_config_defaults();
@@ -743,6 +797,7 @@ Suite *tracker_suite()
     tcase_add_test(tc, test_paths);
     tcase_add_test(tc, test_config);
     tcase_add_test(tc, test_shipped_config);
+    tcase_add_test(tc, test_clock_ahead_no_negative_latency);
     suite_add_tcase(s, tc);
     return s;
 }

@@ -15,7 +15,7 @@
 #define RC_PATH_SHARE 0.9f
 /* Share of the weakest direction's reach for speeding up and slowing down
  * along the path at its start and end (chosen). */
-#define RC_PATH_RAMP_SHARE 0.3f
+#define RC_PATH_RAMP_SHARE 0.2f
 
 /* Largest acceleration (m/s^2) the robot transmits from rest in the
  * direction of `acc` (robot frame, +x forward), at most max_accel. */

@@ -37,6 +37,7 @@ struct Sample {
     double sigma;        // m, its pos_sigma
     int state;           // track_state, -1 = not published
     bool seen;           // the camera saw the robot in this frame
+    bool full_speed;     // the figure's clock at its bound (not in the run-in or run-out)
 };
 
 // Runs `seconds` of a Lissajous command; hidden(t, truth pose) says when
@@ -83,7 +84,9 @@ std::vector<Sample> run(double seconds, const xb_lissajous_params_t &l,
             xbt::tracker_feed(tracker, d, d.utime, &problems, [&](const char *, const auto &msg) {
                 if constexpr (std::is_same_v<std::decay_t<decltype(msg)>, xb::objects_t>) {
                 const xb::objects_t &o = msg;
-                Sample s = {(o.utime - epoch) * 1e-6, 0, 0, 0, 0, -1, !hide};
+                const rc_liss_t &g = r.fw->controller().liss;
+                Sample s = {(o.utime - epoch) * 1e-6, 0, 0, 0, 0, -1, !hide,
+                            g.running && g.sigma >= g.sigma_max - 1e-6f};
                 for (const xb::robot_state_t &rs : o.robots) {
                     if (rs.team != kTeam || rs.id != kId)
                         continue;
@@ -137,21 +140,25 @@ START_TEST(velocity_during_the_circle)
 {
     xbt::Tracker tracker(xbt::tracker_config_defaults());
     const std::vector<Sample> s = run(14.0, circle(1.0, 1.0, 3), [](double, const Vec3 &) { return false; }, &tracker);
-    std::vector<double> v, p;
+    std::vector<double> v, p, full;
     double worst = 0, worst_t = 0;
     for (const Sample &x : s)
         if (x.t >= 0.5 && x.state >= 0) {  // from the figure's start to its end
             v.push_back(x.verr);
             p.push_back(x.perr);
+            if (x.full_speed)
+                full.push_back(x.verr);
             if (x.verr > worst) {
                 worst = x.verr;
                 worst_t = x.t;
             }
         }
-    printf("tracker, circle 1 m at 1 m/s, 3 periods: velocity RMSE %.4f m/s (worst %.3f at %.2f s), position RMSE "
-           "%.2f mm over %zu frames\n",
-           rms(v), worst, worst_t, rms(p) * 1e3, v.size());
+    printf("tracker, circle 1 m at 1 m/s, 3 periods: velocity RMSE %.4f m/s over the figure (worst %.3f at %.2f s), "
+           "%.4f m/s at full speed; position RMSE %.2f mm over %zu frames\n",
+           rms(v), worst, worst_t, rms(full), rms(p) * 1e3, v.size());
     ck_assert_double_le(rms(v), 0.05);
+    ck_assert_double_le(rms(full), 0.05);
+    ck_assert_uint_gt(full.size(), 300);
     ck_assert_double_le(worst, 0.25);
 }
 END_TEST

@@ -77,6 +77,7 @@ static void command(control_t *c, int64_t now, int64_t frame_utime)
         if (c->duration > 0 && !c->end_utime)
             c->end_utime = now + (int64_t)(c->duration * 1e6);
         teleop_command(&c->teleop, &cmd);
+        control_run_attach_pose(&c->run, now, &cmd);
         publish(c, &cmd, now, frame_utime);
         if (c->teleop.quit || (c->end_utime && now >= c->end_utime))
             xb_proc_stop();
@@ -106,8 +107,13 @@ static void on_objects(void *user, const char *channel, const void *m, int64_t r
     int64_t now = xb_proc_now(&c->proc);
     for (int i = 0; i < msg->num_robots; i++) {
         const xb_robot_state_t *r = &msg->robots[i];
-        if (r->team == c->team && r->id == c->id)
-            control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, now);
+        if (r->team != c->team || r->id != c->id)
+            continue;
+        xb_pose_t pose = {r->x, r->y, r->phi};
+        control_run_observe(&c->run, pose, now);
+        /* Only a pose measured in this frame corrects the odometry, not a coasted one. */
+        if (r->track_state == XB_ROBOT_STATE_T_TRACK_CONFIRMED && r->last_seen_utime == msg->frame_utime)
+            control_run_observe_fix(&c->run, pose, now, msg->predict_utime);
     }
     c->last_frame = now;
     /* Without the set's time yet (no CLOCK) a command could carry no time. */

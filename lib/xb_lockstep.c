@@ -39,7 +39,7 @@ static void take_missing(xb_ls_set_t *s, const xb_lockstep_t *msg)
         xb_ls_gone(s, msg->members[i]);
 }
 
-xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg, int64_t current)
+xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg, int64_t frame, int64_t tick)
 {
     if (msg->kind == XB_LOCKSTEP_T_KIND_MISSING) {
         take_missing(s, msg);
@@ -53,16 +53,21 @@ xb_ls_member_t *xb_ls_take(xb_ls_set_t *s, const xb_lockstep_t *msg, int64_t cur
     }
     if (!m && !(m = add(s, msg->source, msg->pid)))
         return NULL;
-    if (!m->present && m->answered < current)
-        m->answered = current;
+    if (!m->present) {
+        if (m->answered < frame)
+            m->answered = frame;
+        if (m->ticked < tick)
+            m->ticked = tick;
+    }
     if (msg->kind == XB_LOCKSTEP_T_KIND_JOIN) {
         snprintf(m->answers, sizeof m->answers, "%s", msg->answers);
         snprintf(m->publishes, sizeof m->publishes, "%s", msg->publishes);
-    } else if (msg->kind == XB_LOCKSTEP_T_KIND_ANSWER) {
+    } else if (msg->kind == XB_LOCKSTEP_T_KIND_ANSWER || msg->kind == XB_LOCKSTEP_T_KIND_TICK) {
         if (!m->answers[0])
             snprintf(m->answers, sizeof m->answers, "?");
-        if (msg->frame_utime > m->answered)
-            m->answered = msg->frame_utime;
+        int64_t *last = msg->kind == XB_LOCKSTEP_T_KIND_TICK ? &m->ticked : &m->answered;
+        if (msg->frame_utime > *last)
+            *last = msg->frame_utime;
     }
     m->present = true;
     return m;
@@ -96,7 +101,7 @@ static bool publishes(const char *pub, const char *prefix)
     return false;
 }
 
-int xb_ls_owing(const xb_ls_set_t *s, int64_t f, const char *prefix, char *list, size_t len)
+static int owing(const xb_ls_set_t *s, int64_t f, bool tick, const char *prefix, char *list, size_t len)
 {
     int k = 0;
     size_t used = 0;
@@ -104,7 +109,8 @@ int xb_ls_owing(const xb_ls_set_t *s, int64_t f, const char *prefix, char *list,
         list[0] = 0;
     for (int i = 0; i < s->n; i++) {
         const xb_ls_member_t *m = &s->m[i];
-        if (!m->present || !m->answers[0] || m->answered >= f || (prefix && !publishes(m->publishes, prefix)))
+        if (!m->present || !m->answers[0] || (tick ? m->ticked : m->answered) >= f ||
+            (prefix && !publishes(m->publishes, prefix)))
             continue;
         k++;
         if (list && used < len) {
@@ -114,6 +120,16 @@ int xb_ls_owing(const xb_ls_set_t *s, int64_t f, const char *prefix, char *list,
         }
     }
     return k;
+}
+
+int xb_ls_owing(const xb_ls_set_t *s, int64_t f, const char *prefix, char *list, size_t len)
+{
+    return owing(s, f, false, prefix, list, len);
+}
+
+int xb_ls_owing_tick(const xb_ls_set_t *s, int64_t t, char *list, size_t len)
+{
+    return owing(s, t, true, NULL, list, len);
 }
 
 bool xb_ls_gone(xb_ls_set_t *s, const char *member)

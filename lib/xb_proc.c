@@ -384,6 +384,7 @@ int xb_proc_poll(xb_proc_t *p, int64_t max_wait_us)
         p->extra_fn(p->extra_ctx, p->extra_fd);
     xb_proc_clock_settle(p);
     run_due_timers(p);
+    xb_proc_lockstep_tick(p);
     return handled ? 1 : 0;
 }
 

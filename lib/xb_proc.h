@@ -95,6 +95,7 @@ typedef struct {
     char publishes[128];   /* what its answers publish */
     int64_t seq;
     int64_t joins;         /* JOIN messages sent */
+    int64_t tick_due;      /* a lockstep CLOCK's time: TICK once its timers ran, 0 = none */
 } xb_proc_lockstep_t;
 
 /* Consumed-input record (xb_proc_inputs.c). */

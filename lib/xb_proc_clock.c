@@ -122,6 +122,8 @@ static void on_clock(void *ctx, const char *channel, const void *msg, int64_t re
         xb_proc_rephase_timers(p);
         xb_proc_lockstep_send_join(p); /* now the simulator surely listens */
     }
+    if (m->lockstep && !m->paused)
+        p->ls.tick_due = m->utime; /* answered after this round's timers */
 }
 
 int xb_proc_clock_init(xb_proc_t *p)

@@ -27,6 +27,8 @@ void xb_proc_rephase_timers(xb_proc_t *p);
 void xb_proc_lockstep_init(xb_proc_t *p);
 void xb_proc_lockstep_send_join(xb_proc_t *p);
 void xb_proc_lockstep_leave(xb_proc_t *p);
+/* After a lockstep CLOCK was handled and the timers due by it ran: TICK. */
+void xb_proc_lockstep_tick(xb_proc_t *p);
 
 /* Inputs: notes one consumed message of a recording subscription. */
 void xb_proc_inputs_note(xb_proc_t *p, const char *channel, const void *data, int len);

@@ -1,7 +1,9 @@
 /* A process's side of the lockstep protocol (xb_proc.h, docs/DEVELOPING.md
  * "Lockstep"): JOIN when the loop starts, again at the first CLOCK (then the
  * simulator surely listens) and with every PROC_STATUS (so a simulator or
- * radio started later learns of it); ANSWER per frame; LEAVE at the end. */
+ * radio started later learns of it); TICK after each lockstep CLOCK, once
+ * the timers due by it have run (what they publish then reaches everyone
+ * before the frame); ANSWER per frame; LEAVE at the end. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,6 +58,14 @@ void xb_proc_answered(xb_proc_t *p, int64_t frame_utime)
 {
     if (p->ls.on && p->ls.declared && p->clock.mode != XB_CLOCK_SOURCE)
         send(p, XB_LOCKSTEP_T_KIND_ANSWER, frame_utime);
+}
+
+void xb_proc_lockstep_tick(xb_proc_t *p)
+{
+    int64_t t = p->ls.tick_due;
+    p->ls.tick_due = 0;
+    if (t && p->ls.on && p->ls.declared && p->clock.mode == XB_CLOCK_SIM)
+        send(p, XB_LOCKSTEP_T_KIND_TICK, t);
 }
 
 void xb_proc_lockstep_leave(xb_proc_t *p)

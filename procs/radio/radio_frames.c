@@ -52,7 +52,7 @@ void radio_frames_command(radio_frames_t *f, const char *source, int64_t frame, 
 
 void radio_frames_lockstep(radio_frames_t *f, const xb_lockstep_t *m)
 {
-    xb_ls_take(&f->members, m, f->pending);
+    xb_ls_take(&f->members, m, f->pending, 0);
     if (m->kind == XB_LOCKSTEP_T_KIND_ANSWER)
         note_frame(f, m->frame_utime, 0);
 }

@@ -62,11 +62,23 @@ bool Lockstep::ready(int64_t wall_us, std::string *report)
     return true;
 }
 
+void Lockstep::begin(Phase p, int64_t wall_us)
+{
+    phase_ = p;
+    state_ = State::WAIT;
+    deadline_ = wall_us + us(opt_.timeout);
+}
+
+void Lockstep::clock_published(int64_t utime, int64_t wall_us)
+{
+    tick_ = utime;
+    begin(Phase::TICK, wall_us);
+}
+
 void Lockstep::frame_published(int64_t frame_utime, int64_t wall_us)
 {
     frame_ = frame_utime;
-    state_ = State::WAIT;
-    deadline_ = wall_us + us(opt_.timeout);
+    begin(Phase::FRAME, wall_us);
 }
 
 Lockstep::Step Lockstep::poll(int64_t wall_us, std::vector<std::string> *missing)
@@ -75,7 +87,7 @@ Lockstep::Step Lockstep::poll(int64_t wall_us, std::vector<std::string> *missing
         return Step::DONE;
     if (state_ == State::GRACE) {
         // Done early only when every member given up on is back with its answer.
-        bool back = xb_ls_owing(&set_, frame_, nullptr, nullptr, 0) == 0;
+        bool back = owing(nullptr, 0) == 0;
         for (const std::string &m : missing_)
             back = back && is_present(set_, m);
         if (!back && wall_us < deadline_)
@@ -83,14 +95,14 @@ Lockstep::Step Lockstep::poll(int64_t wall_us, std::vector<std::string> *missing
         state_ = State::IDLE;
         return Step::DONE;
     }
-    if (xb_ls_owing(&set_, frame_, nullptr, nullptr, 0) == 0) {
+    if (owing(nullptr, 0) == 0) {
         state_ = State::IDLE;
         return Step::DONE;
     }
     if (wall_us < deadline_)
         return Step::WAIT;
     char list[2048];
-    xb_ls_owing(&set_, frame_, nullptr, list, sizeof list);
+    owing(list, sizeof list);
     missing_.clear();
     std::string all = list;
     for (size_t a = 0; a <= all.size();) {

@@ -305,8 +305,9 @@ void report_missing(App *a, const std::vector<std::string> &missing)
         list += (list.empty() ? "" : ", ") + m;
         names.push_back(const_cast<char *>(m.c_str()));
     }
-    xb_proc_bad_input(&a->proc, "lockstep: frame %.3f s: no answer within %.1f s from %s; going on without them",
-                      (double)(a->ls->frame() - a->runner->epoch()) * 1e-6, a->opt.ls.timeout, list.c_str());
+    xb_proc_bad_input(&a->proc, "lockstep: %s %.3f s: no %s within %.1f s from %s; going on without them",
+                      a->ls->ticking() ? "CLOCK" : "frame", (double)(a->ls->frame() - a->runner->epoch()) * 1e-6,
+                      a->ls->ticking() ? "TICK" : "answer", a->opt.ls.timeout, list.c_str());
     xb_lockstep_t m{};
     m.utime = xb_proc_now(&a->proc);
     m.seq = 0;
@@ -346,8 +347,13 @@ int run(App *a)
     // The first frame falls at t = 0: CLOCK goes out with it.
     while (!xb_proc_stopping() && !finished(a)) {
         if (a->ls && a->ls->waiting()) {
+            bool ticking = a->ls->ticking();
             if (await_answers(a))
                 return -1;
+            if (ticking) { // everyone has handled all before the frame's instant: it goes out
+                a->runner->emit_frame(*a->sink);
+                a->ls->frame_published(a->runner->last_frame_utime(), mono_us());
+            }
             continue;
         }
         const int64_t t = a->runner->time_us(), step = a->runner->world().params().step_us;
@@ -363,9 +369,11 @@ int run(App *a)
             }
             target = std::max(target - step + 1, t + 1);
         }
-        bool at_frame = a->runner->advance(target, *a->sink, a->opt.lockstep);
-        if (at_frame)
-            a->ls->frame_published(a->runner->last_frame_utime(), mono_us());
+        if (a->runner->advance(target, *a->sink, a->opt.lockstep)) {
+            // Lockstep, a frame is due: its CLOCK first, and every member's TICK.
+            publish_clock(a, a->runner->pending_utime(), false);
+            a->ls->clock_published(a->runner->pending_utime(), mono_us());
+        }
         const int64_t now = a->runner->epoch() + a->runner->time_us();
         if (!a->opt.lockstep && now - a->last_clock_utime >= 10000)
             publish_clock(a, now, false);

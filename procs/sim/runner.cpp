@@ -55,7 +55,7 @@ xb::sim_truth_t Runner::make_truth() const
     return t;
 }
 
-bool Runner::render_frame(Sink &sink)
+bool Runner::render_frame(xb::frame_t *out)
 {
     const World &w = *world_;
     xb_render_scene_t scene = {};
@@ -67,7 +67,7 @@ bool Runner::render_frame(Sink &sink)
     }
     scene.ball = {1, w.ball().pos.x(), w.ball().pos.y(), w.params().ball.radius, w.ball().vel.x(), w.ball().vel.y()};
     scene.seed = opt_.seed * 1000003u + (uint64_t)frame_seq_;
-    xb::frame_t f;
+    xb::frame_t &f = *out;
     f.utime = opt_.epoch_us + w.time_us();
     f.seq = frame_seq_++;
     f.camera_id = 0;
@@ -77,33 +77,32 @@ bool Runner::render_frame(Sink &sink)
     f.pixel_format = xb::frame_t::PIXEL_RGB8;
     f.size = f.stride * f.height;
     f.data.resize(f.size);
-    if (xb_renderer_render(renderer_, &scene, f.data.data(), f.stride) != 0)
-        return false;
-    sink.frame(f);
-    last_frame_utime_ = f.utime;
-    return true;
+    return xb_renderer_render(renderer_, &scene, f.data.data(), f.stride) == 0;
 }
 
 bool Runner::advance(int64_t t_us, Sink &sink, bool stop_at_frame)
 {
     World &w = *world_;
+    if (frame_pending())
+        emit_frame(sink);
     while (w.time_us() < t_us) {
         // The scene of a frame is the state at mid-exposure: the renderer
         // blurs it over the shutter around that instant.
         if (renderer_ && w.time_us() >= next_frame_us_) {
             next_frame_us_ += frame_period_us_;
-            if (render_frame(sink) && stop_at_frame)
+            pending_frame_.clear();
+            pending_frame_.emplace_back();
+            if (!render_frame(&pending_frame_[0]))
+                pending_frame_.clear();
+            else if (stop_at_frame)
                 return true;
+            emit_frame(sink);
         }
         det_.observe(w);
         w.step();
-        bool frame_out = false;
         xb::detections_t d;
-        while (det_.pop_ready(w.time_us(), &d)) {
-            sink.detections(d);
-            last_frame_utime_ = d.frame_utime;
-            frame_out = true;
-        }
+        while (det_.pop_ready(w.time_us(), &d))
+            pending_det_.push_back(d);
         std::vector<uint8_t> rep = w.take_replies();
         if (!rep.empty()) {
             xb::radio_packet_t p;
@@ -120,10 +119,34 @@ bool Runner::advance(int64_t t_us, Sink &sink, bool stop_at_frame)
             sink.truth(t);
             next_truth_us_ += truth_period_us_;
         }
-        if (frame_out && stop_at_frame)
-            return true;
+        if (!pending_det_.empty()) {
+            if (stop_at_frame)
+                return true;
+            emit_frame(sink);
+        }
     }
     return false;
+}
+
+int64_t Runner::pending_utime() const
+{
+    if (!pending_frame_.empty())
+        return pending_frame_[0].utime;
+    return pending_det_.empty() ? 0 : pending_det_[0].utime;
+}
+
+void Runner::emit_frame(Sink &sink)
+{
+    for (const xb::frame_t &f : pending_frame_) {
+        sink.frame(f);
+        last_frame_utime_ = f.utime;
+    }
+    for (const xb::detections_t &d : pending_det_) {
+        sink.detections(d);
+        last_frame_utime_ = d.frame_utime;
+    }
+    pending_frame_.clear();
+    pending_det_.clear();
 }
 
 }  // namespace sim

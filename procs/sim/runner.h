@@ -8,6 +8,7 @@
 #define SIM_RUNNER_H
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "detections.h"
 #include "render.h"
@@ -46,9 +47,14 @@ public:
 
     // Steps until simulated time t_us, handing due messages to sink.  With
     // stop_at_frame it returns true as soon as a camera frame (FRAME or
-    // DETECTIONS) went out, before the time moves on (lockstep: the world
-    // waits there for the answers); last_frame_utime() is its capture time.
+    // DETECTIONS) is due, before it goes out and before the time moves on
+    // (lockstep: the world waits there for the processes); emit_frame hands
+    // it to sink (advance does, if it was not), last_frame_utime() is then
+    // its capture time.
     bool advance(int64_t t_us, Sink &sink, bool stop_at_frame = false);
+    bool frame_pending() const { return !pending_frame_.empty() || !pending_det_.empty(); }
+    int64_t pending_utime() const; // message time of the frame due, 0 = none
+    void emit_frame(Sink &sink);
     int64_t last_frame_utime() const { return last_frame_utime_; }
     void radio_input(const uint8_t *bytes, size_t n) { world_->radio_input(bytes, n); }
     World &world() { return *world_; }
@@ -65,7 +71,7 @@ public:
     xb::sim_truth_t make_truth() const;
 
 private:
-    bool render_frame(Sink &sink);
+    bool render_frame(xb::frame_t *out);
 
     RunnerOptions opt_;
     std::unique_ptr<World> world_;
@@ -75,6 +81,8 @@ private:
     std::string render_error_;
     int64_t truth_period_us_, next_truth_us_ = 0, frame_period_us_, next_frame_us_ = 0;
     int64_t truth_seq_ = 0, reply_seq_ = 0, frame_seq_ = 0, last_frame_utime_ = 0;
+    std::vector<xb::frame_t> pending_frame_;      // rendered, not yet handed out
+    std::vector<xb::detections_t> pending_det_;  // due, not yet handed out
 };
 
 }  // namespace sim

@@ -1,6 +1,6 @@
 # Lockstep determinism (issue #11): the same profile, scenario and seed, run
 # twice with `launch --speed max`, give byte-identical OBJECTS, COMMANDS,
-# PACKETS and DETECTIONS (no wall-clock field is left in them: a lockstep run
+# PACKETS, DETECTIONS, STATUS and SIM_TRUTH (no wall-clock field is left in them: a lockstep run
 # has a fixed epoch).  Both chains: rendered frames through vision, and the
 # simulator's DETECTIONS with 12 robots; a control pose sequence closes the loop.
 source "$(dirname "$0")/lib.sh"
@@ -24,7 +24,7 @@ sys.path.insert(0, sys.argv[2])
 from lcmlog import payloads
 work = sys.argv[1]
 for chain in ("sim-chain", "sim-truth"):
-    for ch in ("DETECTIONS", "OBJECTS", "COMMANDS_YELLOW", "PACKETS"):
+    for ch in ("DETECTIONS", "OBJECTS", "COMMANDS_YELLOW", "PACKETS", "STATUS", "SIM_TRUTH"):
         a, b = (payloads("%s/%s.%d.lcm" % (work, chain, r), ch) for r in (1, 2))
         same = sum(x == y for x, y in zip(a, b))
         print("%-9s %-15s run 1: %4d, run 2: %4d, identical: %4d" % (chain, ch, len(a), len(b), same))

@@ -294,7 +294,7 @@ START_TEST(member_table)
                          ls_msg("radio", 13, XB_LOCKSTEP_T_KIND_JOIN, 0, "COMMANDS_.*", "PACKETS"),
                          ls_msg("xb-monitor", 14, XB_LOCKSTEP_T_KIND_JOIN, 0, "", "")};
     for (int i = 0; i < 5; i++)
-        ck_assert_ptr_nonnull(xb_ls_take(&s, &m[i], 0));
+        ck_assert_ptr_nonnull(xb_ls_take(&s, &m[i], 0, 0));
     ck_assert_int_eq(xb_ls_present(&s), 5);
     char list[256];
     ck_assert_int_eq(xb_ls_owing(&s, 1000, NULL, list, sizeof list), 4);
@@ -302,47 +302,47 @@ START_TEST(member_table)
     ck_assert_int_eq(xb_ls_owing(&s, 1000, "COMMANDS_", list, sizeof list), 1);
     ck_assert_str_eq(list, "control-yellow-0/12");
     xb_lockstep_t a = ls_msg("control-yellow-0", 12, XB_LOCKSTEP_T_KIND_ANSWER, 1000, "", "");
-    xb_ls_take(&s, &a, 0);
+    xb_ls_take(&s, &a, 0, 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1000, "COMMANDS_", NULL, 0), 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1020, "COMMANDS_", NULL, 0), 1);
     /* an older answer does not undo a newer one */
     a.frame_utime = 980;
-    xb_ls_take(&s, &a, 0);
+    xb_ls_take(&s, &a, 0, 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1000, "COMMANDS_", NULL, 0), 0);
     /* MISSING: gone until it answers again */
     char *names[] = {"control-yellow-0/12", "radio/13"};
     xb_lockstep_t miss = ls_msg("sim", 1, XB_LOCKSTEP_T_KIND_MISSING, 1020, "", "");
     miss.num_members = 2;
     miss.members = names;
-    ck_assert_ptr_null(xb_ls_take(&s, &miss, 0));
+    ck_assert_ptr_null(xb_ls_take(&s, &miss, 0, 0));
     ck_assert_int_eq(xb_ls_owing(&s, 1020, NULL, list, sizeof list), 2);
     ck_assert_str_eq(list, "vision/10,tracker/11");
     a = ls_msg("radio", 13, XB_LOCKSTEP_T_KIND_ANSWER, 1020, "", "");
-    xb_ls_take(&s, &a, 0);
+    xb_ls_take(&s, &a, 0, 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1040, NULL, list, sizeof list), 3);
     ck_assert_str_eq(list, "vision/10,tracker/11,radio/13");
     /* names: the restarted control (new pid) joins under the same name */
     ck_assert(!xb_ls_has_names(&s, "vision,control-yellow-0", list, sizeof list));
     ck_assert_str_eq(list, "control-yellow-0");
     xb_lockstep_t j = ls_msg("control-yellow-0", 99, XB_LOCKSTEP_T_KIND_JOIN, 0, "OBJECTS", "COMMANDS_YELLOW");
-    xb_ls_take(&s, &j, 0);
+    xb_ls_take(&s, &j, 0, 0);
     ck_assert(xb_ls_has_names(&s, "vision,control-yellow-0", list, sizeof list));
     /* LEAVE */
     xb_lockstep_t leave = ls_msg("vision", 10, XB_LOCKSTEP_T_KIND_LEAVE, 0, "", "");
-    xb_ls_take(&s, &leave, 0);
+    xb_ls_take(&s, &leave, 0, 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1040, NULL, list, sizeof list), 3);
     ck_assert_str_eq(list, "tracker/11,radio/13,control-yellow-0/99");
     /* an answer from a stranger: it joined before we listened */
     xb_lockstep_t x = ls_msg("late", 50, XB_LOCKSTEP_T_KIND_ANSWER, 1040, "", "");
-    ck_assert_ptr_nonnull(xb_ls_take(&s, &x, 0));
+    ck_assert_ptr_nonnull(xb_ls_take(&s, &x, 0, 0));
     ck_assert_int_eq(xb_ls_owing(&s, 1060, NULL, NULL, 0), 4);
     /* a member arriving while frame 1060 is in hand never saw it: not owed */
     xb_lockstep_t newcomer = ls_msg("tracker", 77, XB_LOCKSTEP_T_KIND_JOIN, 0, "DETECTIONS", "OBJECTS");
-    xb_ls_take(&s, &newcomer, 1060);
+    xb_ls_take(&s, &newcomer, 1060, 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1060, NULL, NULL, 0), 4);
     ck_assert_int_eq(xb_ls_owing(&s, 1080, NULL, NULL, 0), 5);
     /* but a present member's repeated JOIN does not excuse it */
-    xb_ls_take(&s, &newcomer, 1080);
+    xb_ls_take(&s, &newcomer, 1080, 0);
     ck_assert_int_eq(xb_ls_owing(&s, 1080, NULL, NULL, 0), 5);
 }
 END_TEST
@@ -355,14 +355,14 @@ START_TEST(member_table_full_reuses_departed)
     for (int i = 0; i < XB_LS_MAX_MEMBERS; i++) {
         snprintf(name, sizeof name, "p%d", i);
         xb_lockstep_t j = ls_msg(name, i, XB_LOCKSTEP_T_KIND_JOIN, 0, "OBJECTS", "");
-        ck_assert_ptr_nonnull(xb_ls_take(&s, &j, 0));
+        ck_assert_ptr_nonnull(xb_ls_take(&s, &j, 0, 0));
     }
     xb_lockstep_t extra = ls_msg("extra", 1000, XB_LOCKSTEP_T_KIND_JOIN, 0, "OBJECTS", "");
-    ck_assert_ptr_null(xb_ls_take(&s, &extra, 0));
+    ck_assert_ptr_null(xb_ls_take(&s, &extra, 0, 0));
     ck_assert_int_eq(s.full, 1);
     xb_lockstep_t leave = ls_msg("p3", 3, XB_LOCKSTEP_T_KIND_LEAVE, 0, "", "");
-    xb_ls_take(&s, &leave, 0);
-    ck_assert_ptr_nonnull(xb_ls_take(&s, &extra, 0));
+    xb_ls_take(&s, &leave, 0, 0);
+    ck_assert_ptr_nonnull(xb_ls_take(&s, &extra, 0, 0));
     ck_assert_int_eq(xb_ls_present(&s), XB_LS_MAX_MEMBERS);
 }
 END_TEST

@@ -165,6 +165,13 @@ static void on_lockstep(void *ctx, const char *channel, const void *msg, int64_t
     l->n++;
 }
 
+/* A timer's output, marked as a LOCKSTEP message of source "timer". */
+static void on_timer_mark(void *ctx, int64_t now)
+{
+    xb_lockstep_t m = {.utime = now, .source = "timer", .kind = 99, .answers = "", .publishes = ""};
+    xb_proc_publish(ctx, "LOCKSTEP", XB_MSG(lockstep_t), &m);
+}
+
 START_TEST(lockstep_join_answer_leave)
 {
     set_env("sim", "1");
@@ -182,17 +189,27 @@ START_TEST(lockstep_join_answer_leave)
     ck_assert_int_eq(l.m[0].pid, getpid());
     ck_assert_str_eq(l.answers[0], "OBJECTS");
     ck_assert_str_eq(l.publishes[0], "COMMANDS_YELLOW");
+    ck_assert_int_ge(xb_proc_add_timer(&p, 0.020, on_timer_mark, &p), 0);
     publish_clock(&p, 5000000, 0, 0, true);
-    drain(&p, 3); /* and again at the first CLOCK */
-    ck_assert_int_eq(l.n, 2);
+    drain(&p, 3); /* and again at the first CLOCK, then its TICK */
+    ck_assert_int_eq(l.n, 3);
     ck_assert_int_eq(l.m[1].kind, XB_LOCKSTEP_T_KIND_JOIN);
+    ck_assert_int_eq(l.m[2].kind, XB_LOCKSTEP_T_KIND_TICK);
+    ck_assert_int_eq(l.m[2].frame_utime, 5000000);
     xb_proc_answered(&p, 4980000);
     drain(&p, 2);
-    ck_assert_int_eq(l.n, 3);
-    ck_assert_int_eq(l.m[2].kind, XB_LOCKSTEP_T_KIND_ANSWER);
-    ck_assert_int_eq(l.m[2].frame_utime, 4980000);
-    ck_assert_int_eq(l.m[2].utime, 5000000);
-    ck_assert_int_eq(l.m[2].seq, 2);
+    ck_assert_int_eq(l.n, 4);
+    ck_assert_int_eq(l.m[3].kind, XB_LOCKSTEP_T_KIND_ANSWER);
+    ck_assert_int_eq(l.m[3].frame_utime, 4980000);
+    ck_assert_int_eq(l.m[3].utime, 5000000);
+    ck_assert_int_eq(l.m[3].seq, 3);
+    /* the next frame's CLOCK: the timer due by it publishes first, then the TICK */
+    publish_clock(&p, 5020000, 1, 0, true);
+    drain(&p, 4);
+    ck_assert_int_eq(l.n, 6);
+    ck_assert_str_eq(l.source[4], "timer");
+    ck_assert_int_eq(l.m[5].kind, XB_LOCKSTEP_T_KIND_TICK);
+    ck_assert_int_eq(l.m[5].frame_utime, 5020000);
     /* LEAVE goes out as the process ends (it is the last message) */
     xb_proc_destroy(&p);
 }

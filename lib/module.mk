@@ -5,7 +5,7 @@ XBCORE_SRCS := lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c lib/xb_geom.c li
 XBCORE_OBJS := $(XBCORE_SRCS:%.c=$(BUILD)/obj/%.o)
 XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_proc_clock.o \
                $(BUILD)/obj/lib/xb_proc_lockstep.o $(BUILD)/obj/lib/xb_proc_inputs.o $(BUILD)/obj/lib/xb_lockstep.o \
-               $(BUILD)/obj/lib/xb_msg.o
+               $(BUILD)/obj/lib/xb_msg.o $(BUILD)/obj/lib/xb_field.o
 
 $(BUILD)/libxbcore.a: $(XBCORE_OBJS)
 	@rm -f $@; ar rcs $@ $^

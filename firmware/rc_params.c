@@ -27,6 +27,7 @@ void rc_params_default(rc_params_t *p)
     p->rad_per_count = RC_TWO_PI / ((float)XB_ROBOT_ENCODER_CPR * gear);
     p->battery_nominal = XB_ROBOT_BATTERY_VOLTAGE;
     p->dt = XB_ROBOT_LOOP_PERIOD;
+    p->speed_tau = 0.004f; /* chosen: 2.5 control cycles */
     p->cycle_us = (uint32_t)lroundf(XB_ROBOT_LOOP_PERIOD * 1e6f);
     p->generator_us = (uint32_t)lroundf(XB_ROBOT_GENERATOR_PERIOD * 1e6f);
     p->wheel_kp = XB_ROBOT_WHEEL_KP;
@@ -42,7 +43,12 @@ void rc_params_default(rc_params_t *p)
     /* Body velocity PI (chosen): 20 ms time constant, integral for model error. */
     p->body_kp = 50.0f;
     p->body_ki = 400.0f;
-    p->mu = XB_ROBOT_MU_MAX;
+    /* Chosen: the dynamics controller keeps 10 % below the peak of mu(s).
+     * Near the peak the slip grows without bound for a little more force,
+     * so the slip the estimator expects from the forces is ill-determined
+     * there; at the peak one frontal wheel ran away during a 4 m/s^2 start
+     * and the robot turned by 2.3 degrees. */
+    p->mu = 0.9f * XB_ROBOT_MU_MAX;
     p->mu_peak = XB_ROBOT_MU_MAX;
     p->slip_peak = XB_ROBOT_SLIP_AT_MAX;
     p->watchdog_ms = XB_ROBOT_WATCHDOG_MS;

@@ -180,7 +180,7 @@ static int64_t line_room(const radio_core_t *c, int64_t now)
 
 /* One push.  Order (the line may not carry everything, so what changed goes
  * first): motion packets whose wire bytes changed, due one-shots (STOP, path,
- * AUX), then — as the line allows — unchanged motion of robots commanded
+ * AUX), then — as the line allows — pose corrections, unchanged motion of robots commanded
  * since their last packet or silent for a cycle, keep-alives of robots on a
  * path, status polls.  A frame push polls if the last poll is half a cycle
  * old, the keep-alive cycle if one and a half. */
@@ -205,6 +205,21 @@ static size_t build(radio_core_t *c, int64_t now, uint8_t *buf, bool frame)
         emit_slot(c, &b, r, &r->aux, now);
     }
     int64_t room = line_room(c, now);
+    /* Pose corrections, as the line allows (the next command brings a newer
+     * one); their age is stamped now. */
+    for (int i = 0; i < RADIO_ROBOTS; i++) {
+        radio_robot_t *r = &c->robot[i];
+        if (!r->active || !r->pose_due)
+            continue;
+        r->pose_due = false;
+        xb_msg_t m = r->pose;
+        if (radio_map_pose_age(&m, r->pose_utime, now) != XB_OK)
+            c->st.poses_stale++;
+        else if ((int64_t)(b.n + 1) * XB_FRAME_LEN > room)
+            c->st.deferred++;
+        else if (put_msg(&b, &m))
+            r->last_tx_utime = now;
+    }
     for (int i = 0; i < RADIO_ROBOTS; i++) {
         radio_robot_t *r = &c->robot[i];
         if (!r->active || !r->have_motion || !(r->fresh || now - r->motion_tx_utime >= gap_us))

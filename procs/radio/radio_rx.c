@@ -109,7 +109,7 @@ double radio_airtime(size_t bytes, int baud) { return baud > 0 ? (double)bytes *
 
 static const char *const code_names[RADIO_CODES] = {
     "stop", "voltage", "wheel_speed", "wheel_position", "body_velocity", "local_position",
-    "lissajous", "track", "aux", "param", "status_request",
+    "lissajous", "track", "aux", "param", "status_request", "pose",
 };
 
 static size_t put(char *buf, size_t len, size_t at, const char *key, int64_t v)
@@ -136,6 +136,7 @@ void radio_stats_format(const radio_stats_t *s, char *buf, size_t len)
         at = put(buf, len, at, key, s->acked[i]);
     }
     at = put(buf, len, at, "nacked", s->nacked);
+    at = put(buf, len, at, "poses_stale", s->poses_stale);
     at = put(buf, len, at, "ack_lost", s->ack_lost);
     at = put(buf, len, at, "resent", s->resent);
     at = put(buf, len, at, "refused", s->refused);

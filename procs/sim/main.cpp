@@ -36,7 +36,7 @@ constexpr int64_t kLockstepEpoch = 1767225600000000LL;
 struct Options {
     std::string scenario = std::string(xb_config_dir()) + "/scenarios/default.cfg";
     std::string lcm_url, camera_out, camera_in;
-    double speed = 1, duration = 0, truth_rate = 100;
+    double speed = 1, duration = 0, truth_rate = 100, light_ramp = 0, light_tint = 0;
     uint64_t seed = 1;
     bool have_epoch = false, render = false, detections = false, lockstep = false;
     int64_t epoch = 0;
@@ -64,6 +64,10 @@ void usage(FILE *f)
             "  --render            publish rendered FRAMEs (768x576 RGB8 by default) instead of DETECTIONS\n"
             "  --detections        with --render, publish DETECTIONS as well\n"
             "  --camera FILE       camera calibration to render with (OpenCV YAML; default overhead)\n"
+            "  --light-ramp F      rendered light: brightness 1+F in the upper left corner to 1-F in the lower\n"
+            "                      right, on top of the radial fall-off (default 0; 0.3 = +-30 %%)\n"
+            "  --light-tint F      rendered light: warm on the left (red x 1+F), cool on the right (blue x 1+F)\n"
+            "                      (default 0)\n"
             "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
@@ -75,7 +79,7 @@ int parse(int argc, char **argv, Options *o)
 {
     enum {
         SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG,
-        LOCKSTEP, LS_TIMEOUT, LS_START
+        LOCKSTEP, LS_TIMEOUT, LS_START, RAMP, TINT
     };
     static const struct option opts[] = {
         {"config", required_argument, 0, CONFIG}, {"scenario", required_argument, 0, CONFIG},
@@ -86,6 +90,7 @@ int parse(int argc, char **argv, Options *o)
         {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
         {"lockstep", required_argument, 0, LOCKSTEP}, {"lockstep-timeout", required_argument, 0, LS_TIMEOUT},
         {"lockstep-start-timeout", required_argument, 0, LS_START},
+        {"light-ramp", required_argument, 0, RAMP}, {"light-tint", required_argument, 0, TINT},
         {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
     int c;
     char *end;
@@ -105,6 +110,8 @@ int parse(int argc, char **argv, Options *o)
         case TRUTH: o->truth_rate = strtod(optarg, &end); break;
         case LS_TIMEOUT: o->ls.timeout = strtod(optarg, &end); break;
         case LS_START: o->ls.start_timeout = strtod(optarg, &end); break;
+        case RAMP: o->light_ramp = strtod(optarg, &end); break;
+        case TINT: o->light_tint = strtod(optarg, &end); break;
         case LOCKSTEP:
             o->lockstep = true;
             if (!parse_lockstep_who(optarg, &o->ls)) {
@@ -316,8 +323,9 @@ void report_missing(App *a, const std::vector<std::string> &missing)
         list += (list.empty() ? "" : ", ") + m;
         names.push_back(const_cast<char *>(m.c_str()));
     }
-    xb_proc_bad_input(&a->proc, "lockstep: frame %.3f s: no answer within %.1f s from %s; going on without them",
-                      (double)(a->ls->frame() - a->runner->epoch()) * 1e-6, a->opt.ls.timeout, list.c_str());
+    xb_proc_bad_input(&a->proc, "lockstep: %s %.3f s: no %s within %.1f s from %s; going on without them",
+                      a->ls->ticking() ? "CLOCK" : "frame", (double)(a->ls->frame() - a->runner->epoch()) * 1e-6,
+                      a->ls->ticking() ? "TICK" : "answer", a->opt.ls.timeout, list.c_str());
     xb_lockstep_t m{};
     m.utime = xb_proc_now(&a->proc);
     m.seq = 0;
@@ -357,8 +365,13 @@ int run(App *a)
     // The first frame falls at t = 0: CLOCK goes out with it.
     while (!xb_proc_stopping() && !finished(a)) {
         if (a->ls && a->ls->waiting()) {
+            bool ticking = a->ls->ticking();
             if (await_answers(a))
                 return -1;
+            if (ticking) { // everyone has handled all before the frame's instant: it goes out
+                a->runner->emit_frame(*a->sink);
+                a->ls->frame_published(a->runner->last_frame_utime(), mono_us());
+            }
             continue;
         }
         const int64_t t = a->runner->time_us(), step = a->runner->world().params().step_us;
@@ -374,9 +387,11 @@ int run(App *a)
             }
             target = std::max(target - step + 1, t + 1);
         }
-        bool at_frame = a->runner->advance(target, *a->sink, a->opt.lockstep);
-        if (at_frame)
-            a->ls->frame_published(a->runner->last_frame_utime(), mono_us());
+        if (a->runner->advance(target, *a->sink, a->opt.lockstep)) {
+            // Lockstep, a frame is due: its CLOCK first, and every member's TICK.
+            publish_clock(a, a->runner->pending_utime(), false);
+            a->ls->clock_published(a->runner->pending_utime(), mono_us());
+        }
         const int64_t now = a->runner->epoch() + a->runner->time_us();
         if (!a->opt.lockstep && now - a->last_clock_utime >= 10000)
             publish_clock(a, now, false);
@@ -419,6 +434,8 @@ int setup(App *a, Scenario *sc)
     ro.epoch_us = a->opt.have_epoch ? a->opt.epoch : (a->opt.lockstep ? kLockstepEpoch : xb_now_utime());
     ro.truth_rate = a->opt.truth_rate;
     ro.render = a->opt.render;
+    ro.light_ramp = a->opt.light_ramp;
+    ro.light_tint = a->opt.light_tint;
     a->runner = std::make_unique<Runner>(*sc, ro, cam);
     if (!a->runner->render_error().empty()) {
         fprintf(stderr, "sim: renderer: %s\n", a->runner->render_error().c_str());

@@ -4,6 +4,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+
 #include "../sim/render/jersey_layout.h"
 
 namespace xbv {
@@ -61,10 +63,7 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
     : cam_(cam), lut_(lut), opt_(opt), p2f_(cam)
 {
     xbv_jersey_params_default(&jp_, p2f_.scale_at_centre(XB_ROBOT_TOP), p2f_.scale_at_centre(XB_BALL_RADIUS));
-    /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
-    for (size_t i = 0; i < lut_.size; i++)
-        if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
-            lut_.table[i] = XBV_LUT_NONE;
+    fold_unsegmented();
     size_t px = (size_t)cam.width * cam.height;
     if (xbv_seg_init(&seg_, cam.width, cam.height, px / 4 + 4096, px / 16 + 1024))
         throw std::bad_alloc();
@@ -72,6 +71,46 @@ Pipeline::Pipeline(const xb_camera_model_t &cam, xbv_lut_t lut, const PipelineOp
         boundary_.push_back(p.x);
         boundary_.push_back(p.y);
     }
+}
+
+void Pipeline::fold_unsegmented()
+{
+    /* Classes nobody segments become NONE in the table: carpet/none flicker then makes no run boundaries. */
+    for (size_t i = 0; i < lut_.size; i++)
+        if (lut_.table[i] != XBV_LUT_NONE && !((opt_.class_mask >> lut_.table[i]) & 1))
+            lut_.table[i] = XBV_LUT_NONE;
+    lut_.box_valid = 0;
+    box_age_ = kBoxEvery; /* a new box from the next frame */
+}
+
+void Pipeline::seed_box(const uint8_t *img, size_t stride, xbv_order_t order)
+{
+    /* The NONE pixels on a sparse grid: mostly the carpet as the camera sees it now. */
+    const int step = std::max(4, cam_.width / 48);
+    box_px_.clear();
+    for (int v = step / 2; v < cam_.height; v += step)
+        for (int u = step / 2; u < cam_.width; u += step) {
+            const uint8_t *p = img + (size_t)v * stride + 3 * (size_t)u;
+            std::array<uint8_t, 3> c = {p[order == XBV_BGR ? 2 : 0], p[1], p[order == XBV_BGR ? 0 : 2]};
+            if (lut_.table[xbv_lut_index(&lut_, c[0], c[1], c[2])] == XBV_LUT_NONE)
+                box_px_.push_back(c);
+        }
+    lut_.box_valid = 0;
+    if (box_px_.size() >= 16)
+        xbv_lut_fit_none_box(&lut_, reinterpret_cast<const uint8_t(*)[3]>(box_px_.data()), box_px_.size());
+}
+
+void Pipeline::set_lut(const xbv_lut_t &lut)
+{
+    if (lut.bits != lut_.bits) {
+        xbv_lut_t fresh;
+        if (xbv_lut_init(&fresh, lut.bits))
+            throw std::bad_alloc();
+        xbv_lut_free(&lut_);
+        lut_ = fresh;
+    }
+    std::copy(lut.table, lut.table + lut.size, lut_.table);
+    fold_unsegmented();
 }
 
 Pipeline::~Pipeline()
@@ -82,6 +121,11 @@ Pipeline::~Pipeline()
 
 const Result &Pipeline::process_rgb(const uint8_t *img, size_t stride, xbv_order_t order)
 {
+    img_ = {img, stride, order};
+    if (++box_age_ >= kBoxEvery) {
+        seed_box(img, stride, order);
+        box_age_ = 0;
+    }
     xbv_segment_rgb(&seg_, &lut_, img, cam_.width, cam_.height, stride, order, opt_.class_mask, opt_.min_area);
     res_.regions = seg_.regions;
     res_.num_regions = seg_.num_regions;

@@ -1,6 +1,6 @@
 /* regie: the team level of one team (docs/regie.md).  In: OBJECTS (answered
- * each frame), REFEREE, USER_<team>.  Out: ACTIONS_<team> on change and at
- * 10 Hz, REGIE_STATE_<team> (play, stance, roles, why) on change and at 10 Hz. */
+ * each frame), REFEREE, USER_<team>.  Out: ACTIONS_<team> every OBJECTS frame
+ * (frame_utime set; else on change and at 10 Hz), REGIE_STATE_<team> (play, stance, roles, why) on change and at 10 Hz. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -57,7 +57,11 @@ static void publish(regie_proc_t *rp, int64_t now)
 {
     regie_t *g = &rp->regie;
     int64_t t = g->now;
-    if (regie_actions_differ(g->actions, g->num_actions, rp->sent, rp->num_sent) || t - rp->last_actions >= 100000) {
+    /* A frame-driven decision goes out every frame: actions waits for the
+     * ACTIONS of each OBJECTS frame before it answers (docs/DEVELOPING.md
+     * "Lockstep"), so a frame without them would stall it. */
+    if (g->frame_utime > 0 || regie_actions_differ(g->actions, g->num_actions, rp->sent, rp->num_sent) ||
+        t - rp->last_actions >= 100000) {
         xb_action_cmd_t m;
         regie_action_msg(g, &m);
         m.utime = now, m.seq = rp->seq++, m.source = rp->source;

@@ -46,6 +46,7 @@ void act_config_defaults(act_config_t *c)
     c->shot_approach_max = 1.2;
     c->kicker_front = 0.07;
     c->shot_element = true;
+    c->pose_fix = true;
     c->paths_every = 5;
     c->max_path_points = 2000;
     c->path_lateral_gain = 5.0;
@@ -147,7 +148,7 @@ int act_config_load(const char *path, act_config_t *c, char *err, size_t errlen)
             {"pass_speed", 0, &c->pass_speed, 0}, {"dribble_speed", 0, &c->dribble_speed, 0},
             {"dribble_accel", 0, &c->dribble_accel, 0}, {"dribble_omega", 0, &c->dribble_omega, 0}, {"shot_approach", 0, &c->shot_approach, 0}, {"shot_approach_max", 0, &c->shot_approach_max, 0},
             {"kicker_front", 0, &c->kicker_front, 0},
-            {"shot_element", 2, &c->shot_element, 0}, {"paths_every", 1, &c->paths_every, 0},
+            {"shot_element", 2, &c->shot_element, 0}, {"pose_fix", 2, &c->pose_fix, 0}, {"paths_every", 1, &c->paths_every, 0},
             {"max_path_points", 1, &c->max_path_points, 0}, {"path_lateral_gain", 0, &c->path_lateral_gain, 0},
             {"path_lat_accel", 0, &c->path_lat_accel, 0},
         };

@@ -58,6 +58,7 @@ typedef struct {
     double shot_approach_max;    /* ... up to this when the kicker alone is too weak */
     double kicker_front;         /* m from the robot centre to the kicker plate (the simulator's: 0.07) */
     bool shot_element;           /* use the firmware's aimed-shot element for a ball at rest */
+    bool pose_fix;               /* attach the measured pose to commands (the firmware's odometry correction) */
     int paths_every;             /* PATHS (planned) every n-th frame */
     int max_path_points;         /* FOLLOW_PATH: longest accepted path (points) */
     double path_lateral_gain;    /* 1/s FOLLOW_PATH cross-track feedback */

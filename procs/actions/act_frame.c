@@ -330,7 +330,9 @@ static void catalogue_command(act_core_t *c, int id, const act_body_t *me, const
             const act_xy_t p =
                 act_catalogue_point(&s->cat_el, s->cat_start.x, s->cat_start.y, s->cat_start_phi, u);
             for (int j = 0; j < n; j++) {
-                const double r = c->cfg.robot.radius + obs[j].radius + obs[j].margin;
+                /* the clearance the element was chosen with (act_catalogue.c), also for
+                 * robots the tracker confirmed only after the choice */
+                const double r = c->cfg.robot.radius + obs[j].radius + obs[j].margin + 0.5 * cp->margin;
                 if (hypot(p.x - obs[j].p.x, p.y - obs[j].p.y) < r &&
                     hypot(me->x - obs[j].p.x, me->y - obs[j].p.y) > r)
                     replan = true;
@@ -409,6 +411,18 @@ static void to_command(act_core_t *c, int id, const act_body_t *me, act_out_t *o
     default:
         body_velocity(c, s, cmd, me, 0, 0, 0, 0);
     }
+}
+
+/* The pose measured in this frame (predicted to OBJECTS.predict_utime, as
+ * control does) lets the firmware correct its odometry, on which it drives
+ * its track elements and the heading of body velocities (docs/firmware.md). */
+static void attach_pose(const act_core_t *c, const act_body_t *me, xb_robot_command_t *cmd)
+{
+    if (!c->cfg.pose_fix || !me->measured)
+        return;
+    cmd->pose_valid = true;
+    cmd->pose_x = me->x, cmd->pose_y = me->y, cmd->pose_phi = me->phi;
+    cmd->pose_utime = c->world.t;
 }
 
 static void apply_flags(const act_core_t *c, const act_action_t *a, act_out_t *o)
@@ -544,7 +558,8 @@ void act_core_on_objects(act_core_t *c, const xb_objects_t *m, int64_t now, act_
         } else {
             s->target_x = me->x, s->target_y = me->y, s->target_phi = me->phi;
         }
-        to_command(c, id, me, &o, obs, n, &c->cmd[nc++]);
+        to_command(c, id, me, &o, obs, n, &c->cmd[nc]);
+        attach_pose(c, me, &c->cmd[nc++]);
         if (o.mode == ACT_OUT_PLAN && c->cfg.planner == ACT_PLANNER_BANGBANG)
             s->target_x = s->plan.goal.x, s->target_y = s->plan.goal.y;
         state_of(c, id, me, ns++);

@@ -32,7 +32,8 @@ int act_world_from_objects(act_world_t *w, const xb_objects_t *m, char *why, siz
         if (r->track_state == XB_ROBOT_STATE_T_TRACK_INVISIBLE)
             continue;
         act_body_t *b = &w->robot[r->team][r->id];
-        *b = (act_body_t){true, r->x, r->y, r->phi, r->vx, r->vy, r->omega, 0, 0};
+        *b = (act_body_t){true, r->x, r->y, r->phi, r->vx, r->vy, r->omega, 0, 0, false};
+        b->measured = r->track_state == XB_ROBOT_STATE_T_TRACK_CONFIRMED && r->last_seen_utime == m->frame_utime;
         if (isfinite(r->ax) && isfinite(r->ay) && hypot(r->ax, r->ay) < 50)
             b->ax = r->ax, b->ay = r->ay;
     }

@@ -20,6 +20,7 @@ typedef struct {
     bool valid;
     double x, y, phi, vx, vy, omega;
     double ax, ay; /* field frame, m/s^2 (the tracker's low-passed estimate) */
+    bool measured; /* confirmed and seen in this frame (not coasted): a pose fix for the firmware */
 } act_body_t;
 
 typedef struct {

@@ -45,3 +45,9 @@ UNIT_TESTS += $(ACT_LOOP_TESTS)
 
 # Process-level tests (scripts/netns-run, launch, logs checked with lcm-dump).
 INTEG_TESTS += $(sort $(wildcard procs/actions/test/test_*.sh))
+
+# Planning time per robot with 21 moving obstacles (goal < 0.2 ms), beside baselines.
+$(BUILD)/bench/bench_act_planner: $(BUILD)/obj/procs/actions/test/bench_act_planner.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
+BENCHES += $(BUILD)/bench/bench_act_planner

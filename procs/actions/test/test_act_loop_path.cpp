@@ -112,6 +112,12 @@ START_TEST(catalogue_obstacle_course)
             const xb_robot_action_state_t *s = loop.state(0, 0);
             printf("  course %d: %s at (%.2f, %.2f), %zu contacts; %s\n", seed, done ? "arrived" : "NOT arrived", q.x(),
                    q.y(), loop.robot_contacts().size(), s ? s->reason : "");
+            for (const sim::ContactEvent &e : loop.robot_contacts())
+                printf("    contact at %.2f s with %d/%d at (%.2f, %.2f), %.2f m/s\n", e.t_us * 1e-6, e.team_b, e.id_b,
+                       e.point.x(), e.point.y(), e.rel_speed);
+            for (const sim::ContactEvent &e : loop.robot_contacts())
+                printf("    contact at %.2f s with %d/%d at (%.2f, %.2f), %.2f m/s\n", e.t_us * 1e-6, e.team_b, e.id_b,
+                       e.point.x(), e.point.y(), e.rel_speed);
         }
     }
     printf("catalogue mode, 10 courses of 6 standing robots: %d contacts, %d arrived within 5 cm\n", contacts, arrived);

@@ -10,28 +10,10 @@
 #include <time.h>
 
 #include "regie.h"
+#include "xb_bench.h"
 
 #define FRAMES 3000
 #define N 11
-
-static double now_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e6 + ts.tv_nsec / 1e3;
-}
-
-static int cmp(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return x < y ? -1 : x > y;
-}
-
-static void report(const char *what, double *t, int n)
-{
-    qsort(t, (size_t)n, sizeof *t, cmp);
-    printf("%-40s median %8.2f us   p99 %8.2f us   max %8.2f us\n", what, t[n / 2], t[n * 99 / 100], t[n - 1]);
-}
 
 static void scene(xb_objects_t *o, xb_robot_state_t *r, int f)
 {
@@ -77,18 +59,18 @@ int main(void)
         xb_robot_state_t *r = malloc(sizeof(xb_robot_state_t) * 2 * N); /* fresh memory each frame */
         xb_objects_t o = {0};
         scene(&o, r, f);
-        double t0 = now_us();
+        double t0 = xb_bench_now_us();
         int size = xb_objects_t_encoded_size(&o);
         void *buf = malloc((size_t)size);
         xb_objects_t_encode(buf, 0, size, &o);
         xb_objects_t d;
         xb_objects_t_decode(buf, 0, size, &d);
-        double t1 = now_us();
+        double t1 = xb_bench_now_us();
         for (int k = 0; k < 2; k++) {
             regie_referee(g[k], &ref);
             regie_frame(g[k], &d);
         }
-        double t2 = now_us();
+        double t2 = xb_bench_now_us();
         t_codec[f] = t1 - t0;
         t_regie[f] = (t2 - t1) / 2;
         for (int k = 0; k < 2; k++)
@@ -100,8 +82,8 @@ int main(void)
     printf("bench_regie: 11 v 11, play %s / %s, %d frames (checksum %ld)\n",
            g[0]->play >= 0 ? team.book.plays[g[0]->play].name : "none",
            g[1]->play >= 0 ? team.book.plays[g[1]->play].name : "none", FRAMES, checksum);
-    report("regie frame, one team (11 robots)", t_regie, FRAMES);
-    report("baseline: OBJECTS encode + decode", t_codec, FRAMES);
+    xb_bench_report("regie frame, one team (11 robots)", t_regie, FRAMES);
+    xb_bench_report("baseline: OBJECTS encode + decode", t_codec, FRAMES);
     free(g[0]);
     free(g[1]);
     team_config_free(&team);

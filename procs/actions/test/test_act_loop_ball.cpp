@@ -6,7 +6,10 @@
  *  - LINE_DEFENCE (the keeper on its goal line): >= 90 % of straight shots at
  *    3 m/s kept out of the goal;
  *  - FETCH_BALL of a ball lying at a wall or in a corner: held by the dribbler
- *    within 5 s in >= 90 %. */
+ *    within 5 s in >= 90 %;
+ *  - PASS to a team mate 2-3 m away (in RECEIVE_PASS), asked to arrive at
+ *    1 m/s: >= 80 % held by the mate, having come within 0.2 m of its
+ *    centre at 0.5-1.5 m/s. */
 #include "act_test_util.h"
 
 using namespace acttest;
@@ -186,8 +189,60 @@ START_TEST(fetch_from_walls_and_corners)
 }
 END_TEST
 
+START_TEST(pass_arrives_at_speed)
+{
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> u(-1, 1), ud(2.0, 3.0), ua(-M_PI, M_PI);
+    const double want = 1.0;
+    int arrived = 0;
+    double e2 = 0;
+    for (int k = 0; k < 20; k++) {
+        // the ball in front of the passer, the mate 2-3 m away in any direction that stays on the field
+        const double bx = 0.8 * u(rng), by = 0.6 * u(rng);
+        double mx, my;
+        do {
+            const double a = ua(rng), d = ud(rng);
+            mx = bx + d * std::cos(a), my = by + d * std::sin(a);
+        } while (std::fabs(mx) > 2.4 || std::fabs(my) > 1.6);
+        const double a = ua(rng);
+        Loop loop({{0, 0, bx + 0.6 * std::cos(a), by + 0.6 * std::sin(a), ua(rng)},
+                   {0, 1, mx, my, std::atan2(by - my, bx - mx)}},
+                  1100 + k, bx, by);
+        loop.add_actions(0, 0x0003);
+        loop.run_for(0.2);
+        std::vector<double> p = {want};
+        loop.give(0, action(0, XB_ROBOT_ACTION_T_ACTION_PASS, 0, 0, 0, &p, 0, 1));
+        loop.give(0, action(1, XB_ROBOT_ACTION_T_ACTION_RECEIVE_PASS, 0, 0, 0, nullptr, 0, 0));
+        double v_at = -1;  // the ball's speed as it comes within 0.2 m of the mate's centre
+        const bool held = loop.run_until(
+            [&v_at](Loop &l) {
+                const sim::World &w = l.world();
+                const Eigen::Vector2d m = l.pose(0, 1).head<2>();
+                if (v_at < 0 && (w.ball().pos - m).norm() < 0.2 && w.ball().vel.norm() > 0.05)
+                    v_at = w.ball().vel.norm();
+                return held_by(l, 0, 1);
+            },
+            8.0);
+        const bool ok = held && v_at >= 0 && std::fabs(v_at - want) <= 0.5;
+        arrived += ok;
+        if (v_at >= 0)
+            e2 += (v_at - want) * (v_at - want);
+        if (!ok) {
+            const xb_robot_action_state_t *s = loop.state(0, 0);
+            printf("  pass %d over %.2f m: %s, arrived at %.2f m/s, ball at (%.2f, %.2f), %s %s\n", k,
+                   std::hypot(mx - bx, my - by), held ? "held" : "NOT held", v_at, loop.world().ball().pos.x(),
+                   loop.world().ball().pos.y(), s ? s->phase_name : "-", s ? s->reason : "");
+        }
+    }
+    printf("PASS over 2-3 m to a mate in RECEIVE_PASS, to arrive at %.1f m/s, 20 runs: %d held by the mate, having "
+           "arrived at %.1f +- 0.5 m/s (speed error RMS %.2f m/s)\n", want, arrived, want, std::sqrt(e2 / std::max(arrived, 1)));
+    ck_assert_int_ge(arrived, 16);
+}
+END_TEST
+
 int main()
 {
     return run_suite("act_loop_ball",
-                     {shoot_from_spots, shoot_moving_ball, receive_passes, line_defence_keeper, fetch_from_walls_and_corners});
+                     {shoot_from_spots, shoot_moving_ball, receive_passes, line_defence_keeper, fetch_from_walls_and_corners,
+                      pass_arrives_at_speed});
 }

@@ -71,7 +71,9 @@ static act_xy_t free_goal(const act_zones_t *z, const act_obstacle_t *obs, int n
                 at.y = o->motion->to_goal.y.x_end;
             } else if (hypot(o->v.x, o->v.y) > 0.1)
                 continue;
-            const double r = robot_radius + o->radius + o->margin + 0.01;
+            /* the clearance the checker wants once the forecast's growth is full:
+             * the robot stands at the goal for longer than that */
+            const double r = robot_radius + o->radius + o->margin + o->grow_max + 0.01;
             const double dx = g.x - at.x, dy = g.y - at.y, d = hypot(dx, dy);
             if (d >= r)
                 continue;

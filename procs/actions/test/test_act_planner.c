@@ -242,6 +242,13 @@ START_TEST(planner_moves_goal_out_of_zone_and_robot)
     act_plan(&pp, &ck, &standing, 1, &z, 0.09, &s, 0, 0.05, 0, 0, &mem, &plan);
     ck_assert_double_ge(hypot(plan.goal.x, plan.goal.y), 0.21 - 1e-9);
     ck_assert(isinf(plan.check.t_hit));
+    /* a standing robot whose clearance grows with the forecast (a mate, as
+     * actions builds it): the goal moved out of it is reachable, no braking */
+    standing.kind = ACT_OBS_BRAKING, standing.margin = 0.05, standing.grow = 0.05, standing.grow_max = 0.03;
+    act_plan(&pp, &ck, &standing, 1, &z, 0.09, &s, 0, 0.05, 0.1, 0, &mem, &plan);
+    ck_assert_double_ge(hypot(plan.goal.x, plan.goal.y), 0.26 - 1e-9);
+    ck_assert_int_le(plan.result, ACT_PLAN_VIA);
+    ck_assert(isinf(plan.check.t_hit));
 }
 END_TEST
 

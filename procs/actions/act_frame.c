@@ -306,7 +306,9 @@ static void plan_command(act_core_t *c, int id, const act_body_t *me, const act_
         return;
     body_velocity(c, s, cmd, me, vx, vy, w, pp.lookahead);
     c->st.planned++;
-    if (s->plan.result == ACT_PLAN_BEST_EFFORT || s->plan.result == ACT_PLAN_BRAKE)
+    if (s->plan.result == ACT_PLAN_PARTIAL)
+        snprintf(s->reason, sizeof s->reason, "no free way to the target: to a free point nearer it");
+    else if (s->plan.result == ACT_PLAN_BEST_EFFORT || s->plan.result == ACT_PLAN_BRAKE)
         snprintf(s->reason, sizeof s->reason, "%s: no collision-free motion (first contact in %.2f s)",
                  s->plan.result == ACT_PLAN_BRAKE ? "braking" : "best effort", s->plan.check.t_hit);
 }

@@ -30,6 +30,9 @@ static double rnd(act_plan_memory_t *m) /* uniform [0, 1) */
 
 static bool is_free(const cand_t *c) { return isinf(c->c.t_hit); }
 
+#define STUCK_SPEED 0.2   /* m/s: slower, a robot with nothing free is stuck */
+#define PARTIAL_GAIN 0.02 /* m: a partial motion must bring the robot this much further (stuck_cost) */
+
 /* A free motion's cost: its arrival time, plus a penalty for grazing the
  * clearances (the real robot deviates from the plan by centimetres). */
 #define GRAZE_GAP 0.05   /* m */
@@ -148,6 +151,55 @@ static void search_via(const act_planner_params_t *pp, const act_checker_t *ck, 
     }
 }
 
+/* How far p is from the goal, plus how deep it is inside obstacles'
+ * clearances (the ball's STOP circle a robot was caught in), weighted. */
+#define OVERLAP_WEIGHT 3.0
+static double stuck_cost(const act_checker_t *ck, act_xy_t p, act_xy_t goal)
+{
+    double c = hypot(goal.x - p.x, goal.y - p.y);
+    for (int j = 0; j < ck->n_obs; j++) {
+        const double in = sqrt(ck->rr[0][j]) - hypot(p.x - ck->ox[0][j], p.y - ck->oy[0][j]);
+        if (in > 0)
+            c += OVERLAP_WEIGHT * in;
+    }
+    return c;
+}
+
+/* Stuck (nothing to the goal is free and the robot stands): a free motion
+ * that stops at a better point (a ring of end points around the robot):
+ * nearer the goal, or out of a clearance it stands in; the best one; false
+ * if none.  Braking in place would keep a robot wedged between robots, or
+ * inside the ball's STOP circle, for ever. */
+static bool search_partial(const act_planner_params_t *pp, const act_checker_t *ck, const act_zones_t *z,
+                           const act_state_t *s, act_xy_t goal, cand_t *out, int *count)
+{
+    const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
+    const double dir = atan2(goal.y - p0.y, goal.x - p0.x);
+    static const double ring_angle[] = {0, 0.35, -0.35, 0.8, -0.8, 1.3, -1.3, 2.0, -2.0, PI};
+    static const double ring_dist[] = {0.2, 0.4, 0.7};
+    double best = stuck_cost(ck, p0, goal) - PARTIAL_GAIN;
+    bool found = false;
+    for (int i = 0; i < (int)(sizeof ring_dist / sizeof *ring_dist); i++)
+        for (int k = 0; k < (int)(sizeof ring_angle / sizeof *ring_angle); k++) {
+            const double a = dir + ring_angle[k];
+            const act_xy_t q =
+                act_zone_project(z, (act_xy_t){p0.x + ring_dist[i] * cos(a), p0.y + ring_dist[i] * sin(a)}, 0.01);
+            const double cost = stuck_cost(ck, q, goal);
+            if (cost >= best)
+                continue;
+            cand_t c;
+            act_motion_direct(&c.m, p0, v0, q, pp->vmax, pp->amax);
+            check(pp, ck, &c);
+            (*count)++;
+            if (is_free(&c)) {
+                best = cost;
+                *out = c;
+                found = true;
+            }
+        }
+    return found;
+}
+
 /* Braking to a stop at pp's deceleration. */
 static void brake_candidate(const act_planner_params_t *pp, const act_checker_t *ck, const act_state_t *s,
                             cand_t *out)
@@ -211,7 +263,14 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
             }
         }
     }
-    mem->have_sub = out->result != ACT_PLAN_BRAKE && via_wins && best.m.via;
+    if (!is_free(&best) || out->result == ACT_PLAN_BRAKE) {
+        cand_t part;
+        if (hypot(v0.x, v0.y) < STUCK_SPEED && search_partial(pp, ck, zones, s, goal, &part, &out->candidates)) {
+            best = part;
+            out->result = ACT_PLAN_PARTIAL;
+        }
+    }
+    mem->have_sub = out->result != ACT_PLAN_BRAKE && out->result != ACT_PLAN_PARTIAL && via_wins && best.m.via;
     if (mem->have_sub) {
         mem->sub = best.m.sub;
         mem->switch_at = now + best.m.t_switch;

@@ -6,7 +6,9 @@
  * sub-goal, then to the goal" that arrives first without collision wins.
  * If nothing is free, the sub-goals are tried again at the robot's
  * emergency acceleration; failing that, the candidate that digs least into
- * the clearances wins, and braking to a stop (normal and hard) competes.  Re-planned every frame from the tracked state;
+ * the clearances wins, and braking to a stop (normal and hard) competes; a
+ * robot that stands with nothing free goes to a free point nearer the goal
+ * or out of a clearance it stands in instead (PARTIAL).  Re-planned every frame from the tracked state;
  * the command is the chosen motion's velocity `lookahead` seconds ahead (the
  * firmware's dynamics controller ramps to it), and the heading follows its
  * own bang-bang profile.  The goal is first moved out of the zones and out
@@ -35,7 +37,8 @@ typedef struct {
     uint64_t rng;
 } act_plan_memory_t;
 
-enum { ACT_PLAN_DIRECT = 0, ACT_PLAN_VIA = 1, ACT_PLAN_BEST_EFFORT = 2, ACT_PLAN_BRAKE = 3 };
+/* PARTIAL: nothing to the goal was free and the robot stood: a free motion to a better point */
+enum { ACT_PLAN_DIRECT = 0, ACT_PLAN_VIA = 1, ACT_PLAN_BEST_EFFORT = 2, ACT_PLAN_BRAKE = 3, ACT_PLAN_PARTIAL = 4 };
 
 typedef struct {
     double x, y, phi, vx, vy, omega; /* field frame */

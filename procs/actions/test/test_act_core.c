@@ -203,6 +203,59 @@ START_TEST(cli_words)
 }
 END_TEST
 
+START_TEST(wedged_robot_gets_out)
+{
+    /* a scene of the 5v5 match (mirrored to our team 0): robot 1 stands inside
+     * the ball's STOP circle (flag 4), its goal behind a wall of robots; no
+     * motion to the goal is free.  It used to brake in place for ever (a STOP
+     * foul); now it goes to the free point nearest the goal, frame by frame,
+     * without touching anybody.  An ideal robot: does what it is told. */
+    act_core_t *c = make_core();
+    xb_robot_state_t rs[10] = {robot(1, 0, -2.90, -0.30, 0), robot(1, 1, 2.03, 0.29, 0), robot(1, 2, -2.22, -0.33, 0),
+                               robot(1, 3, -2.22, 0.32, 0),  robot(1, 4, 2.73, -0.74, 0), robot(0, 0, 2.91, -0.30, 3.14),
+                               robot(0, 1, 2.26, -0.30, -1.45), robot(0, 2, 3.32, -1.17, 2.44),
+                               robot(0, 3, 2.29, 0.19, -1.56), robot(0, 4, 2.41, 0.44, -2.43)};
+    const double bx = 2.274, by = -0.456, gx = 2.19, gy = 0.34;
+    double p[4] = {1.2, 0, 0, 28};
+    xb_robot_action_t a = {.id = 1, .action = XB_ROBOT_ACTION_T_ACTION_GOTO, .target_x = gx, .target_y = gy,
+                           .target_phi = -1.47, .ref_team = -1, .ref_id = -1, .num_params = 4, .params = p};
+    give(c, 0, &a, 1);
+    act_output_t out;
+    xb_robot_state_t *me = &rs[6];
+    const double d0 = hypot(gx - me->x, gy - me->y);
+    double closest = INFINITY;
+    for (int k = 0; k < 100; k++) {
+        xb_objects_t m = {0};
+        m.utime = m.predict_utime = 1000000 + k * 20000;
+        m.frame_utime = m.utime - 30000;
+        m.num_robots = 10;
+        m.robots = rs;
+        m.ball = (xb_ball_state_t){.valid = true, .visible = true, .x = bx, .y = by, .last_touch_team = -1,
+                                   .last_touch_id = -1};
+        act_core_on_objects(c, &m, m.utime, &out);
+        const xb_robot_command_t *cmd = cmd_for(&out, 1);
+        ck_assert_ptr_nonnull(cmd);
+        double vx = 0, vy = 0;
+        if (cmd->level == XB_ROBOT_COMMAND_T_LEVEL_BODY_VELOCITY) {
+            vx = cos(me->phi) * cmd->vx - sin(me->phi) * cmd->vy;
+            vy = sin(me->phi) * cmd->vx + cos(me->phi) * cmd->vy;
+            me->phi += cmd->omega * 0.02, me->omega = cmd->omega;
+        }
+        me->x += vx * 0.02, me->y += vy * 0.02, me->vx = vx, me->vy = vy;
+        for (int i = 0; i < 10; i++)
+            if (i != 6)
+                closest = fmin(closest, hypot(rs[i].x - me->x, rs[i].y - me->y));
+    }
+    const double d1 = hypot(gx - me->x, gy - me->y), ball = hypot(bx - me->x, by - me->y);
+    printf("wedged robot after 2 s: %.2f m nearer its goal, %.2f m from the ball (STOP: 0.5), closest robot %.3f m\n",
+           d0 - d1, ball, closest);
+    ck_assert_double_ge(ball, 0.45); /* the referee's STOP distance (0.5 m, 0.05 m tolerance) */
+    ck_assert_double_ge(closest, 0.18);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("act_core");
@@ -211,6 +264,7 @@ int main(void)
     tcase_add_test(tc, frames_are_answered);
     tcase_add_test(tc, referee_flags);
     tcase_add_test(tc, cli_words);
+    tcase_add_test(tc, wedged_robot_gets_out);
     suite_add_tcase(s, tc);
     return xb_check_run(s);
 }

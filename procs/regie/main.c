@@ -1,6 +1,7 @@
 /* regie: the team level of one team (docs/regie.md).  In: OBJECTS (answered
  * each frame), REFEREE, USER_<team>.  Out: ACTIONS_<team> every OBJECTS frame
- * (frame_utime set; else on change and at 10 Hz), REGIE_STATE_<team> (play, stance, roles, why) on change and at 10 Hz. */
+ * (frame_utime set; else on change and at 10 Hz), REGIE_STATE_<team> (play,
+ * stance, roles, why) on change and at 10 Hz. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>

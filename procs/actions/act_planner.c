@@ -152,11 +152,15 @@ static void search_via(const act_planner_params_t *pp, const act_checker_t *ck, 
 }
 
 /* How far p is from the goal, plus how deep it is inside obstacles'
- * clearances (the ball's STOP circle a robot was caught in), weighted. */
+ * clearances (the ball's STOP circle a robot was caught in) and how near the
+ * edge of the allowed area (the field's edge lies field_margin inside it:
+ * a robot escaping a wedge does not leave the field), weighted. */
 #define OVERLAP_WEIGHT 3.0
+#define EDGE_CLEARANCE 0.15 /* m: beyond field_margin (0.1) */
 static double stuck_cost(const act_checker_t *ck, act_xy_t p, act_xy_t goal)
 {
     double c = hypot(goal.x - p.x, goal.y - p.y);
+    c += OVERLAP_WEIGHT * fmax(0, EDGE_CLEARANCE - act_zone_clearance(&ck->zones, p));
     for (int j = 0; j < ck->n_obs; j++) {
         const double in = sqrt(ck->rr[0][j]) - hypot(p.x - ck->ox[0][j], p.y - ck->oy[0][j]);
         if (in > 0)
@@ -228,6 +232,8 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
     check(pp, ck, &best);
     out->result = ACT_PLAN_DIRECT;
     mem->have_sub = false;
+    const bool was_partial = mem->partial;
+    mem->partial = false;
     if (is_free(&best))
         goto done;
     const cand_t direct = best;
@@ -265,12 +271,14 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
     }
     if (!is_free(&best) || out->result == ACT_PLAN_BRAKE) {
         cand_t part;
-        if (hypot(v0.x, v0.y) < STUCK_SPEED && search_partial(pp, ck, zones, s, goal, &part, &out->candidates)) {
+        if ((hypot(v0.x, v0.y) < STUCK_SPEED || was_partial) &&
+            search_partial(pp, ck, zones, s, goal, &part, &out->candidates)) {
             best = part;
             out->result = ACT_PLAN_PARTIAL;
         }
     }
     mem->have_sub = out->result != ACT_PLAN_BRAKE && out->result != ACT_PLAN_PARTIAL && via_wins && best.m.via;
+    mem->partial = out->result == ACT_PLAN_PARTIAL;
     if (mem->have_sub) {
         mem->sub = best.m.sub;
         mem->switch_at = now + best.m.t_switch;

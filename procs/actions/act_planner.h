@@ -35,6 +35,7 @@ typedef struct {
     act_xy_t sub;
     double switch_at;    /* when the chosen motion leaves the sub-goal for the goal (the caller's clock, s) */
     uint64_t rng;
+    bool partial;        /* last frame's result was PARTIAL: it goes on while the robot moves */
 } act_plan_memory_t;
 
 /* PARTIAL: nothing to the goal was free and the robot stood: a free motion to a better point */

@@ -347,8 +347,17 @@ int await_answers(App *a)
 
 int run(App *a)
 {
-    if (a->opt.lockstep && wait_for_members(a))
-        return -1;
+    if (a->opt.lockstep) {
+        if (wait_for_members(a))
+            return -1;
+        // The time starts at the epoch for everyone: a member that joined
+        // after the last paused CLOCK would otherwise start its timers at the
+        // first frame (30 ms later without rendering), not in step.
+        publish_clock(a, a->runner->epoch(), false);
+        a->ls->clock_published(a->runner->epoch(), mono_us());
+        if (await_answers(a))
+            return -1;
+    }
     a->wall0_us = mono_us();
     a->sim0_us = a->runner->time_us();
     // The first frame falls at t = 0: CLOCK goes out with it.

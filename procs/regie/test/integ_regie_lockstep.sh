@@ -29,7 +29,7 @@ for path in sys.argv[1:]:
 a, b = runs
 ref = [json.loads(m) for m in a["REFEREE"]]
 assert ref[-1]["stage"] == 13 and ref[-1]["command"] == 0, "the match did not end"
-missing = [json.loads(m) for m in a.get("LOCKSTEP", []) if json.loads(m)["kind"] not in (0, 1, 2)]
+missing = [json.loads(m) for m in a.get("LOCKSTEP", []) if json.loads(m)["kind"] == 3]  # KIND_MISSING
 assert not missing, "members reported missing: %s" % missing[:3]
 for ch in ("REFEREE", "ACTIONS_YELLOW", "ACTIONS_BLUE", "REGIE_STATE_YELLOW", "REGIE_STATE_BLUE"):
     assert len(a[ch]) > 100, (ch, len(a[ch]))

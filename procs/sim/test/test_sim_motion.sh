@@ -6,7 +6,12 @@
 # control.  Checked in the recorded log: POSE packets reached the robot, the
 # robot drove the circle (radial RMS from SIM_TRUTH about the centre its start
 # pose defines, heading held), the tracker kept it CONFIRMED.
+# In lockstep (every process on the simulator's CLOCK, the simulator waiting
+# for their answers each frame): the POSE age is the set's time, whatever the
+# machine's load (in real time a loaded machine let the radio's clock run
+# ahead of the capture times and the correction pulled the wrong way).
 source "$(dirname "$0")/../../../test/integ/lib.sh"
+export XB_CLOCK=sim XB_LOCKSTEP=1
 start_logger "$WORK/motion.lcm" --channel='SIM_TRUTH|OBJECTS|COMMANDS_YELLOW|PACKETS|PROC_STATUS'
 "$BIN/tracker" 2>"$WORK/tracker.err" &
 PIDS+=($!)
@@ -14,16 +19,18 @@ tracker=$!
 "$BIN/radio" --sim 2>"$WORK/radio.err" &
 PIDS+=($!)
 radio=$!
-# No --epoch: the simulator's times are the wall clock, like radio's and control's.
-"$BIN/sim" --config "$TOP/config/scenarios/single.cfg" --speed 1 --duration 16 --seed 5 >"$WORK/sim.out" 2>&1 &
+"$BIN/control" --team YELLOW --id 0 --duration 14 circle 1.0 3.1416 periods=3 >"$WORK/control.out" 2>&1 &
+PIDS+=($!)
+# The simulator starts once tracker, radio and control have joined.
+"$BIN/sim" --config "$TOP/config/scenarios/single.cfg" --speed max --duration 16 --seed 5 \
+    --lockstep tracker,radio,control-yellow-0 >"$WORK/sim.out" 2>&1 &
 sim=$!
 PIDS+=($sim)
-sleep 1.0 # the tracker confirms the robot, control's first commands carry its pose
-"$BIN/control" --team YELLOW --id 0 --duration 14 circle 1.0 3.1416 periods=3 >"$WORK/control.out" 2>&1 || true
-# 16 simulated seconds at --speed 1; a sim that does not finish in 60 s is stuck.
-for _ in $(seq 120); do kill -0 "$sim" 2>/dev/null || break; sleep 0.5; done
+# 16 simulated seconds as fast as the set answers; a sim not done in 120 s is stuck.
+for _ in $(seq 240); do kill -0 "$sim" 2>/dev/null || break; sleep 0.5; done
 if kill -0 "$sim" 2>/dev/null; then tail -3 "$WORK/sim.out"; echo "FAIL: sim did not finish its 16 s"; exit 1; fi
 wait "$sim" || { cat "$WORK/sim.out"; echo "sim failed"; exit 1; }
+sleep 0.5
 kill -TERM "$tracker" "$radio"
 wait "$tracker" || true
 stop_logger

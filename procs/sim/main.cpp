@@ -360,8 +360,10 @@ int run(App *a)
     }
     a->wall0_us = mono_us();
     a->sim0_us = a->runner->time_us();
-    // The first frame falls at t = 0: CLOCK goes out with it.
-    while (!xb_proc_stopping() && !finished(a)) {
+    // The first frame falls at t = 0: CLOCK goes out with it.  The run ends
+    // only after the last frame's waits: its answers belong in the log (else
+    // whether they reach it depends on how fast the set is stopped).
+    while (!xb_proc_stopping() && ((a->ls && a->ls->waiting()) || !finished(a))) {
         if (a->ls && a->ls->waiting()) {
             bool ticking = a->ls->ticking();
             if (await_answers(a))

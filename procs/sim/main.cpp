@@ -15,6 +15,7 @@
 
 #include "lockstep.h"
 #include "runner.h"
+#include "sim_control.h"
 
 extern "C" {
 #include "xb_clock_t.h"
@@ -71,7 +72,7 @@ void usage(FILE *f)
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
             "Publishes CLOCK, SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS, and in\n"
-            "lockstep MISSING on LOCKSTEP; subscribes PACKETS (and LOCKSTEP).\n");
+            "lockstep MISSING on LOCKSTEP; subscribes PACKETS, SIM_CONTROL (and LOCKSTEP).\n");
 }
 
 int parse(int argc, char **argv, Options *o)
@@ -224,6 +225,16 @@ void on_packets(void *ctx, const char *channel, const void *msg, int64_t)
         return;
     }
     a->runner->radio_input(m->bytes, (size_t)m->num_bytes);
+}
+
+// SIM_CONTROL: robots and the ball placed (sim_control.h); bad entries counted.
+void on_sim_control(void *ctx, const char *, const void *msg, int64_t)
+{
+    App *a = static_cast<App *>(ctx);
+    std::vector<std::string> problems;
+    apply_sim_control(a->runner->world(), *static_cast<const xb_sim_control_t *>(msg), &problems);
+    for (const std::string &why : problems)
+        xb_proc_bad_input(&a->proc, "%s", why.c_str());
 }
 
 void on_lockstep(void *ctx, const char *, const void *msg, int64_t)
@@ -443,7 +454,8 @@ int setup(App *a, Scenario *sc)
     }
     xb_proc_drive_clock(&a->proc, a->runner->epoch());
     a->sink = std::make_unique<LcmSink>(a, &a->proc, !a->opt.render || a->opt.detections);
-    if (xb_proc_subscribe(&a->proc, "PACKETS", XB_MSG(radio_packet_t), on_packets, a))
+    if (xb_proc_subscribe(&a->proc, "PACKETS", XB_MSG(radio_packet_t), on_packets, a) ||
+        xb_proc_subscribe(&a->proc, "SIM_CONTROL", XB_MSG(sim_control_t), on_sim_control, a))
         return 1;
     if (a->opt.lockstep) {
         a->ls = std::make_unique<Lockstep>(a->opt.ls);

@@ -12,7 +12,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: lcm-to-ssllog [options] IN.lcm OUT.log[.gz]\n"
             "  DETECTIONS -> vision 2014 records (with geometry), OBJECTS -> tracker 2020,\n"
-            "  REFEREE -> refbox 2013; record time = LCM event time.\n"
+            "  REFEREE -> refbox 2013; record time = the message's utime.\n"
             "  --field FILE, --robot FILE, --camera FILE (repeatable)   geometry, as ssl-bridge\n"
             "  --geometry-every N   a geometry record every N frames (default 50)\n"
             "  --help               this text\n");

@@ -81,3 +81,7 @@ endef
 $(eval $(call ssl_fuzzer,fuzz_ssl_packets))
 $(eval $(call ssl_fuzzer,fuzz_ssl_log))
 INTEG_TESTS += procs/ssl/test/integ_ssl_udp.sh
+# A whole match as an SSL log needs the match's actions process.
+ifneq ($(filter $(BUILD)/bin/actions,$(BINS)),)
+INTEG_TESTS += procs/ssl/test/integ_ssl_match.sh
+endif

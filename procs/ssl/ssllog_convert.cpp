@@ -20,6 +20,14 @@ bool put(ssl_log_file_t *out, int64_t utime, int type, const std::string &bytes,
     return false;
 }
 
+/* The message's own time (the set's clock) when it has one: in lockstep the
+ * logger's receive times are the wall clock, unrelated to the capture times
+ * inside the messages, and a replay of the SSL log runs on the record times. */
+int64_t record_utime(int64_t msg_utime, const lcm_eventlog_event_t *ev)
+{
+    return msg_utime > 0 ? msg_utime : ev->timestamp;
+}
+
 void bad(ConvertCounts *n, const std::string &why)
 {
     n->bad++;
@@ -42,12 +50,13 @@ int lcm_to_ssl_log(lcm_eventlog_t *in, ssl_log_file_t *out, const ToSslOptions &
                 bad(n, "DETECTIONS: " + why);
                 continue;
             }
+            const int64_t t = record_utime(d.utime, ev);
             if (frames++ % o.geometry_every == 0) {
-                ok = put(out, ev->timestamp, SSL_LOG_VISION_2014, encode_geometry(o.field, o.robot_radius, o.cameras),
+                ok = put(out, t, SSL_LOG_VISION_2014, encode_geometry(o.field, o.robot_radius, o.cameras),
                          err);
                 n->geometry++;
             }
-            ok = ok && put(out, ev->timestamp, SSL_LOG_VISION_2014, encode_detections(d, o.vision, &pr), err);
+            ok = ok && put(out, t, SSL_LOG_VISION_2014, encode_detections(d, o.vision, &pr), err);
             n->detections++;
         } else if (strcmp(ev->channel, "OBJECTS") == 0) {
             xb::objects_t obj;
@@ -55,7 +64,7 @@ int lcm_to_ssl_log(lcm_eventlog_t *in, ssl_log_file_t *out, const ToSslOptions &
                 bad(n, "OBJECTS: " + why);
                 continue;
             }
-            ok = put(out, ev->timestamp, SSL_LOG_TRACKER_2020, encode_objects(obj, o.tracked, &pr), err);
+            ok = put(out, record_utime(obj.utime, ev), SSL_LOG_TRACKER_2020, encode_objects(obj, o.tracked, &pr), err);
             n->objects++;
         } else if (strcmp(ev->channel, "REFEREE") == 0) {
             xb::referee_t r;
@@ -63,7 +72,7 @@ int lcm_to_ssl_log(lcm_eventlog_t *in, ssl_log_file_t *out, const ToSslOptions &
                 bad(n, "REFEREE: " + why);
                 continue;
             }
-            ok = put(out, ev->timestamp, SSL_LOG_REFBOX_2013, encode_referee(r, o.referee, &pr), err);
+            ok = put(out, record_utime(r.utime, ev), SSL_LOG_REFBOX_2013, encode_referee(r, o.referee, &pr), err);
             n->referee++;
         } else {
             n->skipped++;

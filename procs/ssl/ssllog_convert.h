@@ -3,7 +3,8 @@
  * LCM -> SSL: DETECTIONS become vision 2014 records (with a geometry record
  * before the first frame and every geometry_every frames after), OBJECTS
  * tracker 2020 records, REFEREE refbox 2013 records; the record time is the
- * LCM event time (us -> ns).  Other channels are not in the SSL format.
+ * message's utime (the set's clock; the LCM event time if it has none),
+ * us -> ns.  Other channels are not in the SSL format.
  * SSL -> LCM: the reverse, each message's utime = the record time; records
  * of the legacy 2010 vision protocol, blank and index records are skipped;
  * "unknown" records are tried as vision, referee, tracked in that order.  A

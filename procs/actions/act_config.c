@@ -30,7 +30,7 @@ void act_config_defaults(act_config_t *c)
     c->ball_margin = 0.06;
     c->ball_far_margin = 0.5;
     c->boundary_margin = 0.02;
-    c->field_margin = 0.1;
+    c->field_margin = 0.3;
     c->defence_margin = 0.05;
     c->pos_tolerance = 0.02;
     c->angle_tolerance = 0.0349;

@@ -156,7 +156,7 @@ static void search_via(const act_planner_params_t *pp, const act_checker_t *ck, 
  * edge of the allowed area (the field's edge lies field_margin inside it:
  * a robot escaping a wedge does not leave the field), weighted. */
 #define OVERLAP_WEIGHT 3.0
-#define EDGE_CLEARANCE 0.15 /* m: beyond field_margin (0.1) */
+#define EDGE_CLEARANCE 0.35 /* m: beyond field_margin (0.3) */
 static double stuck_cost(const act_checker_t *ck, act_xy_t p, act_xy_t goal)
 {
     double c = hypot(goal.x - p.x, goal.y - p.y);

@@ -36,6 +36,7 @@ inline double wrap(double a) { return std::remainder(a, 2 * M_PI); }
 
 inline int run_suite(const char *name, std::initializer_list<const TTest *> tests, int timeout = 600)
 {
+    setvbuf(stdout, nullptr, _IOLBF, 0);  // a failing check ends the forked test: its lines must be out by then
     Suite *s = suite_create(name);
     TCase *tc = tcase_create("loop");
     tcase_set_timeout(tc, timeout);

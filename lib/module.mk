@@ -3,7 +3,9 @@
 #   libxb.a      host only: config loading, process harness, checked decoding, generated LCM types
 XBCORE_SRCS := lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c lib/xb_geom.c lib/xb_kinematics.c
 XBCORE_OBJS := $(XBCORE_SRCS:%.c=$(BUILD)/obj/%.o)
-XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_msg.o
+XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_msg.o \
+               $(BUILD)/obj/lib/xb_opt.o $(BUILD)/obj/lib/xb_cfg.o $(BUILD)/obj/lib/xb_logread.o \
+               $(BUILD)/obj/lib/xb_auth.o $(BUILD)/obj/lib/xb_sane.o
 
 $(BUILD)/libxbcore.a: $(XBCORE_OBJS)
 	@rm -f $@; ar rcs $@ $^
@@ -12,7 +14,9 @@ $(BUILD)/libxb.a: $(XBHOST_OBJS) $(GEN_C_OBJS)
 
 # Link order: callers put their own objects first, then $(XB_LIBS) $(XB_LDLIBS).
 XB_LIBS := $(BUILD)/libxb.a $(BUILD)/libxbcore.a
-XB_LDLIBS = $(LCM_LIBS) $(CONFIG_LIBS) -lm
+# libcrypto: HMAC-SHA-256 of signed commands (xb_auth.c).
+CRYPTO_LIBS = $(shell pkg-config --libs libcrypto 2>/dev/null)
+XB_LDLIBS = $(LCM_LIBS) $(CONFIG_LIBS) $(CRYPTO_LIBS) -lm
 
 # Java bindings for lcm-spy and lcm-dump.
 $(BUILD)/xbtypes.jar: $(GEN_STAMP)

@@ -1,7 +1,9 @@
 /* The schema walk behind xb_msg_check (see xb_msg.h). */
 #include "xb_msg.h"
 
+#include <math.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -16,6 +18,7 @@ typedef struct {
     int64_t len, pos;
     char *why;
     size_t why_len;
+    bool finite; /* also every float and double must be finite */
 } cursor_t;
 
 static int fail(cursor_t *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -53,6 +56,29 @@ static int prim_size(xb_field_kind_t k)
 }
 
 static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth);
+
+/* NaN and infinities: no field of ours means them (xb_msg_check_values). */
+static int check_finite(cursor_t *c, const xb_msg_field_t *f, int64_t count)
+{
+    int size = f->kind == XB_F_F64 ? 8 : 4;
+    for (int64_t i = 0; i < count; i++) {
+        const uint8_t *p = c->b + c->pos + i * size;
+        uint64_t bits = (uint64_t)be(p, size);
+        double v;
+        if (size == 8) {
+            memcpy(&v, &bits, 8);
+        } else {
+            uint32_t b32 = (uint32_t)bits;
+            float fv;
+            memcpy(&fv, &b32, 4);
+            v = fv;
+        }
+        if (!isfinite(v))
+            return fail(c, "%s = %s at byte %lld", f->name, isnan(v) ? "nan" : v > 0 ? "inf" : "-inf",
+                        (long long)(c->pos + i * size));
+    }
+    return 0;
+}
 
 static int walk_strings(cursor_t *c, const xb_msg_field_t *f, int64_t count)
 {
@@ -102,6 +128,8 @@ static int walk_field(cursor_t *c, const xb_msg_field_t *f, int64_t count, int64
     int64_t n = prim_size(f->kind) * count;
     if (n > c->len - c->pos)
         return fail(c, "%s: cut off at byte %lld", f->name, (long long)c->pos);
+    if (c->finite && (f->kind == XB_F_F32 || f->kind == XB_F_F64) && check_finite(c, f, count) < 0)
+        return -1;
     if (count == 1 && f->fixed_count == 1 && f->kind != XB_F_F32 && f->kind != XB_F_F64)
         *int_value = be(c->b + c->pos, prim_size(f->kind));
     c->pos += n;
@@ -129,9 +157,9 @@ static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth)
     return 0;
 }
 
-int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
+static int check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len, bool finite)
 {
-    cursor_t c = {buf, len, 0, why, why_len};
+    cursor_t c = {buf, len, 0, why, why_len, finite};
     if (why && why_len)
         why[0] = 0;
     if (!buf || len < 8)
@@ -146,6 +174,16 @@ int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, si
     if (c.pos != c.len)
         return fail(&c, "%lld bytes after the end of the %s", (long long)(c.len - c.pos), t->name);
     return 0;
+}
+
+int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
+{
+    return check(t, buf, len, why, why_len, false);
+}
+
+int xb_msg_check_values(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
+{
+    return check(t, buf, len, why, why_len, true);
 }
 
 int xb_msg_decode(const xb_msg_type_t *t, const void *buf, int len, void *out, char *why, size_t why_len)

@@ -66,6 +66,10 @@ const xb_msg_type_t *xb_msg_type_by_hash(int64_t hash);
 /* 0 if buf[0..len) is exactly one well-formed message of type t; else -1 with
  * the reason ("num_robots = -13 at byte 34") in why (may be NULL). */
 int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len);
+/* xb_msg_check, and every float and double field finite (no field of ours
+ * means NaN or an infinity; "robots.phi = inf at byte 120"): what the
+ * harness's subscriptions check. */
+int xb_msg_check_values(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len);
 /* xb_msg_check, then the generated C decoder into out (t->c_size bytes).
  * On failure nothing is allocated.  Free a decoded message with xb_msg_free. */
 int xb_msg_decode(const xb_msg_type_t *t, const void *buf, int len, void *out, char *why, size_t why_len);

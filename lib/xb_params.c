@@ -1,5 +1,7 @@
 #include "xb_params.h"
 
+#include "xb_cfg.h"
+
 #include <libconfig.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,17 +17,38 @@ const char *xb_config_dir(void)
     return d && *d ? d : XB_SOURCE_CONFIG_DIR;
 }
 
+#define MAX_SETTINGS 64
+
+/* Every setting read is recorded: whatever else the file holds is a typo
+ * (xb_cfg_check_known), never a silently ignored value. */
 typedef struct {
     const config_t *cfg;
     const char *path;
     char *err;
     size_t errlen;
     int failed;
+    const char *read[MAX_SETTINGS + 1];
+    int num_read;
 } reader_t;
+
+static void record(reader_t *r, const char *key)
+{
+    if (r->num_read < MAX_SETTINGS)
+        r->read[r->num_read++] = key;
+    r->read[r->num_read] = NULL;
+}
+
+/* After the last read: no setting the loader did not ask for. */
+static void no_unknown(reader_t *r)
+{
+    if (!r->failed && xb_cfg_check_known(r->cfg, r->path, r->read, r->err, r->errlen))
+        r->failed = 1;
+}
 
 /* Accepts integers where a float is expected: "mass = 2;" must not be an error. */
 static double get_num(reader_t *r, const char *key)
 {
+    record(r, key);
     const config_setting_t *s = config_lookup(r->cfg, key);
     int t = s ? config_setting_type(s) : CONFIG_TYPE_NONE;
     if (t == CONFIG_TYPE_FLOAT)
@@ -56,7 +79,7 @@ int xb_load_robot_params(const char *path, xb_robot_params_t *p, char *err, size
     config_t cfg;
     if (open_config(&cfg, path, err, errlen))
         return -1;
-    reader_t r = {&cfg, path, err, errlen, 0};
+    reader_t r = {.cfg = &cfg, .path = path, .err = err, .errlen = errlen};
     memset(p, 0, sizeof *p);
     p->mass = get_num(&r, "robot.mass");
     p->inertia = get_num(&r, "robot.inertia");
@@ -96,6 +119,7 @@ int xb_load_robot_params(const char *path, xb_robot_params_t *p, char *err, size
         snprintf(err, errlen, "%s: wheel_a, wheel_radius and mass must be positive", path);
         r.failed = 1;
     }
+    no_unknown(&r);
     config_destroy(&cfg);
     return r.failed ? -1 : 0;
 }
@@ -106,10 +130,11 @@ int xb_load_field_params(const char *path, xb_field_params_t *f, xb_camera_param
     config_t cfg;
     if (open_config(&cfg, path, err, errlen))
         return -1;
-    reader_t r = {&cfg, path, err, errlen, 0};
+    reader_t r = {.cfg = &cfg, .path = path, .err = err, .errlen = errlen};
     memset(f, 0, sizeof *f);
     memset(c, 0, sizeof *c);
     const char *name = NULL;
+    record(&r, "field.name");
     if (config_lookup_string(&cfg, "field.name", &name) == CONFIG_TRUE)
         snprintf(f->name, sizeof f->name, "%s", name);
     f->length = get_num(&r, "field.length");
@@ -128,6 +153,7 @@ int xb_load_field_params(const char *path, xb_field_params_t *f, xb_camera_param
     c->fps = get_num(&r, "camera.fps");
     c->shutter = get_num(&r, "camera.shutter");
     c->height_above_field = get_num(&r, "camera.height_above_field");
+    no_unknown(&r);
     config_destroy(&cfg);
     return r.failed ? -1 : 0;
 }

@@ -11,6 +11,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "xb_auth.h"
 #include "xb_lockstep_t.h"
 #include "xb_msg_types.h"
 #include "xb_proc_status_t.h"
@@ -41,11 +42,50 @@ static int64_t mono_utime(void)
     return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
+/* Time sanity (docs/robustness.md): $XB_MAX_SKEW seconds (0 = off); by
+ * default on with the simulated clock, where every message of the set is
+ * stamped on the one CLOCK, and off on the wall clock, where a replayed log
+ * or another machine's clock may carry other times (launch's live profile
+ * turns it on). */
+#define XB_SIM_MAX_SKEW_US 2000000
+
+static int64_t default_max_skew(const char *name)
+{
+    const char *env = getenv("XB_MAX_SKEW");
+    if (env && *env) {
+        char *end;
+        double s = strtod(env, &end);
+        if (!*end && s >= 0 && s < 1e9)
+            return (int64_t)(s * 1e6);
+        fprintf(stderr, "%s: XB_MAX_SKEW '%s' is not a number of seconds; using the default\n", name, env);
+    }
+    const char *clock = getenv("XB_CLOCK");
+    return clock && !strcmp(clock, "sim") ? XB_SIM_MAX_SKEW_US : 0;
+}
+
+static int load_keys(xb_proc_t *p)
+{
+    const char *dir = getenv("XB_AUTH_KEYS");
+    if (!dir || !*dir)
+        return 0;
+    char err[512];
+    p->auth = malloc(sizeof *p->auth);
+    if (!p->auth || xb_auth_load_dir(p->auth, dir, err, sizeof err)) {
+        fprintf(stderr, "%s: %s\n", p->name, p->auth ? err : "out of memory for the keys");
+        free(p->auth);
+        p->auth = NULL;
+        return -1;
+    }
+    return 0;
+}
+
 int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
 {
     memset(p, 0, sizeof *p);
     p->extra_fd = -1;
     snprintf(p->name, sizeof p->name, "%s", name);
+    if (load_keys(p))
+        return -1;
     p->lcm = lcm_create(lcm_url);
     if (!p->lcm) {
         fprintf(stderr, "%s: cannot open LCM at '%s'\n", name, lcm_url ? lcm_url : "(LCM_DEFAULT_URL)");
@@ -57,6 +97,7 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
+    p->max_skew_us = default_max_skew(p->name);
     const char *ls = getenv("XB_LOCKSTEP");
     p->lockstep = ls && !strcmp(ls, "1");
     return 0;
@@ -72,6 +113,8 @@ void xb_proc_destroy(xb_proc_t *p)
     if (p->lcm)
         lcm_destroy(p->lcm);
     p->lcm = NULL;
+    free(p->auth);
+    p->auth = NULL;
 }
 
 void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...)
@@ -123,7 +166,7 @@ static xb_seq_t *seq_of(xb_proc_t *p, const char *channel, const char *source)
 static bool accept_message(xb_proc_t *p, const xb_msg_type_t *t, const char *channel, const void *data, int len)
 {
     char why[256];
-    if (xb_msg_check(t, data, len, why, sizeof why) < 0) {
+    if (xb_msg_check_values(t, data, len, why, sizeof why) < 0) {
         xb_proc_bad_input(p, "%s: %s", channel, why);
         return false;
     }
@@ -135,8 +178,9 @@ static bool accept_message(xb_proc_t *p, const xb_msg_type_t *t, const char *cha
         p->messages_in++;
         p->window_in++;
     }
-    if (p->max_skew_us > 0 && t->utime_at >= 0) {
-        int64_t skew = xb_msg_peek_i64(data, len, t->utime_at) - xb_proc_now(p);
+    int64_t now = p->max_skew_us > 0 && t->utime_at >= 0 ? xb_proc_now(p) : 0;
+    if (now > 0) { /* 0: no clock yet (before the first CLOCK) */
+        int64_t skew = xb_msg_peek_i64(data, len, t->utime_at) - now;
         if (skew > p->max_skew_us || skew < -p->max_skew_us) {
             xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel, (double)skew * 1e-6,
                               (double)p->max_skew_us * 1e-6);
@@ -146,13 +190,26 @@ static bool accept_message(xb_proc_t *p, const xb_msg_type_t *t, const char *cha
     return true;
 }
 
+/* With keys on: the signature, time window and freshness of a command
+ * (xb_auth.h); the decoded message is kept for a decoding subscriber. */
+static bool authentic(xb_proc_t *p, const xb_proc_sub_t *s, const char *channel, const void *msg)
+{
+    const xb_auth_key_t *k = xb_auth_key_for(p->auth, channel);
+    char why[256];
+    if (!k || xb_auth_verify(p->auth, k, channel, s->type, msg, xb_proc_now(p), why, sizeof why) == 0)
+        return true;
+    xb_proc_bad_input(p, "%s", why);
+    return false;
+}
+
 static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     xb_proc_sub_t *s = user;
     xb_proc_t *p = s->proc;
     if (!accept_message(p, s->type, channel, rb->data, (int)rb->data_size))
         return;
-    if (s->raw) {
+    bool check_auth = p->auth && xb_auth_type(s->type) && xb_auth_key_for(p->auth, channel);
+    if (s->raw && !check_auth) {
         s->raw(s->ctx, channel, rb->data, (int)rb->data_size, rb->recv_utime);
         return;
     }
@@ -162,7 +219,12 @@ static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *
         return;
     }
     if (s->type->c_decode(rb->data, 0, (int)rb->data_size, msg) == (int)rb->data_size) {
-        s->fn(s->ctx, channel, msg, rb->recv_utime);
+        if (!check_auth || authentic(p, s, channel, msg)) {
+            if (s->raw)
+                s->raw(s->ctx, channel, rb->data, (int)rb->data_size, rb->recv_utime);
+            else
+                s->fn(s->ctx, channel, msg, rb->recv_utime);
+        }
         s->type->c_cleanup(msg);
     } else {
         xb_proc_bad_input(p, "%s: %s decoder disagrees with the schema", channel, s->type->name);
@@ -205,6 +267,17 @@ void xb_proc_queue_capacity(xb_proc_t *p, int n)
 
 int xb_proc_publish(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, const void *msg)
 {
+    /* Keys on: a shallow copy carries the signature (xb_auth.h). */
+    const xb_auth_key_t *k = p->auth && xb_auth_type(t) ? xb_auth_key_for(p->auth, channel) : NULL;
+    _Alignas(16) uint8_t copy[512];
+    uint8_t mac[XB_AUTH_MAC_LEN];
+    if (k) {
+        if (t->c_size > sizeof copy || (memcpy(copy, msg, t->c_size), xb_auth_sign(k, channel, t, copy, mac))) {
+            fprintf(stderr, "%s: cannot sign a %s on %s\n", p->name, t->name, channel);
+            return -1;
+        }
+        msg = copy;
+    }
     int n = t->c_encoded_size(msg);
     void *buf = malloc((size_t)n);
     int rc = -1;

@@ -35,6 +35,7 @@ typedef void (*xb_msg_fn)(void *ctx, const char *channel, const void *msg, int64
 typedef void (*xb_raw_fn)(void *ctx, const char *channel, const void *data, int len, int64_t recv_utime);
 
 typedef struct xb_proc xb_proc_t;
+struct xb_auth;
 typedef struct {
     xb_proc_t *proc;
     const xb_msg_type_t *type;
@@ -74,14 +75,20 @@ struct xb_proc {
     int num_subs;
     xb_seq_key_t seqs[XB_MAX_SEQ_KEYS];
     int num_seqs, next_seq_evict;
-    int64_t max_skew_us;  /* reject messages whose utime is further from xb_proc_now (0 = off) */
+    int64_t max_skew_us;  /* reject messages whose utime is further from xb_proc_now (0 = off);
+                           * default $XB_MAX_SKEW s, else 2 s on the sim clock, off on the wall clock */
     bool lockstep;        /* publish LOCKSTEP answers (--lockstep, XB_LOCKSTEP=1) */
+    struct xb_auth *auth; /* team keys (XB_AUTH_KEYS=DIR, lib/xb_auth.h): sign and check commands; NULL = off */
     int64_t lockstep_seq;
 };
 
 int64_t xb_now_utime(void);
 
-/* Opens LCM on url (NULL = LCM_DEFAULT_URL) and installs signal handlers.
+/* Opens LCM on url (NULL = LCM_DEFAULT_URL) and installs signal handlers;
+ * with XB_AUTH_KEYS=DIR loads the team keys (lib/xb_auth.h): every
+ * robot_cmd_t / action_cmd_t published on a keyed COMMANDS_ / ACTIONS_
+ * channel is then signed, and one received there unsigned, wrongly signed,
+ * outside the time window or replayed is counted as bad input and dropped.
  * Returns 0, or -1 after printing a one-line error. */
 int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url);
 void xb_proc_destroy(xb_proc_t *p);

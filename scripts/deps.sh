@@ -9,6 +9,7 @@ check libsubunit-dev
 libconfig-dev
 libeigen3-dev libopencv-dev
 libserialport-dev
+libssl-dev
 clang-14 libclang-rt-14-dev
 gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 socat iproute2 util-linux python3"

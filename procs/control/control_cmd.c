@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "xb_opt.h"
+
 static const char *const track_kinds[] = {"straight", "arc", "ellipse", "avoid-early",
                                           "avoid-late", "avoid-long", "dribble", "shot"};
 
@@ -23,12 +25,7 @@ int control_track_kind(const char *name)
     return -1;
 }
 
-static int number(const char *s, double *out)
-{
-    char *end;
-    *out = strtod(s, &end);
-    return end != s && *end == 0 && isfinite(*out) ? 0 : -1;
-}
+static int number(const char *s, double *out) { return xb_parse_double(s, -1e9, 1e9, out); }
 
 /* n positional numbers after the command word. */
 static int numbers(int argc, char **argv, int n, double *out, char *err, size_t errlen)

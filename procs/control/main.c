@@ -13,6 +13,8 @@
 #include "teleop.h"
 #include "xb_objects_t.h"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
+#include "xb_sane.h"
 #include "xb_proc.h"
 #include "xb_robot_cmd_t.h"
 
@@ -66,13 +68,20 @@ static void publish(control_t *c, const xb_robot_command_t *cmd, int64_t now)
 
 static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)channel, (void)recv_utime;
+    (void)recv_utime;
     control_t *c = user;
     const xb_objects_t *msg = m;
     for (int i = 0; i < msg->num_robots; i++) {
         const xb_robot_state_t *r = &msg->robots[i];
-        if (r->team == c->team && r->id == c->id)
-            control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, xb_now_utime());
+        if (r->team != c->team || r->id != c->id)
+            continue;
+        char why[200];
+        /* a pose of 1e300 m is no target to drive towards at full speed */
+        if (!xb_sane_robot_state(r, why, sizeof why)) {
+            xb_proc_bad_input(&c->proc, "%s: %s", channel, why);
+            continue;
+        }
+        control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, xb_now_utime());
     }
 }
 
@@ -152,10 +161,24 @@ int main(int argc, char **argv)
     int o;
     while ((o = getopt_long(argc, argv, "+", opts, NULL)) != -1) {
         switch (o) {
-        case 't': c.team = parse_team(optarg); break;
-        case 'i': c.id = atoi(optarg); break;
-        case 'r': rate = atof(optarg); break;
-        case 'd': duration = atof(optarg); break;
+        case 't':
+            if ((c.team = parse_team(optarg)) < 0) {
+                fprintf(stderr, "control: --team '%s' is neither YELLOW nor BLUE\n", optarg);
+                return 1;
+            }
+            break;
+        case 'i':
+            if (xb_opt_int("control", "--id", optarg, 0, 15, &c.id))
+                return 1;
+            break;
+        case 'r':
+            if (xb_opt_double("control", "--rate", optarg, 0.1, 1000, &rate))
+                return 1;
+            break;
+        case 'd':
+            if (xb_opt_double("control", "--duration", optarg, 0, 1e7, &duration))
+                return 1;
+            break;
         case 'u': url = optarg; break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "control_cmd.h"
+#include "xb_opt.h"
 
 int script_parse_step(int argc, char **argv, double seconds, script_step_t *st, char *err, size_t errlen)
 {
@@ -52,16 +53,16 @@ int script_load(const char *path, script_t *s, char *err, size_t errlen)
     s->n = 0;
     while (rc == 0 && fgets(line, sizeof line, f)) {
         lineno++;
-        char *hash = strchr(line, '#'), *words[SCRIPT_MAX_WORDS + 1], *end;
+        char *hash = strchr(line, '#'), *words[SCRIPT_MAX_WORDS + 1];
         if (hash)
             *hash = 0;
         int n = split_words(line, words, SCRIPT_MAX_WORDS + 1);
         if (n == 0)
             continue;
-        double secs = strtod(words[0], &end);
+        double secs = 0;
         if (n > SCRIPT_MAX_WORDS)
             snprintf(why, sizeof why, "too many words"), rc = -1;
-        else if (*end || secs <= 0 || n < 2)
+        else if (xb_parse_double(words[0], 1e-6, 1e7, &secs) || n < 2)
             snprintf(why, sizeof why, "expected SECONDS COMMAND ..."), rc = -1;
         else if (s->n >= SCRIPT_MAX_STEPS)
             snprintf(why, sizeof why, "more than %d steps", SCRIPT_MAX_STEPS), rc = -1;

@@ -3,6 +3,10 @@
 #include <libconfig.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
+
+#include "xb_cfg.h"
+#include "xb_params.h"
 
 static const char *const team_names[RADIO_TEAMS] = {"YELLOW", "BLUE"};
 
@@ -26,6 +30,7 @@ void radio_config_defaults(radio_config_t *c)
     c->aux_refresh = 1.0;
     c->keepalive = 0.1;
     c->polls_per_cycle = 1;
+    radio_limits_none(&c->limits);
 }
 
 const radio_owner_t *radio_owner_find(const radio_config_t *c, const char *channel)
@@ -140,15 +145,55 @@ static int read_timing(const config_t *cfg, radio_config_t *c, const char *path,
         return -1;
     if (config_lookup_bool(cfg, "radio.ack_all", &ack_all) == CONFIG_TRUE)
         c->ack_all = ack_all != 0;
-    c->ack_retries = (int)retries;
-    c->polls_per_cycle = (int)polls;
-    if (!(c->cycle >= 0.001 && c->cycle <= 1.0) || !(c->command_timeout > c->cycle) || !(c->ack_timeout > 0) ||
-        c->ack_retries < 0 || c->polls_per_cycle < 0 || c->polls_per_cycle > 4 || !(c->aux_refresh > 0) ||
-        !(c->keepalive > 0)) {
-        snprintf(err, errlen, "%s: radio timing out of range (need 1 ms <= cycle <= 1 s < ..., "
-                 "command_timeout > cycle, polls_per_cycle 0..4, positive times)", path);
+    if (!(retries >= 0 && retries <= 10 && retries == (int)retries && polls >= 0 && polls <= 4 &&
+          polls == (int)polls)) {
+        snprintf(err, errlen, "%s: radio.ack_retries (0..10) and radio.polls_per_cycle (0..4) want whole numbers",
+                 path);
         return -1;
     }
+    c->ack_retries = (int)retries;
+    c->polls_per_cycle = (int)polls;
+    int ack_all_type = config_lookup(cfg, "radio.ack_all") ? config_setting_type(config_lookup(cfg, "radio.ack_all"))
+                                                            : CONFIG_TYPE_BOOL;
+    if (ack_all_type != CONFIG_TYPE_BOOL) {
+        snprintf(err, errlen, "%s: setting 'radio.ack_all' is not true or false", path);
+        return -1;
+    }
+    /* A robot keeps its last command until command_timeout: a long one would
+     * let a dead agent's robot drive on, hence the upper bounds. */
+    if (!(c->cycle >= 0.001 && c->cycle <= 1.0) || !(c->command_timeout > c->cycle && c->command_timeout <= 1.0) ||
+        !(c->ack_timeout > 0 && c->ack_timeout <= 1.0) || !(c->aux_refresh > 0 && c->aux_refresh <= 60) ||
+        !(c->keepalive > 0 && c->keepalive <= 1.0)) {
+        snprintf(err, errlen, "%s: radio timing out of range (need 1 ms <= cycle <= 1 s, cycle < command_timeout "
+                 "<= 1 s, 0 < ack_timeout <= 1 s, ack_retries 0..10, polls_per_cycle 0..4, 0 < aux_refresh <= 60 s, "
+                 "0 < keepalive <= 1 s)", path);
+        return -1;
+    }
+    return 0;
+}
+
+static const char *const known_settings[] = {
+    "radio", "radio.cycle", "radio.command_timeout", "radio.ack_timeout", "radio.ack_retries", "radio.aux_refresh",
+    "radio.keepalive", "radio.polls_per_cycle", "radio.ack_all", "radio.robot_config", "radio.channels",
+    "radio.channels.[].channel", "radio.channels.[].team", "radio.channels.[].ids", NULL};
+
+/* The robot file: beside the radio config, else in the config directory. */
+static int read_limits(const config_t *cfg, radio_config_t *c, const char *path, char *err, size_t errlen)
+{
+    const char *name = "robot-lukas.cfg";
+    config_lookup_string(cfg, "radio.robot_config", &name);
+    char file[1024];
+    const char *slash = strrchr(path, '/');
+    if (name[0] == '/')
+        snprintf(file, sizeof file, "%s", name);
+    else
+        snprintf(file, sizeof file, "%.*s/%s", slash ? (int)(slash - path) : 1, slash ? path : ".", name);
+    if (name[0] != '/' && access(file, R_OK) != 0)
+        snprintf(file, sizeof file, "%s/%s", xb_config_dir(), name);
+    xb_robot_params_t robot;
+    if (xb_load_robot_params(file, &robot, err, errlen))
+        return -1;
+    radio_limits_from_robot(&robot, &c->limits);
     return 0;
 }
 
@@ -163,7 +208,9 @@ int radio_config_load(const char *path, radio_config_t *c, char *err, size_t err
             snprintf(err, errlen, "%s: cannot read file", path);
         else
             snprintf(err, errlen, "%s:%d: %s", path, config_error_line(&cfg), config_error_text(&cfg));
-    } else if (!read_timing(&cfg, c, path, err, errlen) && !read_channels(&cfg, c, path, err, errlen)) {
+    } else if (!xb_cfg_check_known(&cfg, path, known_settings, err, errlen) &&
+               !read_timing(&cfg, c, path, err, errlen) && !read_channels(&cfg, c, path, err, errlen) &&
+               !read_limits(&cfg, c, path, err, errlen)) {
         rc = 0;
     }
     config_destroy(&cfg);

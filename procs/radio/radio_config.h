@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "radio_limits.h"
+
 #define RADIO_MAX_CHANNELS 16
 #define RADIO_TEAMS 2
 #define RADIO_ROBOTS 32 /* team (0 yellow, 1 blue) * 16 + id */
@@ -30,14 +32,18 @@ typedef struct {
     bool ack_all;           /* ask for an ACK on every command, also velocity-type ones */
     radio_owner_t owners[RADIO_MAX_CHANNELS];
     int num_owners;
+    radio_limits_t limits;  /* from radio.robot_config (default robot-lukas.cfg): commands are clamped to them */
 } radio_config_t;
 
 /* Parses "YELLOW"/"BLUE"; -1 otherwise. */
 int radio_team_from_name(const char *name);
 const char *radio_team_name(int team);
 
-/* Fills defaults, then reads path.  Returns 0, or -1 with a one-line reason
- * naming the file and setting in err. */
+/* Fills defaults, then reads path and the robot file it names
+ * (radio.robot_config, beside path or in xb_config_dir(); default
+ * robot-lukas.cfg).  An unknown setting, a non-number or a value out of range
+ * is an error.  Returns 0, or -1 with a one-line reason naming the file and
+ * setting in err. */
 int radio_config_load(const char *path, radio_config_t *c, char *err, size_t errlen);
 void radio_config_defaults(radio_config_t *c);
 

@@ -1,5 +1,7 @@
 #include "radio_core.h"
 
+#define XB_ROBOT_CMD_MAX_TRACK 16 /* num_track [max 16] of robot_command_t */
+
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -35,6 +37,20 @@ static int refuse_all(radio_core_t *c, const char *channel, const xb_robot_cmd_t
     return m->num_commands;
 }
 
+/* The command with its values clamped to the robot's limits (the message
+ * itself stays as received); true if anything changed. */
+static bool clamp_copy(const radio_core_t *c, const xb_robot_command_t *cmd, xb_robot_command_t *out,
+                       xb_track_element_t track[XB_ROBOT_CMD_MAX_TRACK])
+{
+    *out = *cmd;
+    int n = cmd->num_track < XB_ROBOT_CMD_MAX_TRACK ? cmd->num_track : XB_ROBOT_CMD_MAX_TRACK;
+    if (n > 0)
+        memcpy(track, cmd->track, sizeof *track * (size_t)n);
+    out->track = track;
+    out->num_track = n;
+    return radio_limits_clamp(&c->cfg->limits, out) > 0;
+}
+
 int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd_t *m, int64_t now)
 {
     const radio_owner_t *o = radio_owner_find(c->cfg, channel);
@@ -52,6 +68,14 @@ int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd
                               radio_team_name(o->team), cmd->id);
             continue;
         }
+        xb_robot_command_t lim;
+        xb_track_element_t track[XB_ROBOT_CMD_MAX_TRACK];
+        if (clamp_copy(c, cmd, &lim, track)) {
+            c->st.clamped++;
+            radio_core_report(c, 0, "%s (agent '%s'): %s robot %d: values beyond the robot's limits, clamped", channel,
+                              m->source, radio_team_name(o->team), cmd->id);
+        }
+        cmd = &lim;
         radio_want_t w;
         const char *why = "";
         int rc = radio_map_command(cmd, xb_robot_addr(o->team, cmd->id), &w, &why);

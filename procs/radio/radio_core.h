@@ -27,6 +27,7 @@ typedef struct {
     int64_t resent;             /* one-shot emissions after the first */
     int64_t refused;            /* commands refused by the ownership table */
     int64_t invalid;            /* commands with values the wire cannot hold */
+    int64_t clamped;            /* commands with values beyond the robot's limits, clamped (radio_limits.h) */
     int64_t timeouts;           /* robots stopped because their agent went quiet */
     int64_t polls, status_out, replies, replies_bad, unexpected, deferred;
     int64_t path_restarts;      /* paths resent because the firmware watchdog had stopped them */
@@ -50,7 +51,8 @@ typedef struct {
 
 void radio_core_init(radio_core_t *c, const radio_config_t *cfg, radio_report_fn report, void *ctx);
 
-/* One robot_cmd_t received on channel at now.  Returns the commands refused
+/* One robot_cmd_t received on channel at now.  Values beyond the robot's
+ * limits (cfg->limits) are clamped and counted; returns the commands refused
  * (ownership or values), each reported. */
 int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd_t *m, int64_t now);
 

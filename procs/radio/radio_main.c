@@ -11,6 +11,7 @@
 #include "radio_link.h"
 #include "xb_params.h"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 #include "xb_radio_packet_t.h"
 
@@ -192,21 +193,27 @@ static int parse_opts(int argc, char **argv, radio_opts_t *o)
     while ((c = getopt_long(argc, argv, "", longopts, NULL)) != -1) {
         switch (c) {
         case 's': o->serial = optarg; break;
-        case 'b': o->baud = atoi(optarg); break;
+        case 'b':
+            if (xb_opt_int("radio", "--baud", optarg, 1, 4000000, &o->baud))
+                return 1;
+            break;
         case 'S': o->sim = true; break;
         case 't': o->tty_raw = optarg; break;
         case 'c': o->config = optarg; break;
         case 'l': o->lcm_url = optarg; break;
-        case 'e': o->stats_every = atof(optarg); break;
+        case 'e':
+            if (xb_opt_double("radio", "--stats-every", optarg, 0, 86400, &o->stats_every))
+                return 1;
+            break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
     }
     int backends = (o->serial != NULL) + (o->tty_raw != NULL) + o->sim;
     if (optind != argc || backends != 1 || o->baud <= 0) {
         fprintf(stderr, "radio: give exactly one of --serial PORT, --sim, --tty-raw PATH (and a positive --baud)\n");
         usage(stderr);
-        return -1;
+        return 2;
     }
     return 0;
 }
@@ -244,8 +251,9 @@ static int setup(radio_app_t *a, const radio_opts_t *o)
 int main(int argc, char **argv)
 {
     radio_opts_t o;
-    if (parse_opts(argc, argv, &o))
-        return 2;
+    int bad = parse_opts(argc, argv, &o);
+    if (bad)
+        return bad;
     static radio_app_t app;
     if (setup(&app, &o))
         return 1;

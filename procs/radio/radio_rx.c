@@ -139,6 +139,7 @@ void radio_stats_format(const radio_stats_t *s, char *buf, size_t len)
     at = put(buf, len, at, "resent", s->resent);
     at = put(buf, len, at, "refused", s->refused);
     at = put(buf, len, at, "invalid", s->invalid);
+    at = put(buf, len, at, "clamped", s->clamped);
     at = put(buf, len, at, "timeouts", s->timeouts);
     at = put(buf, len, at, "polls", s->polls);
     at = put(buf, len, at, "status", s->status_out);

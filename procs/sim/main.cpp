@@ -7,6 +7,7 @@
 #include <getopt.h>
 
 #include <chrono>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -15,6 +16,7 @@
 
 extern "C" {
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 #include "xb_radio_packet_t.h"
 }
@@ -64,34 +66,30 @@ int parse(int argc, char **argv, Options *o)
         {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
         {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
     int c;
-    char *end;
+    long seed = 1, epoch = 0;
     while ((c = getopt_long(argc, argv, "", opts, nullptr)) != -1) {
+        int bad = 0;
         switch (c) {
         case CONFIG: o->scenario = optarg; break;
-        case SPEED: o->speed = strtod(optarg, &end); break;
-        case DURATION: o->duration = strtod(optarg, &end); break;
-        case SEED: o->seed = strtoull(optarg, &end, 10); break;
-        case EPOCH: o->epoch = strtoll(optarg, &end, 10); o->have_epoch = true; break;
-        case TRUTH: o->truth_rate = strtod(optarg, &end); break;
-        case RENDER: o->render = true; continue;
-        case DETECTIONS: o->detections = true; continue;
-        case CAMERA: o->camera_in = optarg; continue;
-        case CAMERA_OUT: o->camera_out = optarg; continue;
-        case URL: o->lcm_url = optarg; continue;
+        case SPEED: bad = xb_opt_double("sim", "--speed", optarg, 0, 1e6, &o->speed); break;
+        case DURATION: bad = xb_opt_double("sim", "--duration", optarg, 0, 1e9, &o->duration); break;
+        case SEED: bad = xb_opt_long("sim", "--seed", optarg, 0, LONG_MAX, &seed); o->seed = (uint64_t)seed; break;
+        case EPOCH: bad = xb_opt_long("sim", "--epoch", optarg, 0, LONG_MAX, &epoch); o->epoch = epoch; o->have_epoch = true; break;
+        case TRUTH: bad = xb_opt_double("sim", "--truth-rate", optarg, 0.001, 1e6, &o->truth_rate); break;
+        case RENDER: o->render = true; break;
+        case DETECTIONS: o->detections = true; break;
+        case CAMERA: o->camera_in = optarg; break;
+        case CAMERA_OUT: o->camera_out = optarg; break;
+        case URL: o->lcm_url = optarg; break;
         case HELP: usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
-        if (c != CONFIG && (*end || end == optarg)) {
-            const struct option *op = opts;
-            while (op->val != c)
-                op++;
-            fprintf(stderr, "sim: bad number '%s' for option --%s\n", optarg, op->name);
-            return -1;
-        }
+        if (bad)
+            return 1;
     }
-    if (o->speed < 0 || o->duration < 0 || o->truth_rate <= 0) {
-        fprintf(stderr, "sim: --speed and --duration must be >= 0, --truth-rate > 0\n");
-        return -1;
+    if (optind < argc) {
+        fprintf(stderr, "sim: unexpected argument '%s' (options are --name VALUE; see --help)\n", argv[optind]);
+        return 1;
     }
     return 0;
 }
@@ -189,8 +187,8 @@ void on_tick(void *ctx, int64_t)
 int main(int argc, char **argv)
 {
     App a;
-    if (parse(argc, argv, &a.opt))
-        return 2;
+    if (int bad = parse(argc, argv, &a.opt))
+        return bad;
     Scenario sc;
     std::string err;
     if (load_scenario(a.opt.scenario, &sc, &err)) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "xb_cfg.h"
+
 namespace sim {
 
 namespace {
@@ -128,6 +130,17 @@ void read_options(Reader &r, const config_setting_t *sc, Scenario *out)
         optional(r, bm, key, v);
 }
 
+// Every setting a scenario may hold: anything else is a typo, not a default.
+const char *const kKnown[] = {
+    "scenario.robot_config", "scenario.field_config",
+    "scenario.robots.[].team", "scenario.robots.[].id", "scenario.robots.[].x", "scenario.robots.[].y",
+    "scenario.robots.[].phi", "scenario.robots.[].drive",
+    "scenario.ball.x", "scenario.ball.y", "scenario.ball.vx", "scenario.ball.vy",
+    "scenario.camera.fps", "scenario.camera.latency", "scenario.camera.sigma_xy", "scenario.camera.sigma_phi",
+    "scenario.camera.dropout", "scenario.camera.ball_dropout", "scenario.camera.misread",
+    "scenario.ball_model.mu_slide", "scenario.ball_model.mu_roll", "scenario.ball_model.restitution_wall",
+    "scenario.ball_model.restitution_robot", "scenario.ball_model.restitution_goal", nullptr};
+
 }  // namespace
 
 int load_scenario(const std::string &path, Scenario *out, std::string *err)
@@ -143,6 +156,11 @@ int load_scenario(const std::string &path, Scenario *out, std::string *err)
     }
     *out = Scenario();
     Reader r{path, err};
+    char known_err[512];
+    if (xb_cfg_check_known(&cfg, path.c_str(), kKnown, known_err, sizeof known_err)) {
+        *err = known_err;  // names the file and line itself
+        r.failed = true;
+    }
     const config_setting_t *sc = config_lookup(&cfg, "scenario");
     const char *robot = nullptr, *field = nullptr;
     if (!sc || config_setting_lookup_string(sc, "robot_config", &robot) != CONFIG_TRUE ||

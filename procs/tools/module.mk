@@ -4,9 +4,9 @@ $(BUILD)/bin/xb-cfg2h: $(BUILD)/obj/procs/tools/xb-cfg2h.o $(XB_LIBS)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-cfg2h
 
-$(BUILD)/lcm-dump.jar: procs/tools/lcm-dump/LcmDump.java $(BUILD)/xbtypes.jar
+$(BUILD)/lcm-dump.jar: procs/tools/lcm-dump/LcmDump.java procs/tools/lcm-dump/CheckedLog.java $(BUILD)/xbtypes.jar
 	@mkdir -p $(BUILD)/lcm-dump-classes
-	javac -nowarn -d $(BUILD)/lcm-dump-classes -cp /usr/share/java/lcm.jar:$(BUILD)/xbtypes.jar $<
+	javac -nowarn -d $(BUILD)/lcm-dump-classes -cp /usr/share/java/lcm.jar:$(BUILD)/xbtypes.jar $(filter %.java,$^)
 	jar cf $@ -C $(BUILD)/lcm-dump-classes .
 $(BUILD)/bin/lcm-dump: procs/tools/lcm-dump/lcm-dump.sh $(BUILD)/lcm-dump.jar
 	@mkdir -p $(@D)
@@ -24,3 +24,9 @@ $(BUILD)/bin/xb-monitor: $(BUILD)/obj/procs/tools/xb-monitor.o $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-monitor
+
+# Plays a log onto LCM through the checked reader (scripts/replay, launch's replay profile).
+$(BUILD)/bin/xb-logplay: $(BUILD)/obj/procs/tools/xb-logplay.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-logplay

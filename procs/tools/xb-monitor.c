@@ -12,6 +12,7 @@
 
 #include "xb_objects_t.h"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 #include "xb_proc_status_t.h"
 
@@ -109,9 +110,10 @@ int main(int argc, char **argv)
                                          {"once", no_argument, 0, 'o'}, {"help", no_argument, 0, 'h'}, {0}};
     int o;
     while ((o = getopt_long(argc, argv, "", opts, NULL)) != -1) {
-        if (o == 'e')
-            m.expect = atoi(optarg);
-        else if (o == 'u')
+        if (o == 'e') {
+            if (xb_opt_int("xb-monitor", "--expect", optarg, 0, MAX_PROCS, &m.expect))
+                return 1;
+        } else if (o == 'u')
             url = optarg;
         else if (o == 'o')
             m.once = 1;

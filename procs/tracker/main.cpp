@@ -14,6 +14,7 @@
 #include "tracker_io.h"
 #include "xb_msg.hpp"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 
 namespace {
@@ -60,7 +61,7 @@ struct App {
         std::string problem;
         if (!a->decode(data, len, chan, &c))
             return;
-        if (!a->tracker->add_commands(c, &problem))
+        if (!xbt::command_channel_ok(chan, c, &problem) || !a->tracker->add_commands(c, &problem))
             xb_proc_bad_input(&a->proc, "%s: %s", chan, problem.c_str());
     }
 };
@@ -76,7 +77,11 @@ void usage(FILE *f)
             "  --lcm-url URL    LCM provider (default: LCM_DEFAULT_URL)\n"
             "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
             "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
-            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM\n"
+            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  A damaged\n"
+            "                   log is read to its end; exit status 3 when events were lost\n"
+            "  --max-skew S     reject messages whose utime is more than S seconds from the clock\n"
+            "                   (live: the set's clock, default $XB_MAX_SKEW; replay: the log's CLOCK\n"
+            "                   or event times, default 2 s on a CLOCK, else off); 0 = off\n"
             "  --help           this text\n");
 }
 
@@ -89,10 +94,12 @@ int main(int argc, char **argv)
                                          {"wall-clock", no_argument, nullptr, 'w'},
                                          {"replay", required_argument, nullptr, 'r'},
                                          {"out", required_argument, nullptr, 'o'},
+                                         {"max-skew", required_argument, nullptr, 's'},
                                          {"help", no_argument, nullptr, 'h'},
                                          {nullptr, 0, nullptr, 0}};
     const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
+    double max_skew = -1;
     for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
         switch (c) {
         case 'c': config_path = optarg; break;
@@ -100,6 +107,10 @@ int main(int argc, char **argv)
         case 'w': wall = true; break;
         case 'r': replay_in = optarg; break;
         case 'o': replay_out = optarg; break;
+        case 's':
+            if (xb_opt_double("tracker", "--max-skew", optarg, 0, 1e9, &max_skew))
+                return 1;
+            break;
         case 'h': usage(stdout); return 0;
         default: usage(stderr); return 2;
         }
@@ -120,17 +131,25 @@ int main(int argc, char **argv)
             return 2;
         }
         xbt::ReplayCounts n;
-        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err) != 0) {
+        xbt::ReplayOptions ro;
+        if (max_skew >= 0)
+            ro.max_skew_us = (int64_t)(max_skew * 1e6);
+        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err, ro) != 0) {
             fprintf(stderr, "tracker: %s\n", err.c_str());
             return 1;
         }
-        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad\n", n.detections,
-               n.commands, n.objects, n.paths, n.bad);
-        return 0;
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad (%ld off the clock)\n",
+               n.detections, n.commands, n.objects, n.paths, n.bad, n.skewed);
+        printf("tracker: log %s: %s\n", replay_in, n.log_summary.c_str());
+        if (n.lost)
+            fprintf(stderr, "tracker: %s: events lost to damage (%s)\n", replay_in, n.log_summary.c_str());
+        return n.lost ? 3 : 0;
     }
     App app{};
     if (xb_proc_init(&app.proc, "tracker", url) != 0)
         return 1;
+    if (max_skew >= 0)
+        app.proc.max_skew_us = (int64_t)(max_skew * 1e6);
     xbt::Tracker tracker(cfg);
     app.tracker = &tracker;
     app.wall_clock = wall;

@@ -57,6 +57,7 @@ Config tracker_config_defaults()
     c.actuation_latency = 0.0;
     c.latency_bound = 0.05;
     c.max_lag = 0.1;
+    c.max_jump = 1.0;
     c.cameras = 1;
     c.frame_tolerance = 0.005;
     c.paths_every = 5;
@@ -118,6 +119,7 @@ std::vector<Entry> entries(Config *c)
         {"ball", "lost_timeout", &b.lost_timeout, nullptr},
         {"", "actuation_latency", &c->actuation_latency, nullptr},
         {"", "max_lag", &c->max_lag, nullptr},
+        {"", "max_jump", &c->max_jump, nullptr},
         {"", "latency_bound", &c->latency_bound, nullptr},
         {"", "cameras", nullptr, &c->cameras},
         {"", "frame_tolerance", &c->frame_tolerance, nullptr},
@@ -160,9 +162,9 @@ bool check(const Config &c, std::string *err)
 {
     if (c.cameras < 1 || c.paths_every < 1 || c.path_points < 2 || c.path_spacing <= 0 ||
         c.robot.pos_sigma <= 0 || c.robot.phi_sigma <= 0 || c.ball.pos_sigma <= 0 ||
-        c.robot.cmd_tau <= 0 || c.robot.cmd_accel <= 0 || c.robot.cmd_alpha <= 0 || c.latency_bound < 0 || c.robot.confirm_frames < 1 || c.robot.reinit_frames < 1) {
+        c.robot.cmd_tau <= 0 || c.robot.cmd_accel <= 0 || c.robot.cmd_alpha <= 0 || c.latency_bound < 0 || !(c.max_jump > c.max_lag) || c.robot.confirm_frames < 1 || c.robot.reinit_frames < 1) {
         *err = "cameras, paths_every, confirm_frames, reinit_frames must be >= 1, path_points >= 2, "
-               "sigmas, path_spacing, cmd_tau, cmd_accel, cmd_alpha > 0, latency_bound >= 0";
+               "sigmas, path_spacing, cmd_tau, cmd_accel, cmd_alpha > 0, latency_bound >= 0, max_jump > max_lag";
         return false;
     }
     return true;

@@ -57,6 +57,7 @@ struct Config {
     BallConfig ball;
     double actuation_latency; // s added to the publication time for the prediction
     double max_lag;           // a frame older than the track by more is dropped, s
+    double max_jump;          // frame times (or clock offsets) jumping further are held until confirmed, s
     double latency_bound;     // (utime - frame_utime) beyond this for every recent frame is a clock offset, s
     int cameras;              // DETECTIONS messages (cameras) that make one frame
     double frame_tolerance;   // frame times closer than this are the same frame, s

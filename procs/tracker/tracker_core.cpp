@@ -9,6 +9,9 @@ Tracker::Tracker(const Config &cfg) : cfg_(cfg) {}
 
 static int64_t us(double s) { return (int64_t)std::llround(s * 1e6); }
 
+/* Commanded velocities beyond these are faults, whatever the robot (m/s, rad/s). */
+constexpr double kMaxCommandSpeed = 10.0, kMaxCommandOmega = 60.0;
+
 /* Times in (0, 2^62) us (146 000 years): any difference of two fits int64. */
 static bool sane_time(int64_t t) { return t > 0 && t < (int64_t(1) << 62); }
 
@@ -37,6 +40,49 @@ void Tracker::begin_frame(int64_t frame_t, int camera)
     }
 }
 
+/* Everything but the counters and the output sequence numbers: after a
+ * confirmed jump of the frame times no track, command or ball time fits. */
+void Tracker::restart_world()
+{
+    for (auto &team : robots_)
+        for (RobotTrack &tr : team)
+            tr = RobotTrack();
+    for (auto &team : cmds_)
+        for (TimedCommand &c : team)
+            c = TimedCommand();
+    clock_ = ClockOffset();
+    ball_ = BallTrack();
+    frame_t_ = 0;
+    cams_in_frame_ = 0;
+    cam_mask_ = 0;
+    published_ = true;
+    stats_.time_restarts++;
+}
+
+/* time_guard.h: a frame time (or clock offset) that jumps is not adopted
+ * until a second frame confirms it; a confirmed jump restarts the model. */
+bool Tracker::times_sane(const xb::detections_t &d, std::vector<std::string> *problems)
+{
+    const int64_t jump = us(cfg_.max_jump);
+    TimeVerdict frame = time_guard_check(&frame_guard_, d.frame_utime, jump);
+    TimeVerdict offset = time_guard_check(&offset_guard_, d.utime - d.frame_utime, jump);
+    if (frame == TimeVerdict::HOLD || offset == TimeVerdict::HOLD) {
+        stats_.held_times++;
+        problems->push_back("camera " + std::to_string(d.camera_id) + ": frame_utime " +
+                            std::to_string(d.frame_utime) + " / utime " + std::to_string(d.utime) +
+                            " jump beyond max_jump from the frames before; held until a second frame confirms it");
+        return false;
+    }
+    if (frame == TimeVerdict::JUMP) {
+        problems->push_back("camera " + std::to_string(d.camera_id) + ": frame times jumped by " +
+                            std::to_string((d.frame_utime - frame_t_) / 1000) + " ms, confirmed: tracks restarted");
+        restart_world();
+    } else if (offset == TimeVerdict::JUMP) {
+        clock_ = ClockOffset(); // the camera's clock was stepped: learn its offset again
+    }
+    return true;
+}
+
 void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string> *problems)
 {
     if (!sane_time(d.frame_utime) || !sane_time(d.utime)) {
@@ -45,6 +91,8 @@ void Tracker::add_detections(const xb::detections_t &d, std::vector<std::string>
                             std::to_string(d.frame_utime) + " / utime " + std::to_string(d.utime) + " not a time");
         return;
     }
+    if (!times_sane(d, problems))
+        return;
     if (frame_t_ != 0 && d.frame_utime < frame_t_ - us(cfg_.max_lag)) {
         stats_.late_frames++;
         problems->push_back("camera " + std::to_string(d.camera_id) + ": frame " +
@@ -129,8 +177,10 @@ bool Tracker::add_commands(const xb::robot_cmd_t &cmd, std::string *problem)
         }
         TimedCommand &tc = cmds_[cmd.team][c.id];
         if (c.level == xb::robot_command_t::LEVEL_BODY_VELOCITY) {
-            if (!std::isfinite(c.vx) || !std::isfinite(c.vy) || !std::isfinite(c.omega)) {
-                *problem = "COMMANDS: non-finite body velocity";
+            /* a hint, not a fact: beyond what any robot can do it is a fault */
+            if (!std::isfinite(c.vx) || !std::isfinite(c.vy) || !std::isfinite(c.omega) ||
+                std::hypot(c.vx, c.vy) > kMaxCommandSpeed || std::fabs(c.omega) > kMaxCommandOmega) {
+                *problem = "COMMANDS: robot " + std::to_string(c.id) + ": body velocity out of range";
                 return false;
             }
             tc = {true, cmd.utime, c.vx, c.vy, c.omega};

@@ -20,6 +20,7 @@
 #include "clock_offset.h"
 #include "path_buffer.h"
 #include "robot_filter.h"
+#include "time_guard.h"
 #include "tracker_config.h"
 #include "xb/detections_t.hpp"
 #include "xb/objects_t.hpp"
@@ -59,6 +60,8 @@ struct TrackerStats {
     int64_t gate_rejects = 0;     // detections too far from the track of their id
     int64_t reinits = 0;          // tracks moved after reinit_frames gate misses
     int64_t late_frames = 0;      // frames older than max_lag
+    int64_t held_times = 0;       // frames whose time jumped beyond max_jump, held until confirmed (time_guard.h)
+    int64_t time_restarts = 0;    // confirmed jumps: the world model started again
     int64_t created = 0, dropped = 0, kicks = 0;
 };
 
@@ -99,6 +102,7 @@ private:
     BallTrack ball_;
     TrackerStats stats_;
     int64_t frame_t_ = 0;        // capture time of the current frame group
+    TimeGuard frame_guard_, offset_guard_; // frame_utime and utime - frame_utime
     int cams_in_frame_ = 0;
     uint32_t cam_mask_ = 0;
     bool published_ = true;
@@ -107,6 +111,8 @@ private:
     mutable int64_t seq_paths_ = 0;
 
     void begin_frame(int64_t frame_t, int camera);
+    bool times_sane(const xb::detections_t &d, std::vector<std::string> *problems);
+    void restart_world();
     void update_robots(const xb::detections_t &d, std::vector<std::string> *problems);
     void claim_id(AssocFrame &f, const std::vector<size_t> &group);
     void place_spare(AssocFrame &f, const AssocSpare &sp, std::vector<std::string> *problems);

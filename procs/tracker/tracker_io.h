@@ -26,6 +26,18 @@ bool decode_input(const void *data, int len, T *out, std::string *why)
     return xb::checked_decode(data, len, out, why);
 }
 
+/* COMMANDS_YELLOW commands yellow robots only, COMMANDS_BLUE blue ones: a
+ * message naming the other team is not taken as a hint (ownership is by
+ * channel; radio enforces the same). */
+inline bool command_channel_ok(const char *channel, const xb::robot_cmd_t &c, std::string *why)
+{
+    int team = strcmp(channel, "COMMANDS_YELLOW") == 0 ? 0 : strcmp(channel, "COMMANDS_BLUE") == 0 ? 1 : -1;
+    if (team >= 0 && c.team == team)
+        return true;
+    *why = std::string(channel) + ": team " + std::to_string(c.team) + " does not belong on this channel";
+    return false;
+}
+
 template <typename Out>
 void tracker_publish(Tracker *t, int64_t utime, Out &&out)
 {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "teach.hpp"
+#include "xb_opt.h"
 
 namespace {
 struct Options {
@@ -50,18 +51,28 @@ int parse(int argc, char **argv, Options &o)
         case 'l': o.labels.push_back(optarg); break;
         case 'o': o.lut = optarg; break;
         case 's': o.stats = optarg; break;
-        case 'b': o.bits = atoi(optarg); break;
-        case 't': o.threshold = atof(optarg); break;
+        case 'b':
+            if (xb_opt_int("teach-colors", "--bits", optarg, XBV_LUT_MIN_BITS, XBV_LUT_MAX_BITS, &o.bits))
+                return 1;
+            break;
+        case 't':
+            if (xb_opt_double("teach-colors", "--threshold", optarg, 1e-6, 1e6, &o.threshold))
+                return 1;
+            break;
         case 'd': o.image_dir = optarg; break;
         case 'c': o.classified = optarg; break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
     }
-    if (o.labels.empty() || o.lut.empty() || o.bits < XBV_LUT_MIN_BITS || o.bits > XBV_LUT_MAX_BITS ||
-        !(o.threshold > 0)) {
+    if (optind < argc) {
+        fprintf(stderr, "teach-colors: unexpected argument '%s'\n", argv[optind]);
+        return 1;
+    }
+    if (o.labels.empty() || o.lut.empty()) {
+        fprintf(stderr, "teach-colors: need --labels FILE and --lut FILE\n");
         usage(stderr);
-        return -1;
+        return 2;
     }
     return 0;
 }
@@ -85,8 +96,8 @@ void write_classified(const std::string &path, const cv::Mat &rgb, const xbv_lut
 int main(int argc, char **argv)
 {
     Options o;
-    if (parse(argc, argv, o))
-        return 2;
+    if (int bad = parse(argc, argv, o))
+        return bad;
     xbv::Teacher teacher;
     cv::Mat first;
     for (const std::string &lf : o.labels) {

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +20,7 @@
 #include "capture_ring.hpp"
 #include "capture_source.hpp"
 #include "xb_frame_t.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 
 namespace {
@@ -62,19 +64,32 @@ int parse(int argc, char **argv, Options &o)
         case 'd': o.kind = xbv::CaptureSource::DEVICE, o.source = optarg, sources++; break;
         case 'v': o.kind = xbv::CaptureSource::VIDEO, o.source = optarg, sources++; break;
         case 'i': o.kind = xbv::CaptureSource::IMAGES, o.source = optarg, sources++; break;
-        case 'f': o.fps = atof(optarg); break;
+        case 'f':
+            if (xb_opt_double("vision-capture", "--fps", optarg, 0, 1000, &o.fps))
+                return 1;
+            break;
         case 'l': o.loop = true; break;
-        case 'n': o.count = atol(optarg); break;
-        case 'c': o.camera_id = atoi(optarg); break;
+        case 'n':
+            if (xb_opt_long("vision-capture", "--count", optarg, 0, LONG_MAX, &o.count))
+                return 1;
+            break;
+        case 'c':
+            if (xb_opt_int("vision-capture", "--camera-id", optarg, 0, 32767, &o.camera_id))
+                return 1;
+            break;
         case 'C': o.channel = optarg; break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
     }
-    if (sources != 1 || o.fps < 0 || o.count < 0) {
+    if (optind < argc) {
+        fprintf(stderr, "vision-capture: unexpected argument '%s'\n", argv[optind]);
+        return 1;
+    }
+    if (sources != 1) {
         usage(stderr);
-        return -1;
+        return 2;
     }
     return 0;
 }
@@ -183,8 +198,8 @@ void on_signal(void *ctx, int fd)
 int main(int argc, char **argv)
 {
     Capture c;
-    if (parse(argc, argv, c.opt))
-        return 2;
+    if (int bad = parse(argc, argv, c.opt))
+        return bad;
     std::string err;
     if (!c.src.open(c.opt.kind, c.opt.source, err)) {
         fprintf(stderr, "vision-capture: %s\n", err.c_str());

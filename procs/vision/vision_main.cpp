@@ -14,6 +14,7 @@
 #include "pipeline.hpp"
 #include "teach.hpp"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 
 namespace {
@@ -63,15 +64,22 @@ int parse(int argc, char **argv, Options &o)
         case SEG_CH: o.seg_ch = optarg; break;
         case DET_CH: o.det_ch = optarg; break;
         case NO_SEG: o.segments = false; break;
-        case CAMERA: o.camera_id = atoi(optarg); break;
+        case CAMERA:
+            if (xb_opt_int("vision", "--camera-id", optarg, 0, 32767, &o.camera_id))
+                return 1;
+            break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "vision: unexpected argument '%s'\n", argv[optind]);
+        return 1;
     }
     if (o.lut.empty() || o.calibration.empty()) {
         usage(stderr);
-        return -1;
+        return 2;
     }
     return 0;
 }
@@ -145,8 +153,8 @@ void on_frame(void *user, const char *, const void *m, int64_t)
 int main(int argc, char **argv)
 {
     Vision v;
-    if (parse(argc, argv, v.opt))
-        return 2;
+    if (int bad = parse(argc, argv, v.opt))
+        return bad;
     char err[256];
     xbv_lut_t lut;
     if (xbv_lut_load(&lut, v.opt.lut.c_str(), err, sizeof err)) {

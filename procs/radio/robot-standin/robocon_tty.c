@@ -16,6 +16,7 @@
 #include "radio_tty.h"
 #include "standin_lcm.h"
 #include "standin_robot.h"
+#include "xb_opt.h"
 
 #define MAX_ROBOTS 32
 #define STEP_US 1600
@@ -97,9 +98,15 @@ static int parse(int argc, char **argv, standin_t *s)
                 return -1;
             }
             break;
-        case 'b': s->baud = atoi(optarg); break;
+        case 'b':
+            if (xb_opt_int("robocon-tty", "--baud", optarg, 1, 4000000, &s->baud))
+                return -1;
+            break;
         case 'l': s->log_path = optarg; break;
-        case 'd': s->duration = atof(optarg); break;
+        case 'd':
+            if (xb_opt_double("robocon-tty", "--duration", optarg, 0, 1e9, &s->duration))
+                return -1;
+            break;
         case 'p': s->packets = true; break;
         case 'u': s->lcm_url = optarg; break;
         case 'h': usage(stdout); exit(0);

@@ -3,12 +3,15 @@
  *   {"channel": "...", "utime": <log timestamp, us>, "type": "xb.frame_t", "msg": {...}}
  *
  * Messages are decoded by fingerprint against every class of the project's
- * type jar (package xb), using LCM's own event-log reader and the generated
- * Java bindings, so every field of every type is printed without a line of
- * per-type code.  Arrays of byte and int8_t (both byte[] in Java) up to 4096 bytes print as hex strings, longer
+ * type jar (package xb) with the generated Java bindings, so every field of
+ * every type is printed without a line of per-type code.  Events are read
+ * with CheckedLog (the rules of lib/xb_logread.h): a damaged log is read to
+ * its end, and one line on stderr says how many events and bytes were lost
+ * (exit status 3).  A message the bindings cannot decode prints as an
+ * unknown event and is counted.  Arrays of byte and int8_t (both byte[] in Java) up to 4096 bytes print as hex strings, longer
  * ones as {"len", "hex_prefix"}; events of unknown type print channel, size
- * and a hex prefix.  Exit status 1 for a missing or unreadable log. */
-import java.io.EOFException;
+ * and a hex prefix.  Exit status 1 for a missing or unreadable log, 3 when
+ * events were lost to damage. */
 import java.io.File;
 import java.io.IOException;
 import java.io.PrintStream;
@@ -22,8 +25,6 @@ import java.util.Map;
 import java.util.jar.JarEntry;
 import java.util.jar.JarFile;
 import java.util.regex.Pattern;
-
-import lcm.logging.Log;
 
 public class LcmDump {
     static final int FULL_BYTES = 4096;
@@ -58,10 +59,19 @@ public class LcmDump {
         }
         Map<Long, Class<?>> types = loadTypes();
         PrintStream out = new PrintStream(new BufferedOutputStream(System.out, 1 << 16), false, "UTF-8");
-        int bad = dump(new Log(path, "r"), types, channel, out);
-        out.flush();
+        int bad;
+        boolean lost;
+        try (CheckedLog log = new CheckedLog(path)) {
+            bad = dump(log, types, channel, out);
+            out.flush();
+            lost = log.lost();
+            if (lost)
+                System.err.println("lcm-dump: " + path + ": " + log.summary());
+        }
         if (bad > 0)
             System.err.println("lcm-dump: " + bad + " events failed to decode");
+        if (lost)
+            System.exit(3);
     }
 
     static void usage(PrintStream s) {
@@ -71,15 +81,12 @@ public class LcmDump {
         s.println("  {\"channel\", \"utime\", \"size\", \"hex_prefix\"} for others.");
     }
 
-    static int dump(Log log, Map<Long, Class<?>> types, Pattern channel, PrintStream out) throws IOException {
+    static int dump(CheckedLog log, Map<Long, Class<?>> types, Pattern channel, PrintStream out) throws IOException {
         int bad = 0;
         while (true) {
-            Log.Event ev;
-            try {
-                ev = log.readNext();
-            } catch (EOFException e) {
+            CheckedLog.Event ev = log.next();
+            if (ev == null)
                 return bad;
-            }
             if (channel != null && !channel.matcher(ev.channel).matches())
                 continue;
             StringBuilder sb = new StringBuilder(256);
@@ -91,7 +98,8 @@ public class LcmDump {
             if (cls != null) {
                 try {
                     msg = cls.getConstructor(byte[].class).newInstance((Object) ev.data);
-                } catch (Exception e) {
+                } catch (Exception | OutOfMemoryError | StackOverflowError e) {
+                    /* LCM's Java decoders trust counts too: a huge one fails the allocation */
                     bad++;
                 }
             }

@@ -19,6 +19,9 @@ typedef struct {
     char *why;
     size_t why_len;
     bool finite; /* also every float and double must be finite */
+    xb_msg_visit_fn visit; /* xb_msg_visit: told of every field as it is passed */
+    void *visit_ctx;
+    const xb_msg_type_t *in; /* the struct whose field is being walked */
 } cursor_t;
 
 static int fail(cursor_t *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -93,6 +96,8 @@ static int walk_strings(cursor_t *c, const xb_msg_field_t *f, int64_t count)
         /* exactly one NUL, at the end: the C bindings' strings are C strings */
         if (memchr(c->b + c->pos + 4, 0, (size_t)n) != c->b + c->pos + 4 + n - 1)
             return fail(c, "%s: string at byte %lld does not end in its only NUL", f->name, (long long)c->pos);
+        if (c->visit)
+            c->visit(c->visit_ctx, c->in, f, c->pos, 1);
         c->pos += 4 + n;
     }
     return 0;
@@ -130,6 +135,8 @@ static int walk_field(cursor_t *c, const xb_msg_field_t *f, int64_t count, int64
         return fail(c, "%s: cut off at byte %lld", f->name, (long long)c->pos);
     if (c->finite && (f->kind == XB_F_F32 || f->kind == XB_F_F64) && check_finite(c, f, count) < 0)
         return -1;
+    if (c->visit && count > 0)
+        c->visit(c->visit_ctx, c->in, f, c->pos, count);
     if (count == 1 && f->fixed_count == 1 && f->kind != XB_F_F32 && f->kind != XB_F_F64)
         *int_value = be(c->b + c->pos, prim_size(f->kind));
     c->pos += n;
@@ -143,6 +150,7 @@ static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth)
     int64_t ints[MAX_FIELDS];
     for (int i = 0; i < t->num_fields; i++) {
         const xb_msg_field_t *f = &t->fields[i];
+        c->in = t;
         int64_t count;
         ints[i] = 0;
         if (field_count(c, f, ints, &count) < 0 || walk_field(c, f, count, &ints[i], depth) < 0) {
@@ -159,7 +167,7 @@ static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth)
 
 static int check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len, bool finite)
 {
-    cursor_t c = {buf, len, 0, why, why_len, finite};
+    cursor_t c = {buf, len, 0, why, why_len, finite, NULL, NULL, NULL};
     if (why && why_len)
         why[0] = 0;
     if (!buf || len < 8)
@@ -184,6 +192,14 @@ int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, si
 int xb_msg_check_values(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
 {
     return check(t, buf, len, why, why_len, true);
+}
+
+int xb_msg_visit(const xb_msg_type_t *t, const void *buf, int len, xb_msg_visit_fn fn, void *ctx)
+{
+    cursor_t c = {buf, len, 8, NULL, 0, false, fn, ctx, t};
+    if (xb_msg_check(t, buf, len, NULL, 0) < 0)
+        return -1;
+    return walk_struct(&c, t, 0);
 }
 
 int xb_msg_decode(const xb_msg_type_t *t, const void *buf, int len, void *out, char *why, size_t why_len)

@@ -70,6 +70,14 @@ int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, si
  * means NaN or an infinity; "robots.phi = inf at byte 120"): what the
  * harness's subscriptions check. */
 int xb_msg_check_values(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len);
+/* Tells fn of every field of a well-formed message as the walk passes it:
+ * the struct type it belongs to, the field, the byte offset and the element
+ * count (a string: at its length prefix, count 1).  For tools that take
+ * messages apart (the probe suite, test/robustness/).  0, or -1 if buf is
+ * not a well-formed message of type t. */
+typedef void (*xb_msg_visit_fn)(void *ctx, const xb_msg_type_t *in, const xb_msg_field_t *f, int64_t at,
+                                int64_t count);
+int xb_msg_visit(const xb_msg_type_t *t, const void *buf, int len, xb_msg_visit_fn fn, void *ctx);
 /* xb_msg_check, then the generated C decoder into out (t->c_size bytes).
  * On failure nothing is allocated.  Free a decoded message with xb_msg_free. */
 int xb_msg_decode(const xb_msg_type_t *t, const void *buf, int len, void *out, char *why, size_t why_len);

@@ -22,3 +22,4 @@ fuzzers: $(FUZZERS)
 
 # Whole-chain benchmarks (scripts, run inside scripts/netns-run by run-bench).
 BENCHES += test/bench/bench_chain_latency.sh
+include test/robustness/module.mk

@@ -68,6 +68,14 @@ int radio_core_commands(radio_core_t *c, const char *channel, const xb_robot_cmd
                               radio_team_name(o->team), cmd->id);
             continue;
         }
+        const char *absurd = radio_limits_absurd(cmd);
+        if (absurd) {
+            c->st.invalid++;
+            refused++;
+            radio_core_report(c, 1, "%s (agent '%s'): %s robot %d: %s out of any robot's range: refused", channel,
+                              m->source, radio_team_name(o->team), cmd->id, absurd);
+            continue;
+        }
         xb_robot_command_t lim;
         xb_track_element_t track[XB_ROBOT_CMD_MAX_TRACK];
         if (clamp_copy(c, cmd, &lim, track)) {

@@ -4,8 +4,39 @@
 #include <math.h>
 #include <string.h>
 
+#include "xb_sane.h"
+
 /* A local position target further than a Division B field's diagonal is no target. */
 #define RADIO_MAX_DISTANCE 11.0
+
+/* Volts, rad/s or radians at a wheel: far beyond the drive battery and the motors. */
+#define RADIO_ABSURD_WHEEL 1000.0
+
+static bool within(double v, double lim) { return fabs(v) <= lim; }
+
+const char *radio_limits_absurd(const xb_robot_command_t *c)
+{
+    for (int i = 0; i < 3; i++)
+        if (!within(c->wheel[i], RADIO_ABSURD_WHEEL))
+            return "wheel";
+    if (!within(c->vx, XB_SANE_MAX_SPEED) || !within(c->vy, XB_SANE_MAX_SPEED))
+        return "vx / vy";
+    if (!within(c->omega, XB_SANE_MAX_OMEGA))
+        return "omega";
+    if (!within(c->dx, 2 * XB_SANE_MAX_COORD) || !within(c->dy, 2 * XB_SANE_MAX_COORD) || !within(c->dphi, 100))
+        return "dx / dy / dphi";
+    if (!within(c->kick_speed, XB_SANE_MAX_SPEED))
+        return "kick_speed";
+    const xb_lissajous_t *l = &c->lissajous;
+    if (!within(l->amp_x, XB_SANE_MAX_COORD) || !within(l->amp_y, XB_SANE_MAX_COORD) ||
+        !within(l->rotation, XB_SANE_MAX_OMEGA))
+        return "lissajous";
+    for (int i = 0; i < c->num_track; i++)
+        if (!within(c->track[i].length, 2 * XB_SANE_MAX_COORD) || !within(c->track[i].speed, XB_SANE_MAX_SPEED) ||
+            !within(c->track[i].width, XB_SANE_MAX_COORD))
+            return "track element";
+    return NULL;
+}
 
 void radio_limits_none(radio_limits_t *l) { memset(l, 0, sizeof *l); }
 

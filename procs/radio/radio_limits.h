@@ -21,6 +21,11 @@ typedef struct {
 void radio_limits_none(radio_limits_t *l);
 void radio_limits_from_robot(const xb_robot_params_t *p, radio_limits_t *l);
 
+/* A value no robot could be meant to take (xb_sane.h: 15 m/s, 100 rad/s,
+ * 10 m, 1000 V or rad/s at a wheel): the command is refused and counted,
+ * not clamped.  The field's name, or NULL when every value is plausible. */
+const char *radio_limits_absurd(const xb_robot_command_t *c);
+
 /* Clamps the values c's level uses; returns how many were changed. */
 int radio_limits_clamp(const radio_limits_t *l, xb_robot_command_t *c);
 #endif

@@ -77,6 +77,7 @@ void feed(Tracker *tr, Writer *w, const xb_log_event_t *ev, ReplayCounts *c, con
             return bad(c, ev, "utime too far from the log's clock");
         }
         c->detections++;
+        tr->set_clock(clk.now);
         std::vector<std::string> problems;
         tracker_feed(tr, d, d.utime, &problems, [&](const char *channel, const auto &msg) {
             w->ok = w->ok && log_write(w->log, &w->n, channel, msg);

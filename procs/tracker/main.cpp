@@ -44,6 +44,7 @@ struct App {
             return;
         std::vector<std::string> problems;
         int64_t now = a->wall_clock ? xb_now_utime() : d.utime;
+        a->tracker->set_clock(xb_proc_now(&a->proc));
         xbt::tracker_feed(a->tracker, d, now, &problems, [a](const char *channel, const auto &msg) {
             std::vector<uint8_t> buf(msg.getEncodedSize());
             msg.encode(buf.data(), 0, (int)buf.size());

@@ -5,6 +5,7 @@
 
 #include "geom.h"
 #include "tracker_core.h"
+#include "xb_sane.h"
 
 namespace xbt {
 
@@ -40,8 +41,7 @@ int id_bits(int markers) { return __builtin_popcount(markers & 0xF); }
 /* Checks one entry and turns it into a measurement; false = malformed. */
 bool make_det(const xb::robot_detection_t &r, const RobotConfig &c, Det *out, std::string *why)
 {
-    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.phi) || !std::isfinite(r.confidence) ||
-        std::fabs(r.x) > 50 || std::fabs(r.y) > 50) {
+    if (!std::isfinite(r.phi) || !std::isfinite(r.confidence) || !xb_sane_position(r.x, r.y)) {
         *why = "non-finite or out-of-range robot position";
         return false;
     }
@@ -49,7 +49,12 @@ bool make_det(const xb::robot_detection_t &r, const RobotConfig &c, Det *out, st
         *why = "robot team " + std::to_string(r.team) + " is neither 0 nor 1";
         return false;
     }
-    bool id_ok = r.id >= 0 && r.id < kIds;
+    /* vision always reads an id 0..15 and says in markers_seen how sure it is */
+    if (r.id < 0 || r.id >= kIds) {
+        *why = "robot id " + std::to_string(r.id) + " out of range";
+        return false;
+    }
+    bool id_ok = true;
     out->team = r.team;
     out->id = id_ok ? r.id : -1;
     out->trusted = id_ok && (r.markers_seen & 0xF) == 0xF && !r.reconstructed;

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "xb_sane.h"
+
 namespace xbt {
 
 Tracker::Tracker(const Config &cfg) : cfg_(cfg) {}
@@ -64,13 +66,13 @@ void Tracker::restart_world()
 bool Tracker::times_sane(const xb::detections_t &d, std::vector<std::string> *problems)
 {
     const int64_t jump = us(cfg_.max_jump);
-    TimeVerdict frame = time_guard_check(&frame_guard_, d.frame_utime, jump);
-    TimeVerdict offset = time_guard_check(&offset_guard_, d.utime - d.frame_utime, jump);
+    TimeVerdict frame = time_guard_check(&frame_guard_, d.frame_utime, clock_utime_, jump, true);
+    TimeVerdict offset = time_guard_check(&offset_guard_, d.utime - d.frame_utime, clock_utime_, jump, false);
     if (frame == TimeVerdict::HOLD || offset == TimeVerdict::HOLD) {
         stats_.held_times++;
         problems->push_back("camera " + std::to_string(d.camera_id) + ": frame_utime " +
                             std::to_string(d.frame_utime) + " / utime " + std::to_string(d.utime) +
-                            " jump beyond max_jump from the frames before; held until a second frame confirms it");
+                            " not where the frames before lead (beyond max_jump); held until a second frame confirms it");
         return false;
     }
     if (frame == TimeVerdict::JUMP) {
@@ -126,8 +128,8 @@ void Tracker::update_ball(const xb::detections_t &d, std::vector<std::string> *p
     std::vector<BallCandidate> cands;
     const double var = cfg_.ball.pos_sigma * cfg_.ball.pos_sigma;
     for (const xb::ball_detection_t &b : d.balls) {
-        if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.z) || !std::isfinite(b.confidence) ||
-            std::fabs(b.x) > 50 || std::fabs(b.y) > 50) {
+        if (!xb_sane_position(b.x, b.y) || !std::isfinite(b.z) || std::fabs(b.z) > XB_SANE_MAX_COORD ||
+            !std::isfinite(b.confidence)) {
             stats_.bad_detections++;
             problems->push_back("camera " + std::to_string(d.camera_id) + ": non-finite or out-of-range ball");
             continue;

@@ -75,6 +75,10 @@ public:
     /* True when d belongs to a later frame while the current one has not
      * been published (a camera's message missing): publish that one first. */
     bool pending_before(const xb::detections_t &d) const;
+    /* The process set's clock when the next DETECTIONS arrived (us; live:
+     * the harness's clock, replay: the log's), for time sanity
+     * (time_guard.h); 0 = unknown. */
+    void set_clock(int64_t now_utime) { clock_utime_ = now_utime; }
     /* Processes one camera's detections; problems (bad entries, duplicate
      * ids, late frames) are appended to problems, one line each. */
     void add_detections(const xb::detections_t &d, std::vector<std::string> *problems);
@@ -103,6 +107,7 @@ private:
     TrackerStats stats_;
     int64_t frame_t_ = 0;        // capture time of the current frame group
     TimeGuard frame_guard_, offset_guard_; // frame_utime and utime - frame_utime
+    int64_t clock_utime_ = 0;
     int cams_in_frame_ = 0;
     uint32_t cam_mask_ = 0;
     bool published_ = true;

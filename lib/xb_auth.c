@@ -222,7 +222,7 @@ int xb_auth_verify(xb_auth_t *a, const xb_auth_key_t *k, const char *channel, co
     }
     if (now > 0 && (*f.utime > now + a->window_us || *f.utime < now - a->window_us)) {
         snprintf(why, why_len, "%s: signed %s from '%s' stamped %.3f s from the clock (window %.3f s): a replay?",
-                 channel, t->name, *f.source, (double)(*f.utime - now) * 1e-6, (double)a->window_us * 1e-6);
+                 channel, t->name, *f.source, ((double)*f.utime - (double)now) * 1e-6, (double)a->window_us * 1e-6);
         return -1;
     }
     xb_auth_seen_t *s = seen_of(a, channel, *f.source);

@@ -130,8 +130,12 @@ void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...)
 int64_t xb_proc_seq(xb_proc_t *p, xb_seq_t *s, int64_t seq)
 {
     int64_t missed = 0;
-    if (s->seen && seq > s->last + 1)
-        missed = seq - s->last - 1;
+    /* Unsigned: a seq of 2^63-1 after a negative one must not overflow.  A
+     * jump beyond XB_SEQ_MAX_GAP is a corrupt or foreign seq, not that many
+     * messages lost (those would have shown as bad input or silence). */
+    uint64_t step = (uint64_t)seq - (uint64_t)s->last;
+    if (s->seen && seq > s->last && step > 1 && step - 1 <= XB_SEQ_MAX_GAP)
+        missed = (int64_t)(step - 1);
     /* A restarted publisher begins again at 0: not a gap. */
     s->last = seq;
     s->seen = true;
@@ -180,10 +184,11 @@ static bool accept_message(xb_proc_t *p, const xb_msg_type_t *t, const char *cha
     }
     int64_t now = p->max_skew_us > 0 && t->utime_at >= 0 ? xb_proc_now(p) : 0;
     if (now > 0) { /* 0: no clock yet (before the first CLOCK) */
-        int64_t skew = xb_msg_peek_i64(data, len, t->utime_at) - now;
-        if (skew > p->max_skew_us || skew < -p->max_skew_us) {
-            xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel, (double)skew * 1e-6,
-                              (double)p->max_skew_us * 1e-6);
+        int64_t utime = xb_msg_peek_i64(data, len, t->utime_at);
+        /* compared without a difference: utime may be anything, now and the limit are sane */
+        if (utime > now + p->max_skew_us || utime < now - p->max_skew_us) {
+            xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel,
+                              ((double)utime - (double)now) * 1e-6, (double)p->max_skew_us * 1e-6);
             return false;
         }
     }

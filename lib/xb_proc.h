@@ -17,6 +17,7 @@ extern "C" {
 #define XB_MAX_TIMERS 8
 #define XB_MAX_SUBS 16
 #define XB_MAX_SEQ_KEYS 64
+#define XB_SEQ_MAX_GAP 1000000 /* a larger seq jump is not counted as missed messages */
 
 typedef void (*xb_timer_fn)(void *ctx, int64_t now_utime);
 

@@ -23,3 +23,10 @@ fuzzers: $(FUZZERS)
 # Whole-chain benchmarks (scripts, run inside scripts/netns-run by run-bench).
 BENCHES += test/bench/bench_chain_latency.sh
 include test/robustness/module.mk
+
+# The harness's receive path on every process's channels, keys on (fuzz_proc.c).
+$(BUILD)/fuzz/fuzz_proc: test/fuzz/fuzz_proc.c lib/xb_proc.c lib/xb_msg.c lib/xb_auth.c lib/*.h $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -fno-sanitize=nonnull-attribute -I$(GEN)/c -w -o $@ test/fuzz/fuzz_proc.c \
+	    lib/xb_proc.c lib/xb_msg.c lib/xb_auth.c $(GEN_C_SRCS) $(LCM_LIBS) $(CRYPTO_LIBS)
+FUZZERS += $(BUILD)/fuzz/fuzz_proc

@@ -2,6 +2,8 @@
 
 #include <string.h>
 
+#include "xb_sane.h"
+
 void control_run_init(control_run_t *r, const script_t *script)
 {
     memset(r, 0, sizeof *r);
@@ -15,6 +17,20 @@ void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime)
     r->have_robot = true;
     r->robot = robot;
     r->robot_utime = utime;
+}
+
+int control_objects_pose(const xb_objects_t *m, int team, int id, xb_pose_t *out, char *why, size_t why_len)
+{
+    for (int i = 0; i < m->num_robots; i++) {
+        const xb_robot_state_t *r = &m->robots[i];
+        if (r->team != team || r->id != id)
+            continue;
+        if (!xb_sane_robot_state(r, why, why_len))
+            return -1;
+        *out = (xb_pose_t){r->x, r->y, r->phi};
+        return 1;
+    }
+    return 0;
 }
 
 static void start_step(control_run_t *r, int64_t now)

@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "script.h"
+#include "xb_objects_t.h"
 
 typedef struct {
     const script_t *script;
@@ -25,6 +26,10 @@ typedef struct {
 
 void control_run_init(control_run_t *r, const script_t *script);
 void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime);
+/* The pose of robot (team, id) in an OBJECTS message: 1 found and sane, 0
+ * not in it, -1 with the reason in why when its state is out of range
+ * (xb_sane.h: a pose of 1e300 m is no target to drive to at full speed). */
+int control_objects_pose(const xb_objects_t *m, int team, int id, xb_pose_t *out, char *why, size_t why_len);
 /* Fills *out (track elements point into the script) for time now; false
  * when the script has finished. */
 bool control_run_tick(control_run_t *r, int64_t now, xb_robot_command_t *out);

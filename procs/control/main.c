@@ -14,7 +14,6 @@
 #include "xb_objects_t.h"
 #include "xb_msg_types.h"
 #include "xb_opt.h"
-#include "xb_sane.h"
 #include "xb_proc.h"
 #include "xb_robot_cmd_t.h"
 
@@ -71,18 +70,13 @@ static void on_objects(void *user, const char *channel, const void *m, int64_t r
     (void)recv_utime;
     control_t *c = user;
     const xb_objects_t *msg = m;
-    for (int i = 0; i < msg->num_robots; i++) {
-        const xb_robot_state_t *r = &msg->robots[i];
-        if (r->team != c->team || r->id != c->id)
-            continue;
-        char why[200];
-        /* a pose of 1e300 m is no target to drive towards at full speed */
-        if (!xb_sane_robot_state(r, why, sizeof why)) {
-            xb_proc_bad_input(&c->proc, "%s: %s", channel, why);
-            continue;
-        }
-        control_run_observe(&c->run, (xb_pose_t){r->x, r->y, r->phi}, xb_now_utime());
-    }
+    xb_pose_t pose;
+    char why[200];
+    int found = control_objects_pose(msg, c->team, c->id, &pose, why, sizeof why);
+    if (found < 0)
+        xb_proc_bad_input(&c->proc, "%s: %s", channel, why);
+    else if (found)
+        control_run_observe(&c->run, pose, xb_now_utime());
 }
 
 static void on_tick(void *ctx, int64_t now)

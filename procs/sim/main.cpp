@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "resume.h"
 #include "runner.h"
 
 extern "C" {
@@ -27,7 +28,7 @@ namespace {
 
 struct Options {
     std::string scenario = std::string(xb_config_dir()) + "/scenarios/default.cfg";
-    std::string lcm_url, camera_out, camera_in;
+    std::string lcm_url, camera_out, camera_in, resume;
     double speed = 1, duration = 0, truth_rate = 100;
     uint64_t seed = 1;
     bool have_epoch = false, render = false, detections = false;
@@ -49,6 +50,8 @@ void usage(FILE *f)
             "  --detections        with --render, publish DETECTIONS as well\n"
             "  --camera FILE       camera calibration to render with (OpenCV YAML; default overhead)\n"
             "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
+            "  --resume LOG        start where the last SIM_TRUTH of LOG left the robots and the ball, the clock\n"
+            "                      continuing from its time (a restart by launch); the scenario if LOG has none\n"
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
             "Publishes SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS; subscribes PACKETS.\n");
@@ -56,7 +59,7 @@ void usage(FILE *f)
 
 int parse(int argc, char **argv, Options *o)
 {
-    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG };
+    enum { SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG, RESUME };
     static const struct option opts[] = {
         {"config", required_argument, 0, CONFIG}, {"scenario", required_argument, 0, CONFIG},
         {"speed", required_argument, 0, SPEED},   {"duration", required_argument, 0, DURATION},
@@ -64,7 +67,8 @@ int parse(int argc, char **argv, Options *o)
         {"truth-rate", required_argument, 0, TRUTH}, {"render", no_argument, 0, RENDER},
         {"detections", no_argument, 0, DETECTIONS},
         {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
-        {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
+        {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP},
+        {"resume", required_argument, 0, RESUME}, {0, 0, 0, 0}};
     int c;
     long seed = 1, epoch = 0;
     while ((c = getopt_long(argc, argv, "", opts, nullptr)) != -1) {
@@ -81,6 +85,7 @@ int parse(int argc, char **argv, Options *o)
         case CAMERA: o->camera_in = optarg; break;
         case CAMERA_OUT: o->camera_out = optarg; break;
         case URL: o->lcm_url = optarg; break;
+        case RESUME: o->resume = optarg; break;
         case HELP: usage(stdout); exit(0);
         default: usage(stderr); return 2;
         }
@@ -160,7 +165,7 @@ void on_tick(void *ctx, int64_t)
     if (a->opt.speed > 0) {
         target = a->sim0_us + (int64_t)(micros_since(a->wall0) * a->opt.speed);
         if (target - a->runner->time_us() > kMaxLagUs) {
-            a->sim0_us += target - a->runner->time_us() - kMaxLagUs;
+            a->sim0_us -= target - a->runner->time_us() - kMaxLagUs; /* target = time + kMaxLagUs from now on */
             target = a->runner->time_us() + kMaxLagUs;
         }
     } else {
@@ -195,6 +200,13 @@ int main(int argc, char **argv)
         fprintf(stderr, "sim: %s\n", err.c_str());
         return 1;
     }
+    int64_t resume_utime = 0;
+    if (!a.opt.resume.empty()) {
+        if (resume_from_log(a.opt.resume, &sc, &resume_utime, &err))
+            fprintf(stderr, "sim: %s: starting from the scenario\n", err.c_str());
+        else
+            fprintf(stderr, "sim: resuming from %s at utime %lld\n", a.opt.resume.c_str(), (long long)resume_utime);
+    }
     xb_camera_model_t cam;
     char cerr[512];
     if (!a.opt.camera_in.empty()) {
@@ -227,8 +239,11 @@ int main(int argc, char **argv)
         xb_proc_destroy(&a.proc);
         return 1;
     }
-    // The clock starts with the loop, not before the renderer's set-up.
-    if (!a.opt.have_epoch)
+    // The clock starts with the loop, not before the renderer's set-up; a
+    // resumed simulation continues the clock of the one that died.
+    if (resume_utime)
+        a.runner->set_epoch(resume_utime + 1000);
+    else if (!a.opt.have_epoch)
         a.runner->set_epoch(xb_now_utime());
     a.wall0 = std::chrono::steady_clock::now();
     xb_proc_add_timer(&a.proc, a.opt.speed > 0 ? 0.001 : 1e-6, on_tick, &a);

@@ -30,3 +30,9 @@ $(BUILD)/bin/xb-logplay: $(BUILD)/obj/procs/tools/xb-logplay.o $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-logplay
+
+# Reads logs to their end through the checked reader and says what was lost (launch, soak).
+$(BUILD)/bin/xb-logcheck: $(BUILD)/obj/procs/tools/xb-logcheck.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-logcheck

@@ -10,6 +10,7 @@
 /* A header, the shortest channel and no data. */
 #define MIN_EVENT (XB_LOG_HEADER + 1)
 #define SCAN_CHUNK 65536
+#define XB_LOG_RESTART_NUM 100
 
 static int64_t be64(const uint8_t *p)
 {
@@ -178,7 +179,8 @@ int xb_logread_next(xb_logread_t *r, xb_log_event_t *ev)
         int64_t num = be64(h + 4), ts = be64(h + 12);
         bool was_damaged = r->in_damage;
         close_damage(r, r->pos, &num);
-        if (r->have_last && num <= r->last_eventnum) {
+        /* a logger appending again numbers from 0; a damaged number is no restart */
+        if (r->have_last && num <= r->last_eventnum && num < XB_LOG_RESTART_NUM) {
             r->restarts++;
             was_damaged = true;
         }

@@ -24,7 +24,9 @@ void radio_config_defaults(radio_config_t *c)
 {
     memset(c, 0, sizeof *c);
     c->cycle = 0.02;
+    c->max_age = 0.1;
     c->command_timeout = 0.25;
+    c->frame_deadline = 0.004;
     c->ack_timeout = 0.06;
     c->ack_retries = 3;
     c->aux_refresh = 1.0;
@@ -137,6 +139,8 @@ static int read_timing(const config_t *cfg, radio_config_t *c, const char *path,
     int ack_all = 0;
     if (opt_num(cfg, "radio.cycle", &c->cycle, path, err, errlen) ||
         opt_num(cfg, "radio.command_timeout", &c->command_timeout, path, err, errlen) ||
+        opt_num(cfg, "radio.max_age", &c->max_age, path, err, errlen) ||
+        opt_num(cfg, "radio.frame_deadline", &c->frame_deadline, path, err, errlen) ||
         opt_num(cfg, "radio.ack_timeout", &c->ack_timeout, path, err, errlen) ||
         opt_num(cfg, "radio.ack_retries", &retries, path, err, errlen) ||
         opt_num(cfg, "radio.aux_refresh", &c->aux_refresh, path, err, errlen) ||
@@ -162,18 +166,19 @@ static int read_timing(const config_t *cfg, radio_config_t *c, const char *path,
     /* A robot keeps its last command until command_timeout: a long one would
      * let a dead agent's robot drive on, hence the upper bounds. */
     if (!(c->cycle >= 0.001 && c->cycle <= 1.0) || !(c->command_timeout > c->cycle && c->command_timeout <= 1.0) ||
+        !(c->max_age > c->cycle && c->max_age <= 1.0) || !(c->frame_deadline >= 0 && c->frame_deadline < c->cycle) ||
         !(c->ack_timeout > 0 && c->ack_timeout <= 1.0) || !(c->aux_refresh > 0 && c->aux_refresh <= 60) ||
         !(c->keepalive > 0 && c->keepalive <= 1.0)) {
         snprintf(err, errlen, "%s: radio timing out of range (need 1 ms <= cycle <= 1 s, cycle < command_timeout "
-                 "<= 1 s, 0 < ack_timeout <= 1 s, ack_retries 0..10, polls_per_cycle 0..4, 0 < aux_refresh <= 60 s, "
-                 "0 < keepalive <= 1 s)", path);
+                 "<= 1 s, cycle < max_age <= 1 s, 0 <= frame_deadline < cycle, 0 < ack_timeout <= 1 s, "
+                 "ack_retries 0..10, polls_per_cycle 0..4, 0 < aux_refresh <= 60 s, 0 < keepalive <= 1 s)", path);
         return -1;
     }
     return 0;
 }
 
 static const char *const known_settings[] = {
-    "radio", "radio.cycle", "radio.command_timeout", "radio.ack_timeout", "radio.ack_retries", "radio.aux_refresh",
+    "radio", "radio.cycle", "radio.command_timeout", "radio.max_age", "radio.frame_deadline", "radio.ack_timeout", "radio.ack_retries", "radio.aux_refresh",
     "radio.keepalive", "radio.polls_per_cycle", "radio.ack_all", "radio.robot_config", "radio.channels",
     "radio.channels.[].channel", "radio.channels.[].team", "radio.channels.[].ids", NULL};
 

@@ -25,6 +25,18 @@ $(BUILD)/bin/xb-monitor: $(BUILD)/obj/procs/tools/xb-monitor.o $(XB_LIBS)
 	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
 BINS += $(BUILD)/bin/xb-monitor
 
+# The recorder of launch and the tests: lcm-logger without its losses.
+$(BUILD)/bin/xb-logger: $(BUILD)/obj/procs/tools/xb-logger.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-logger
+
+# The bare LCM hop of the chain benchmark.
+$(BUILD)/bin/xb-lcm-hop: $(BUILD)/obj/procs/tools/xb-lcm-hop.o $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(XB_LIBS) $(XB_LDLIBS)
+BINS += $(BUILD)/bin/xb-lcm-hop
+
 # Plays a log onto LCM through the checked reader (scripts/replay, launch's replay profile).
 $(BUILD)/bin/xb-logplay: $(BUILD)/obj/procs/tools/xb-logplay.o $(XB_LIBS)
 	@mkdir -p $(@D)

@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <type_traits>
 #include <string>
 
 #include "log_replay.h"
@@ -43,17 +45,25 @@ struct App {
         if (!a->decode(data, len, chan, &d))
             return;
         std::vector<std::string> problems;
+        std::vector<int64_t> answered;
         int64_t now = a->wall_clock ? xb_now_utime() : d.utime;
         a->tracker->set_clock(xb_proc_now(&a->proc));
-        xbt::tracker_feed(a->tracker, d, now, &problems, [a](const char *channel, const auto &msg) {
+        xbt::tracker_feed(a->tracker, d, now, &problems, [a, &answered](const char *channel, const auto &msg) {
             std::vector<uint8_t> buf(msg.getEncodedSize());
             msg.encode(buf.data(), 0, (int)buf.size());
-            lcm_publish(a->proc.lcm, channel, buf.data(), (unsigned)buf.size());
-            a->proc.messages_out++;
+            xb_proc_publish_raw(&a->proc, channel, buf.data(), (int)buf.size());
+            if constexpr (std::is_same_v<std::decay_t<decltype(msg)>, xb::objects_t>)
+                answered.push_back(msg.frame_utime);
         });
         for (const std::string &p : problems)
             xb_proc_bad_input(&a->proc, "DETECTIONS %s", p.c_str());
+        /* What went into these OBJECTS, for an exact replay; then the lockstep answers. */
+        if (!answered.empty())
+            xb_proc_inputs_flush(&a->proc);
+        for (int64_t f : answered)
+            xb_proc_answered(&a->proc, f);
     }
+
 
     static void on_commands(void *ctx, const char *chan, const void *data, int len, int64_t)
     {
@@ -78,11 +88,14 @@ void usage(FILE *f)
             "  --lcm-url URL    LCM provider (default: LCM_DEFAULT_URL)\n"
             "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
             "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
-            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  A damaged\n"
-            "                   log is read to its end; exit status 3 when events were lost\n"
+            "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  Where the log\n"
+            "                   holds the live tracker's INPUTS, exactly the messages it consumed, in its order.\n"
+            "                   A damaged log is read to its end; exit status 3 when events were lost\n"
+            "  --log-order      with --replay: ignore INPUTS, take the log's order\n"
             "  --max-skew S     reject messages whose utime is more than S seconds from the clock\n"
-            "                   (live: the set's clock, default $XB_MAX_SKEW; replay: the log's CLOCK\n"
-            "                   or event times, default 2 s on a CLOCK, else off); 0 = off\n"
+            "                   (live: the set's clock, default $XB_MAX_SKEW; replay in log order: the log's\n"
+            "                   CLOCK or event times, default 2 s on a CLOCK, else off); 0 = off\n"
+            XB_PROC_TIME_USAGE
             "  --help           this text\n");
 }
 
@@ -96,11 +109,14 @@ int main(int argc, char **argv)
                                          {"replay", required_argument, nullptr, 'r'},
                                          {"out", required_argument, nullptr, 'o'},
                                          {"max-skew", required_argument, nullptr, 's'},
+                                         {"log-order", no_argument, nullptr, 'L'},
                                          {"help", no_argument, nullptr, 'h'},
+                                         XB_PROC_TIME_LONGOPTS,
                                          {nullptr, 0, nullptr, 0}};
     const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
     double max_skew = -1;
+    xbt::ReplayOptions ropt;
     for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
         switch (c) {
         case 'c': config_path = optarg; break;
@@ -112,8 +128,13 @@ int main(int argc, char **argv)
             if (xb_opt_double("tracker", "--max-skew", optarg, 0, 1e9, &max_skew))
                 return 1;
             break;
+        case 'L': ropt.use_inputs = false; break;
         case 'h': usage(stdout); return 0;
-        default: usage(stderr); return 2;
+        default:
+            if (xb_proc_time_option(c, optarg) > 0)
+                break;
+            usage(stderr);
+            return 2;
         }
     }
     if (optind < argc) {
@@ -132,15 +153,19 @@ int main(int argc, char **argv)
             return 2;
         }
         xbt::ReplayCounts n;
-        xbt::ReplayOptions ro;
         if (max_skew >= 0)
-            ro.max_skew_us = (int64_t)(max_skew * 1e6);
-        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err, ro) != 0) {
+            ropt.max_skew_us = (int64_t)(max_skew * 1e6);
+        if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err, ropt) != 0) {
             fprintf(stderr, "tracker: %s\n", err.c_str());
             return 1;
         }
-        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad (%ld off the clock)\n",
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad (%ld off the clock); ",
                n.detections, n.commands, n.objects, n.paths, n.bad, n.skewed);
+        if (n.instances)
+            printf("as consumed by %ld live tracker(s) (INPUTS): %ld input(s) not in the log, %ld INPUTS lost\n",
+                   n.instances, n.missing, n.inputs_lost);
+        else
+            printf("in log order\n");
         printf("tracker: log %s: %s\n", replay_in, n.log_summary.c_str());
         if (n.lost)
             fprintf(stderr, "tracker: %s: events lost to damage (%s)\n", replay_in, n.log_summary.c_str());
@@ -155,10 +180,13 @@ int main(int argc, char **argv)
     app.tracker = &tracker;
     app.wall_clock = wall;
     if (xb_proc_subscribe_raw(&app.proc, "DETECTIONS", XB_MSG(detections_t), App::on_detections, &app) ||
-        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app)) {
+        xb_proc_record_inputs(&app.proc) ||
+        xb_proc_subscribe_raw(&app.proc, "COMMANDS_(YELLOW|BLUE)", XB_MSG(robot_cmd_t), App::on_commands, &app) ||
+        xb_proc_record_inputs(&app.proc)) {
         xb_proc_destroy(&app.proc);
         return 1;
     }
+    xb_proc_lockstep_join(&app.proc, "DETECTIONS", "OBJECTS,PATHS,INPUTS");
     int rc = xb_proc_run(&app.proc);
     xb_proc_destroy(&app.proc);
     return rc == 0 ? 0 : 1;

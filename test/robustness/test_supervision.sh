@@ -26,7 +26,7 @@ kill_at() { # seconds-since-start pattern
     echo "t=${SECONDS}s: kill -9 $2 ($pid)"
 }
 SECONDS=0
-kill_at 4 "lcm-logger"
+kill_at 4 "$BIN/xb-logger"
 kill_at 7 "$BIN/sim"
 kill_at 10 "$BIN/tracker"
 sleep 0.8
@@ -44,16 +44,16 @@ def need(cond, what):
     print(("ok   " if cond else "FAIL ") + what)
     if not cond:
         fail.append(what)
-need(re.search(r"lcm-logger exited \(status 137\), restarted appending to the log: about [0-9.]+ s not recorded", events),
+need(re.search(r"xb-logger exited \(status 137\), restarted appending to the log: about [0-9.]+ s not recorded", events),
      "the killed logger is restarted and its gap noted")
 need(re.search(r"log gaps \(logger restarted\): 1 at", events), "the gap is reported with the log")
 need(re.search(r"sup.lcm: \d+ events; .*1 logger restart", events), "the checked reader reads the log to its end, restart counted")
-m = re.findall(r"tracker exited \(status 137\) after (\d+) s, restarting in ([0-9.]+)s", events)
+m = [(b, a) for a, b in re.findall(r"tracker exited \(status 137\), restarting in ([0-9.]+)s \(it ran (\d+) s\)", events)]
 need(len(m) == 3, "three tracker restarts: %s" % m)
 if len(m) == 3:
     need(m[0][1] == "0.5" and m[1][1] == "1" and m[2][1] == "0.5",
          "back-off 0.5 s, doubled to 1 s after a quick death, 0.5 s again after %s s of healthy running" % m[2][0])
-need(re.search(r"sim exited \(status 137\) .*resuming from the log's last SIM_TRUTH", events), "sim restarted with --resume")
+need(re.search(r"sim exited \(status 137\), .*resuming from the log's last SIM_TRUTH", events), "sim restarted with --resume")
 need("sim: resuming from" in open(sys.argv[3]).read(), "sim says it resumed")
 truth = [json.loads(l) for l in open(sys.argv[2])]
 def yellow0(ev):

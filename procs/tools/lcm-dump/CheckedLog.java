@@ -148,7 +148,7 @@ public class CheckedLog implements AutoCloseable {
                 continue;
             }
             closeDamage(pos, num);
-            if (haveLast && num <= lastEventNumber)
+            if (haveLast && num <= lastEventNumber && num < 100) /* a logger appending numbers from 0 */
                 restarts++;
             Event e = new Event();
             e.eventNumber = num;

@@ -14,13 +14,17 @@ $(BUILD)/libxb.a: $(XBHOST_OBJS) $(GEN_C_OBJS)
 	@rm -f $@; ar rcs $@ $^
 
 # The checked decoder and the generated C types built for libFuzzer targets
-# (clang, ASan + UBSan, coverage): every fuzz target that decodes LCM links it.
+# (clang, ASan + UBSan, coverage): every fuzz target that decodes LCM links it;
+# with them the value checks, strict configs and numbers that the processes'
+# input paths use (link $(CONFIG_LIBS) where a target loads a config).
+FUZZ_LIB_SRCS := lib/xb_msg.c lib/xb_sane.c lib/xb_cfg.c lib/xb_params.c lib/xb_opt.c
 FUZZ_MSG_LIB := $(BUILD)/fuzz/libxbmsg.a
-$(FUZZ_MSG_LIB): lib/xb_msg.c lib/xb_msg.h $(GEN_STAMP)
+$(FUZZ_MSG_LIB): $(FUZZ_LIB_SRCS) lib/xb_msg.h lib/xb_sane.h lib/xb_cfg.h lib/xb_params.h lib/xb_opt.h $(GEN_STAMP)
 	@mkdir -p $(@D)/xbmsg-obj && rm -f $(@D)/xbmsg-obj/*.o
-	cd $(@D)/xbmsg-obj && for f in $(abspath lib/xb_msg.c $(GEN_C_SRCS)); do \
+	cd $(@D)/xbmsg-obj && for f in $(abspath $(FUZZ_LIB_SRCS) $(GEN_C_SRCS)); do \
 	    clang-14 -std=c11 -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=nonnull-attribute \
-	        -w -I$(abspath lib) -I$(abspath $(GEN)/c) -c $$f || exit 1; done
+	        -w -D_DEFAULT_SOURCE -I$(abspath lib) -I$(abspath $(GEN)/c) $(PKG_CFLAGS) \
+	        -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"' -c $$f || exit 1; done
 	@rm -f $@ && ar rcs $@ $(@D)/xbmsg-obj/*.o
 
 # Link order: callers put their own objects first, then $(XB_LIBS) $(XB_LDLIBS).

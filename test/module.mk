@@ -25,8 +25,9 @@ BENCHES += test/bench/bench_chain_latency.sh test/bench/bench_lockstep_speed.sh
 include test/robustness/module.mk
 
 # The harness's receive path on every process's channels, keys on (fuzz_proc.c).
-$(BUILD)/fuzz/fuzz_proc: test/fuzz/fuzz_proc.c lib/xb_proc.c lib/xb_msg.c lib/xb_auth.c lib/*.h $(GEN_STAMP)
+FUZZ_PROC_SRCS := lib/xb_proc.c lib/xb_proc_clock.c lib/xb_proc_lockstep.c lib/xb_proc_inputs.c lib/xb_lockstep.c lib/xb_auth.c
+$(BUILD)/fuzz/fuzz_proc: test/fuzz/fuzz_proc.c $(FUZZ_PROC_SRCS) lib/*.h $(FUZZ_MSG_LIB)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -fno-sanitize=nonnull-attribute -I$(GEN)/c -w -o $@ test/fuzz/fuzz_proc.c \
-	    lib/xb_proc.c lib/xb_msg.c lib/xb_auth.c $(GEN_C_SRCS) $(LCM_LIBS) $(CRYPTO_LIBS)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -I$(GEN)/c -o $@ test/fuzz/fuzz_proc.c \
+	    $(FUZZ_PROC_SRCS) $(FUZZ_MSG_LIB) $(LCM_LIBS) $(CRYPTO_LIBS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_proc

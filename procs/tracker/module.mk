@@ -41,7 +41,7 @@ TRACKER_FUZZ_SRCS := $(filter-out procs/tracker/main.cpp procs/tracker/log_repla
 $(BUILD)/fuzz/fuzz_tracker: procs/tracker/test/fuzz_tracker.cpp $(TRACKER_FUZZ_SRCS) $(wildcard procs/tracker/*.h) lib/xb_geom.c $(FUZZ_MSG_LIB)
 	@mkdir -p $(@D)
 	clang-14 -std=c11 -g -O1 -fsanitize=fuzzer-no-link,address,undefined -Ilib -c lib/xb_geom.c -o $@-geom.o
-	clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Ilib -I$(GEN)/cpp \
+	clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Ilib -I$(GEN)/cpp -I$(GEN)/c \
 	    $(EIGEN_CFLAGS) -o $@ procs/tracker/test/fuzz_tracker.cpp $(TRACKER_FUZZ_SRCS) $@-geom.o $(FUZZ_MSG_LIB) \
 	    $(LCM_LIBS) $(CONFIG_LIBS) -lm
 	@rm -f $@-geom.o

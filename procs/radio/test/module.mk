@@ -28,8 +28,17 @@ BENCHES += $(BUILD)/bench/bench_radio_cycle
 
 # libFuzzer target: line bytes into the reply side, cycles in between.
 RADIO_FUZZ_SRCS := $(filter-out procs/radio/radio_main.c procs/radio/radio_link.c procs/radio/radio_tty.c,$(wildcard procs/radio/*.c))
-$(BUILD)/fuzz/fuzz_radio_rx: procs/radio/test/fuzz_radio_rx.c $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) procs/radio/*.h | $(GEN_STAMP)
+$(BUILD)/fuzz/fuzz_radio_rx: procs/radio/test/fuzz_radio_rx.c $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) procs/radio/*.h $(FUZZ_MSG_LIB) | $(GEN_STAMP)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/radio -I$(GEN)/c -o $@ procs/radio/test/fuzz_radio_rx.c \
-	    $(RADIO_FUZZ_SRCS) lib/xb_lockstep.c $(XBCORE_SRCS) $(CONFIG_LIBS) -lm
+	    $(RADIO_FUZZ_SRCS) lib/xb_lockstep.c $(XBCORE_SRCS) $(FUZZ_MSG_LIB) $(LCM_LIBS) $(CONFIG_LIBS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_radio_rx
+
+# libFuzzer target: any bytes as a COMMANDS message through the checked decoder
+# into the radio's command side (ownership, value checks, limits, wire ranges),
+# with the shipped radio-test.cfg and robot file.
+$(BUILD)/fuzz/fuzz_radio_cmds: procs/radio/test/fuzz_radio_cmds.c test/fuzz/fuzz_records.h $(RADIO_FUZZ_SRCS) $(XBCORE_SRCS) procs/radio/*.h $(FUZZ_MSG_LIB) | $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/radio -Itest/fuzz -I$(GEN)/c -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"' -o $@ \
+	    procs/radio/test/fuzz_radio_cmds.c $(RADIO_FUZZ_SRCS) lib/xb_lockstep.c $(XBCORE_SRCS) $(FUZZ_MSG_LIB) $(LCM_LIBS) $(CONFIG_LIBS) -lm
+FUZZERS += $(BUILD)/fuzz/fuzz_radio_cmds

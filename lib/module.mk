@@ -5,8 +5,8 @@ XBCORE_SRCS := lib/xb_crc16.c lib/xb_packet.c lib/xb_protocol.c lib/xb_geom.c li
 XBCORE_OBJS := $(XBCORE_SRCS:%.c=$(BUILD)/obj/%.o)
 XBHOST_OBJS := $(BUILD)/obj/lib/xb_params.o $(BUILD)/obj/lib/xb_proc.o $(BUILD)/obj/lib/xb_proc_clock.o \
                $(BUILD)/obj/lib/xb_proc_lockstep.o $(BUILD)/obj/lib/xb_proc_inputs.o $(BUILD)/obj/lib/xb_lockstep.o \
-               $(BUILD)/obj/lib/xb_msg.o $(BUILD)/obj/lib/xb_opt.o $(BUILD)/obj/lib/xb_cfg.o $(BUILD)/obj/lib/xb_logread.o \
-               $(BUILD)/obj/lib/xb_auth.o $(BUILD)/obj/lib/xb_sane.o
+               $(BUILD)/obj/lib/xb_msg.o $(BUILD)/obj/lib/xb_field.o $(BUILD)/obj/lib/xb_opt.o $(BUILD)/obj/lib/xb_cfg.o \
+               $(BUILD)/obj/lib/xb_logread.o $(BUILD)/obj/lib/xb_auth.o $(BUILD)/obj/lib/xb_sane.o
 
 $(BUILD)/libxbcore.a: $(XBCORE_OBJS)
 	@rm -f $@; ar rcs $@ $^

@@ -19,15 +19,39 @@ void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime)
     r->robot_utime = utime;
 }
 
-int control_objects_pose(const xb_objects_t *m, int team, int id, xb_pose_t *out, char *why, size_t why_len)
+void control_run_observe_fix(control_run_t *r, xb_pose_t robot, int64_t utime, int64_t pose_utime)
+{
+    r->have_fix = true;
+    r->fix = robot;
+    r->fix_seen = utime;
+    r->fix_utime = pose_utime;
+}
+
+void control_run_attach_pose(const control_run_t *r, int64_t now, xb_robot_command_t *out)
+{
+    out->pose_valid = r->have_fix && (double)(now - r->fix_seen) * 1e-6 <= r->stale_s;
+    if (!out->pose_valid)
+        return;
+    out->pose_x = r->fix.x;
+    out->pose_y = r->fix.y;
+    out->pose_phi = r->fix.phi;
+    out->pose_utime = r->fix_utime;
+}
+
+int control_run_objects(control_run_t *r, const xb_objects_t *m, int team, int id, int64_t now, char *why,
+                        size_t why_len)
 {
     for (int i = 0; i < m->num_robots; i++) {
-        const xb_robot_state_t *r = &m->robots[i];
-        if (r->team != team || r->id != id)
+        const xb_robot_state_t *st = &m->robots[i];
+        if (st->team != team || st->id != id)
             continue;
-        if (!xb_sane_robot_state(r, why, why_len))
+        if (!xb_sane_robot_state(st, why, why_len))
             return -1;
-        *out = (xb_pose_t){r->x, r->y, r->phi};
+        xb_pose_t pose = {st->x, st->y, st->phi};
+        control_run_observe(r, pose, now);
+        /* Only a pose measured in this frame corrects the odometry, not a coasted one. */
+        if (st->track_state == XB_ROBOT_STATE_T_TRACK_CONFIRMED && st->last_seen_utime == m->frame_utime)
+            control_run_observe_fix(r, pose, now, m->predict_utime);
         return 1;
     }
     return 0;
@@ -83,6 +107,7 @@ bool control_run_tick(control_run_t *r, int64_t now, xb_robot_command_t *out)
         pose_command(r, now, out);
     else
         *out = st->cmd;
+    control_run_attach_pose(r, now, out);
     return true;
 }
 

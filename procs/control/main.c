@@ -78,6 +78,7 @@ static void command(control_t *c, int64_t now, int64_t frame_utime)
         if (c->duration > 0 && !c->end_utime)
             c->end_utime = now + (int64_t)(c->duration * 1e6);
         teleop_command(&c->teleop, &cmd);
+        control_run_attach_pose(&c->run, now, &cmd);
         publish(c, &cmd, now, frame_utime);
         if (c->teleop.quit || (c->end_utime && now >= c->end_utime))
             xb_proc_stop();
@@ -105,13 +106,9 @@ static void on_objects(void *user, const char *channel, const void *m, int64_t r
     control_t *c = user;
     const xb_objects_t *msg = m;
     int64_t now = xb_proc_now(&c->proc);
-    xb_pose_t pose;
     char why[200];
-    int found = control_objects_pose(msg, c->team, c->id, &pose, why, sizeof why);
-    if (found < 0)
+    if (control_run_objects(&c->run, msg, c->team, c->id, now, why, sizeof why) < 0)
         xb_proc_bad_input(&c->proc, "%s: %s", channel, why);
-    else if (found)
-        control_run_observe(&c->run, pose, now);
     c->last_frame = now;
     /* Without the set's time yet (no CLOCK) a command could carry no time. */
     if (!xb_proc_stopping() && xb_proc_clock_running(&c->proc))

@@ -29,13 +29,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     size_t at = 0;
     for (int got; (got = fuzz_next_msg(&xb_msg_objects_t, data, size, &at, &m_buf)) >= 0; now += 20000) {
         if (got == 0) {
-            xb_pose_t pose;
             char why[200];
-            int found = control_objects_pose(&m_buf, 0, 0, &pose, why, sizeof why);
-            if (found > 0) {
-                must(isfinite(pose.x) && fabs(pose.x) <= 10 && fabs(pose.y) <= 10);
-                control_run_observe(&run, pose, now);
-            }
+            if (control_run_objects(&run, &m_buf, 0, 0, now, why, sizeof why) > 0)
+                must(isfinite(run.robot.x) && fabs(run.robot.x) <= 10 && fabs(run.robot.y) <= 10);
             xb_msg_free(&xb_msg_objects_t, &m_buf);
         }
         xb_robot_command_t cmd;

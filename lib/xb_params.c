@@ -150,6 +150,7 @@ int xb_load_field_params(const char *path, xb_field_params_t *f, xb_camera_param
     f->ball_radius = get_num(&r, "field.ball_radius");
     f->ball_mass = get_num(&r, "field.ball_mass");
     const char *shape = "rounded";
+    record(&r, "field.defense_shape");
     config_lookup_string(&cfg, "field.defense_shape", &shape);
     f->defense_rect = !strcmp(shape, "rectangle");
     if (!f->defense_rect && strcmp(shape, "rounded") && !r.failed) {

@@ -26,8 +26,8 @@ INTEG_TESTS += procs/referee/test/integ_referee_regie.sh
 
 # libFuzzer: a person's commands (text from USER_REFEREE) into the referee.
 REFEREE_SRCS := $(filter-out procs/referee/main.c procs/referee/referee_cmd.c procs/referee/match_monitor.c,$(wildcard procs/referee/*.c))
-$(BUILD)/fuzz/fuzz_referee_manual: procs/referee/test/fuzz_referee_manual.c $(REFEREE_SRCS) lib/xb_field.c lib/xb_params.c lib/xb_cfg.c procs/referee/*.h | $(GEN_STAMP)
+$(BUILD)/fuzz/fuzz_referee_manual: procs/referee/test/fuzz_referee_manual.c $(REFEREE_SRCS) lib/xb_field.c lib/xb_params.c lib/xb_cfg.c lib/xb_sane.c procs/referee/*.h | $(GEN_STAMP)
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/referee -I$(GEN)/c -I$(GEN) $(PKG_CFLAGS) -o $@ $< $(REFEREE_SRCS) \
-	    lib/xb_field.c lib/xb_params.c lib/xb_cfg.c $(CONFIG_LIBS) -lm
+	    lib/xb_field.c lib/xb_params.c lib/xb_cfg.c lib/xb_sane.c $(CONFIG_LIBS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_referee_manual

@@ -8,6 +8,7 @@
 
 #include "referee.h"
 #include "xb_field.h"
+#include "xb_sane.h"
 
 #define US 1000000.0
 
@@ -107,8 +108,6 @@ void ref_foul_restart(referee_t *r, int event, int fault_team, int robot, int ne
 
 /* ---- the world of one frame ---- */
 
-static bool finite2(double a, double b) { return isfinite(a) && isfinite(b); }
-
 static void check_object_contacts(referee_t *r)
 {
     const referee_config_t *c = &r->cfg;
@@ -153,8 +152,8 @@ static int take_world(referee_t *r, const xb_objects_t *o)
     r->num_robots = 0;
     for (int i = 0; i < o->num_robots && r->num_robots < 2 * REF_MAX_ROBOTS; i++) {
         const xb_robot_state_t *s = &o->robots[i];
-        if ((s->team != 0 && s->team != 1) || s->id < 0 || s->id >= REF_MAX_ROBOTS || !finite2(s->x, s->y) ||
-            !finite2(s->vx, s->vy)) {
+        /* finite is not enough: a robot at x = 1e300 is no foul to call (xb_sane.h) */
+        if ((s->team != 0 && s->team != 1) || s->id < 0 || s->id >= REF_MAX_ROBOTS || !xb_sane_robot_state(s, NULL, 0)) {
             dropped++;
             continue;
         }
@@ -163,7 +162,7 @@ static int take_world(referee_t *r, const xb_objects_t *o)
         r->robots[r->num_robots++] = (ref_robot_t){s->team, s->id, s->x, s->y, s->vx, s->vy};
     }
     const xb_ball_state_t *b = &o->ball;
-    bool ok = b->valid && finite2(b->x, b->y) && finite2(b->vx, b->vy);
+    bool ok = b->valid && xb_sane_ball_state(b, NULL, 0);
     if (b->valid && !ok)
         dropped++;
     r->ball_valid = ok;

@@ -6,6 +6,7 @@
 
 #include "regie.h"
 #include "xb_field.h"
+#include "xb_sane.h"
 
 static int team_of(int command) { return command >= 4 ? (command & 1) : -1; }
 
@@ -63,11 +64,6 @@ static void track_ball_in_play(regie_t *g, const xb_ball_state_t *b, bool ball_o
     } else if (hypot(b->x - g->cmd_bx, b->y - g->cmd_by) > 0.05) {
         g->in_play = true;
     }
-}
-
-static bool finite4(double a, double b, double c, double d)
-{
-    return isfinite(a) && isfinite(b) && isfinite(c) && isfinite(d);
 }
 
 static void sort_by_ball(regie_t *g, double bx, double by)
@@ -186,8 +182,8 @@ int regie_world(regie_t *g, const xb_objects_t *o)
     g->n_ours = g->n_theirs = 0;
     for (int i = 0; i < o->num_robots; i++) {
         const xb_robot_state_t *r = &o->robots[i];
-        if ((r->team != 0 && r->team != 1) || r->id < 0 || r->id >= REGIE_MAX_ROBOTS ||
-            !finite4(r->x, r->y, r->phi, r->vx)) {
+        /* finite is not enough: a robot at x = 1e300 is no one to mark (xb_sane.h) */
+        if ((r->team != 0 && r->team != 1) || r->id < 0 || r->id >= REGIE_MAX_ROBOTS || !xb_sane_robot_state(r, NULL, 0)) {
             dropped++;
             continue;
         }
@@ -200,7 +196,7 @@ int regie_world(regie_t *g, const xb_objects_t *o)
             g->theirs[g->n_theirs++] = rr;
     }
     const xb_ball_state_t *b = &o->ball;
-    bool ok = b->valid && finite4(b->x, b->y, b->vx, b->vy);
+    bool ok = b->valid && xb_sane_ball_state(b, NULL, 0);
     if (b->valid && !ok)
         dropped++;
     track_ball_in_play(g, b, ok);

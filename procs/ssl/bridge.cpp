@@ -312,6 +312,14 @@ void Bridge::on_detections(const void *data, int len, const std::string &chan)
     xb::detections_t d;
     if (!decode_in(proc_, data, len, chan, &d))
         return;
+    /* The harness checked utime against the clock; the capture time goes out as
+     * t_capture and must be as close, or SSL receivers take a frame a day ahead as newest. */
+    int64_t lag = d.utime - d.frame_utime;
+    if (proc_->max_skew_us > 0 && (lag > proc_->max_skew_us || lag < -proc_->max_skew_us)) {
+        xb_proc_bad_input(proc_, "%s: frame_utime %.3f s from utime (limit %.3f s)", chan.c_str(), (double)lag * 1e-6,
+                          (double)proc_->max_skew_us * 1e-6);
+        return;
+    }
     int64_t before = pr_.count;
     if (frames_out_++ % o_.cfg.geometry_every == 0)
         send(vision_tx_, encode_geometry(o_.field, o_.robot_radius, o_.cameras));

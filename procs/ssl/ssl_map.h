@@ -14,6 +14,7 @@
 #include <string>
 
 #include "ssl_common.pb.h"
+#include "xb_sane.h"
 
 namespace sslb {
 
@@ -29,7 +30,7 @@ struct Problems {
 
 constexpr int kYellow = 0, kBlue = 1;   // our team numbers (DESIGN.md §2)
 constexpr int kMaxRobotId = 15;          // eq. 4.2: 16 ids per team
-constexpr double kMaxCoord = 100.0;      // m: anything farther is not on a field
+constexpr double kMaxCoord = XB_SANE_MAX_COORD; // m: anything farther is not on a field (xb_sane.h)
 constexpr int64_t kMaxUtime = INT64_C(1) << 53;  // exact in a double of seconds * 1e6
 
 inline ssl::Team team_to_ssl(int team) { return team == kBlue ? ssl::BLUE : ssl::YELLOW; }

@@ -27,10 +27,12 @@ int8_t track_state(float vis)
     return xb::robot_state_t::TRACK_INVISIBLE;
 }
 
+/* Finite and in range: position on a field, an angle (radians, a few turns), speeds a robot
+ * reaches (xb_sane.h). */
 bool robot_finite(const xb::robot_state_t &r)
 {
-    return finite_coord(r.x) && finite_coord(r.y) && std::isfinite(r.phi) && std::isfinite(r.vx) &&
-           std::isfinite(r.vy) && std::isfinite(r.omega);
+    return finite_coord(r.x) && finite_coord(r.y) && std::fabs(r.phi) <= 100 && std::isfinite(r.omega) &&
+           std::fabs(r.omega) <= XB_SANE_MAX_OMEGA && std::hypot(r.vx, r.vy) <= XB_SANE_MAX_SPEED;
 }
 
 bool v2_ok(const ssl::Vector2 &v) { return finite_coord(v.x()) && finite_coord(v.y()); }
@@ -48,8 +50,7 @@ void objects_to_ssl(const xb::objects_t &o, const TrackedParams &p, ssl::Tracker
     f->set_timestamp(utime_to_s(o.predict_utime ? o.predict_utime : o.frame_utime));
     const xb::ball_state_t &b = o.ball;
     if (b.valid) {
-        if (finite_coord(b.x) && finite_coord(b.y) && finite_coord(b.z) && std::isfinite(b.vx) &&
-            std::isfinite(b.vy)) {
+        if (finite_coord(b.x) && finite_coord(b.y) && finite_coord(b.z) && std::hypot(b.vx, b.vy) <= XB_SANE_MAX_SPEED) {
             ssl::TrackedBall *tb = f->add_balls();
             tb->mutable_pos()->set_x((float)b.x);
             tb->mutable_pos()->set_y((float)b.y);

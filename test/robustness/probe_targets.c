@@ -1,5 +1,6 @@
 /* The processes of the probe suite (probe_targets.h). */
 #include "probe_targets.h"
+#include "probe_msgs.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -25,17 +26,15 @@
 #define VARIANT(n, text, change) \
     case n: change; *what = text; break;
 
-static int detections_v(int v, const char **what, int64_t frame_utime, int64_t utime, int64_t seq, uint8_t *buf,
-                        int cap);
 
 static int detections(int64_t frame_utime, int64_t utime, int64_t seq, uint8_t *buf, int cap)
 {
     const char *what;
-    return detections_v(0, &what, frame_utime, utime, seq, buf, cap);
+    return probe_detections_v(0, &what, frame_utime, utime, seq, buf, cap);
 }
 
-static int detections_v(int v, const char **what, int64_t frame_utime, int64_t utime, int64_t seq, uint8_t *buf,
-                        int cap)
+int probe_detections_v(int v, const char **what, int64_t frame_utime, int64_t utime, int64_t seq, uint8_t *buf,
+                       int cap)
 {
     xb_robot_detection_t r[2] = {
         {.team = 0, .id = 1, .x = -1.0, .y = 0.5, .phi = 0.3, .confidence = 0.9, .markers_seen = 31, .pixel_x = 100,
@@ -60,7 +59,7 @@ static int detections_v(int v, const char **what, int64_t frame_utime, int64_t u
 
 static int commands_v(int v, const char **what, int64_t utime, int8_t team, uint8_t *buf, int cap);
 
-static int commands(int64_t utime, int8_t team, uint8_t *buf, int cap)
+int probe_commands(int64_t utime, int8_t team, uint8_t *buf, int cap)
 {
     const char *what;
     return commands_v(0, &what, utime, team, buf, cap);
@@ -176,15 +175,14 @@ static xb_msg_t status_request(void)
  * (0, 0, 0): the commanded vx changes sign with every follow-up. */
 static double side_of(int64_t i) { return i % 2 ? 0.5 : -0.5; }
 
-static int objects_v(int v, const char **what, int64_t utime, int64_t seq, double x, uint8_t *buf, int cap);
 
 static int objects(int64_t utime, int64_t seq, double x, uint8_t *buf, int cap)
 {
     const char *what;
-    return objects_v(0, &what, utime, seq, x, buf, cap);
+    return probe_objects_v(0, &what, utime, seq, x, buf, cap);
 }
 
-static int objects_v(int v, const char **what, int64_t utime, int64_t seq, double x, uint8_t *buf, int cap)
+int probe_objects_v(int v, const char **what, int64_t utime, int64_t seq, double x, uint8_t *buf, int cap)
 {
     xb_robot_state_t r[2];
     memset(r, 0, sizeof r);
@@ -248,7 +246,7 @@ static int64_t follow_frame_utime[1 << 16];
 
 static int tracker_base(int k, int64_t now, uint8_t *buf, int cap)
 {
-    return k == 0 ? detections(now - 10000, now, 0, buf, cap) : commands(now, 0, buf, cap);
+    return k == 0 ? detections(now - 10000, now, 0, buf, cap) : probe_commands(now, 0, buf, cap);
 }
 
 static int tracker_follow(int64_t i, int64_t now, uint8_t *buf, int cap, const char **ch)
@@ -260,7 +258,7 @@ static int tracker_follow(int64_t i, int64_t now, uint8_t *buf, int cap, const c
 
 static int tracker_value(int k, int v, int64_t now, uint8_t *buf, int cap, const char **what)
 {
-    return k == 0 ? detections_v(v, what, now - 10000, now, 0, buf, cap) : commands_v(v, what, now, 0, buf, cap);
+    return k == 0 ? probe_detections_v(v, what, now - 10000, now, 0, buf, cap) : commands_v(v, what, now, 0, buf, cap);
 }
 
 static bool tracker_answers(const void *m, int64_t i)
@@ -273,7 +271,7 @@ static bool tracker_answers(const void *m, int64_t i)
 static int radio_base(int k, int64_t now, uint8_t *buf, int cap)
 {
     if (k == 0)
-        return commands(now, 0, buf, cap);
+        return probe_commands(now, 0, buf, cap);
     xb_msg_t m = status_reply(0);
     return packets(now, 0, &m, buf, cap);
 }
@@ -374,7 +372,7 @@ static int control_follow(int64_t i, int64_t now, uint8_t *buf, int cap, const c
 static int control_value(int k, int v, int64_t now, uint8_t *buf, int cap, const char **what)
 {
     (void)k;
-    return objects_v(v, what, now, 0, -0.5, buf, cap);
+    return probe_objects_v(v, what, now, 0, -0.5, buf, cap);
 }
 
 static bool control_answers(const void *m, int64_t i)
@@ -416,7 +414,13 @@ const probe_target_t *probe_target(const char *name)
     for (size_t i = 0; i < sizeof targets / sizeof targets[0]; i++)
         if (!strcmp(targets[i].name, name))
             return &targets[i];
+    for (int i = 0; i < probe_num_match_targets; i++)
+        if (!strcmp(probe_match_targets[i].name, name))
+            return &probe_match_targets[i];
     return NULL;
 }
 
-const char *probe_target_names(void) { return "tracker radio sim vision control-yellow-0 xb-monitor"; }
+const char *probe_target_names(void)
+{
+    return "tracker radio sim vision control-yellow-0 xb-monitor referee regie-YELLOW match-monitor ssl-bridge";
+}

@@ -79,5 +79,9 @@ probe sim sim "$BIN/sim" --speed 1
 probe vision vision "$BIN/vision" --lut "$WORK/colors/sim.lut" --calibration "$WORK/cam.yaml" --no-segments
 probe control control-yellow-0 "$BIN/control" --team YELLOW --id 0 --duration 600 poses 0,0,0
 probe xb-monitor xb-monitor "$BIN/xb-monitor"
+probe referee referee "$BIN/referee"
+probe regie regie-YELLOW "$BIN/regie" --team YELLOW
+probe match-monitor match-monitor "$BIN/match-monitor"
+probe ssl-bridge ssl-bridge "$BIN/ssl-bridge" --vision-out --tracked-out --referee-out --commands-out --sim-host 127.0.0.1
 [ "$failed" = 0 ] || { echo "RESULT probe suite FAILED"; exit 1; }
 echo "RESULT probe suite: $(grep -h '^RESULT' "$WORK"/*.probe | sed 's/^RESULT //; s/;.*//' | paste -sd ',' -)"

@@ -169,6 +169,7 @@ int main(int argc, char **argv)
     }
     setvbuf(stdout, NULL, _IOLBF, 0);
     bool verbose = getenv("XB_PROBE_VERBOSE") != NULL;
+    const char *only = getenv("XB_PROBE_ONLY"); /* one channel, to find an uncounted probe */
     driver_t d = {.want = -1};
     if (optind != argc - 1 || !(d.t = probe_target(argv[optind]))) {
         fprintf(stderr, "xb-probe: name one TARGET of: %s\n", probe_target_names());
@@ -203,6 +204,8 @@ int main(int argc, char **argv)
     char first_unanswered[160] = "";
     for (int k = 0; k < d.t->num_inputs; k++) {
         const probe_input_t *in = &d.t->inputs[k];
+        if (only && strcmp(only, in->channel))
+            continue;
         int64_t base_utime = wall_us();
         int n = d.t->base(k, base_utime, g_buf, sizeof g_buf);
         probe_list_t l = {0};

@@ -13,4 +13,5 @@ $(BUILD)/test/test_probe_gen: $(BUILD)/obj/test/robustness/unit/test_probe_gen.o
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(PROBE_LIB_OBJS) $(XB_LIBS) $(XB_LDLIBS) $(CHECK_LIBS)
 UNIT_TESTS += $(BUILD)/test/test_probe_gen
-INTEG_TESTS += test/robustness/test_probes.sh test/robustness/test_supervision.sh test/robustness/test_logs.sh
+INTEG_TESTS += test/robustness/test_probes.sh test/robustness/test_supervision.sh test/robustness/test_logs.sh \
+               test/robustness/test_namespaces.sh

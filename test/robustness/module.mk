@@ -15,3 +15,10 @@ $(BUILD)/test/test_probe_gen: $(BUILD)/obj/test/robustness/unit/test_probe_gen.o
 UNIT_TESTS += $(BUILD)/test/test_probe_gen
 INTEG_TESTS += test/robustness/test_probes.sh test/robustness/test_supervision.sh test/robustness/test_logs.sh \
                test/robustness/test_namespaces.sh
+
+# make soak: a lockstep match with a fault every 20-60 s (test/robustness/soak.sh);
+# SOAK_MINUTES (default 30), SOAK_SPEED (1), SOAK_SEED.  Not part of make test.
+.PHONY: soak
+soak: $(DEPS_STAMP)
+	@$(MAKE) --no-print-directory build-all
+	@scripts/netns-run test/robustness/soak.sh

@@ -1,0 +1,160 @@
+#!/usr/bin/env bash
+# make soak (docs/robustness.md): a match in lockstep (scripts/launch
+# --speed $SOAK_SPEED) of SOAK_MINUTES simulated minutes (default 30):
+# sim, tracker, radio, referee, and per team a regie and a control agent
+# driving robot 0 in a circle.  Every 20-60 s (wall) a fault: kill -9 of a
+# random process of the set or of the logger, or a burst of 200 garbage
+# messages on a random channel.  Afterwards, checked on the log: the match
+# went on to its end (SIM_TRUTH and REFEREE in its last 10 s), every robot
+# whose commands stopped was at standstill within 300 ms, the log reads to
+# its end with every logger gap reported, and no process's RSS grew
+# (sampled each minute, compared with the first sample).  Runs inside
+# scripts/netns-run (the Makefile target wraps it).
+source "$(cd "$(dirname "$0")/../.." && pwd)/test/integ/lib.sh"
+MINUTES=${SOAK_MINUTES:-30}
+SPEED=${SOAK_SPEED:-1}
+SEED=${SOAK_SEED:-$$}
+RANDOM=$SEED
+cat >"$WORK/soak.profile" <<'PROFILE'
+proc sim --config $TOP/config/scenarios/default.cfg
+proc tracker
+proc radio --sim
+proc referee --robots 6
+proc regie --team YELLOW
+proc regie --team BLUE
+proc control --team YELLOW --id 0 velocity 0.6 0 1.2
+proc control --team BLUE --id 0 velocity 0.6 0 -1.2
+PROFILE
+LOGDIR=$WORK "$TOP/scripts/launch" "$WORK/soak.profile" --log "$WORK/soak.lcm" --quiet --speed "$SPEED" \
+    --duration $((MINUTES * 60)) >"$WORK/launch.out" 2>&1 &
+LAUNCH=$!
+PIDS+=("$LAUNCH")
+echo "soak: $MINUTES simulated minutes at speed $SPEED, seed $SEED (SOAK_SEED), work $WORK"
+
+victims=(tracker radio referee regie control xb-logger)
+channels=(DETECTIONS OBJECTS COMMANDS_YELLOW COMMANDS_BLUE PACKETS PACKETS_REPLY REFEREE CLOCK LOCKSTEP PROC_STATUS)
+# garbage: 200 messages of random bytes (some with a valid fingerprint in front)
+mkdir -p "$WORK/garbage"
+for i in $(seq 200); do
+    head -c $((RANDOM % 300 + 1)) /dev/urandom >"$WORK/garbage/$i"
+done
+burst() {
+    local ch=$1 args=()
+    for f in "$WORK"/garbage/*; do args+=("$ch=$f"); done
+    "$BIN/xb-lcm-send" --raw "${args[@]}" >/dev/null 2>&1
+}
+rss_sample() { # one line per process of the set: name rss_kB
+    for name in sim tracker radio referee regie control xb-logger; do
+        for p in $(pgrep -f "^$BIN/$name( |$)"); do
+            echo "$SECONDS $name $p $(awk '/VmRSS/ { print $2 }' /proc/$p/status 2>/dev/null)"
+        done
+    done >>"$WORK/rss.txt"
+}
+
+sleep 5
+SECONDS=0
+next=$((20 + RANDOM % 41))
+next_rss=0
+faults=0
+while kill -0 "$LAUNCH" 2>/dev/null; do
+    if [ $SECONDS -ge $next_rss ]; then rss_sample; next_rss=$((next_rss + 60)); fi
+    if [ $SECONDS -ge $next ]; then
+        faults=$((faults + 1))
+        if [ $((RANDOM % 3)) = 0 ]; then
+            ch=${channels[RANDOM % ${#channels[@]}]}
+            burst "$ch"
+            echo "t=${SECONDS}s fault $faults: 200 garbage messages on $ch" | tee -a "$WORK/faults.txt"
+        else
+            v=${victims[RANDOM % ${#victims[@]}]}
+            pids=($(pgrep -f "^$BIN/$v( |$)")) || true
+            if [ ${#pids[@]} -gt 0 ]; then
+                p=${pids[RANDOM % ${#pids[@]}]}
+                kill -9 "$p" 2>/dev/null && echo "t=${SECONDS}s fault $faults: kill -9 $v ($p)" | tee -a "$WORK/faults.txt"
+            fi
+        fi
+        next=$((SECONDS + 20 + RANDOM % 41))
+    fi
+    sleep 1
+done
+wait "$LAUNCH" || true
+echo "soak: launch ended after ${SECONDS} s wall, $faults faults"
+grep -E "exited|gaps|events" "$WORK/soak.events" | tail -40 || true
+logcheck_rc=0
+"$BIN/xb-logcheck" "$WORK/soak.lcm" >"$WORK/logcheck.txt" 2>&1 || logcheck_rc=$?
+cat "$WORK/logcheck.txt"
+"$BIN/lcm-dump" --channel 'SIM_TRUTH|COMMANDS_.*|REFEREE' "$WORK/soak.lcm" >"$WORK/soak.jsonl" 2>/dev/null || true
+python3 - "$WORK/soak.jsonl" "$WORK/rss.txt" "$WORK/soak.events" "$logcheck_rc" "$MINUTES" <<'PY'
+import collections, json, math, re, sys
+truth, cmds, ref = [], collections.defaultdict(list), []
+for line in open(sys.argv[1]):
+    try:
+        e = json.loads(line)
+    except ValueError:
+        continue
+    m = e.get("msg")
+    if not m:
+        continue
+    if e["channel"] == "SIM_TRUTH":
+        truth.append(m)
+    elif e["channel"] in ("COMMANDS_YELLOW", "COMMANDS_BLUE"):
+        cmds[0 if e["channel"].endswith("YELLOW") else 1].append(m["utime"])
+    elif e["channel"] == "REFEREE":
+        ref.append(m["utime"])
+truth.sort(key=lambda m: m["utime"])
+fail = []
+def need(cond, what):
+    print(("ok   " if cond else "FAIL ") + what)
+    if not cond:
+        fail.append(what)
+
+t0, t1 = truth[0]["utime"], truth[-1]["utime"]
+need((t1 - t0) / 60e6 >= float(sys.argv[5]) * 0.95, "the match ran %.1f simulated minutes" % ((t1 - t0) / 60e6))
+need(ref and ref[-1] > t1 - 10e6, "the referee was still publishing in the last 10 s")
+
+def speed_at(team, t):
+    for m in truth:  # the first SIM_TRUTH at or after t
+        if m["utime"] >= t:
+            r = next(r for r in m["robots"] if r["team"] == team and r["id"] == 0)
+            return math.hypot(r["vx"], r["vy"]), m["utime"]
+    return None, None
+
+# A command stream that stopped for more than 400 ms (simulated): at standstill
+# within 300 ms of its last command?
+stops = []
+for team, ts in cmds.items():
+    ts.sort()
+    for a, b in zip(ts, ts[1:]):
+        if b - a > 400000:
+            v, at = speed_at(team, a + 300000)
+            if v is not None:
+                stops.append((team, a, b - a, v))
+worst = max((v for *_, v in stops), default=0.0)
+print("command stops: %d; speed 300 ms after the last command: max %.3f m/s" % (len(stops), worst))
+for team, a, gap, v in stops:
+    print("  %s: commands stopped %.1f s into the match for %.2f s; %.3f m/s 300 ms later"
+          % ("YELLOW BLUE".split()[team], (a - t0) / 1e6, gap / 1e6, v))
+need(all(v < 0.05 for *_, v in stops), "every robot whose commands stopped was at standstill within 300 ms")
+
+events = open(sys.argv[3]).read()
+restarts = len(re.findall(r"xb-logger exited", events))
+reported = re.search(r"log gaps \(logger restarted\): (\d+) at", events)
+need(restarts == (int(reported.group(1)) if reported else 0), "%d logger restarts, all reported as gaps" % restarts)
+need(sys.argv[4] in ("0", "3"), "xb-logcheck read the log to its end (exit %s)" % sys.argv[4])
+
+rss = collections.defaultdict(list)
+for line in open(sys.argv[2]):
+    t, name, pid, kb = line.split()[:4] if len(line.split()) >= 4 else (None,) * 4
+    if kb:
+        rss[(name, pid)].append((int(t), int(kb)))
+grown = []
+for (name, pid), s in sorted(rss.items()):
+    if len(s) >= 3:
+        first, last = s[1][1], s[-1][1]  # from the second sample: past start-up
+        print("RSS %s (%s): %d kB -> %d kB over %d min" % (name, pid, first, last, (s[-1][0] - s[1][0]) // 60))
+        if last > first * 1.25 + 2048:
+            grown.append(name)
+need(not grown, "RSS flat (no process grew by more than 25 %% + 2 MB): %s" % (grown or "none grew"))
+print("RESULT soak: %.1f simulated minutes, %d command stops, worst speed 300 ms after %.3f m/s, %d logger gaps, %s"
+      % ((t1 - t0) / 60e6, len(stops), worst, restarts, "PASSED" if not fail else "FAILED: " + "; ".join(fail)))
+sys.exit(1 if fail else 0)
+PY

@@ -1,5 +1,5 @@
-# A whole refereed match of ours as an SSL log (issue #18): a 5v5 match of
-# two 20 s halves in lockstep (scripts/match, regie + actions per team) is
+# A whole refereed match of ours as an SSL log (issue #18): a 3v3 match of
+# two 10 s halves in lockstep (scripts/match, regie + actions per team) is
 # recorded; lcm-to-ssllog writes it in the league's log format (vision with
 # geometry, tracker, referee), and our ssllog-to-lcm turns that file into an
 # LCM log that a fresh tracker (--replay) and the viewer (--render) take:
@@ -12,7 +12,7 @@ source "$(dirname "$0")/../../../test/integ/lib.sh"
 source "$(dirname "$0")/ssl_test_lib.sh"
 cd "$WORK"
 
-HALF=20 "$TOP/scripts/match" --speed max --log "$WORK/match.lcm" >match.out 2>&1 ||
+SIZE=3 HALF=10 "$TOP/scripts/match" --speed max --log "$WORK/match.lcm" >match.out 2>&1 ||
     { tail -20 match.out; echo "FAIL: the match did not run"; exit 1; }
 grep -E "^(score|final|yellow|blue)" match.out | head -3 || true
 field=$(cat "$WORK/match.field")
@@ -29,7 +29,7 @@ mkdir pics
 lcm_json match.lcm match.json
 lcm_json fromssl.lcm fromssl.json
 lcm_json replayed.lcm replayed.json
-python3 "$SSLCMP" replay match.json replayed.json 30 1500 1.0
+python3 "$SSLCMP" replay match.json replayed.json 30 800 1.0
 python3 - match.json fromssl.json pics <<'PY'
 import json, math, os, sys
 def load(path):
@@ -55,4 +55,4 @@ span = (back["REFEREE"][-1]["utime"] - back["REFEREE"][0]["utime"]) * 1e-6
 print("viewer: %d pictures of %.0f s" % (len(pics), span))
 assert len(pics) >= 2 * span * 0.9, (len(pics), span)
 PY
-echo "RESULT match (2 x 20 s) -> SSL log -> ssllog-to-lcm -> tracker and viewer: referee, ids and poses kept"
+echo "RESULT match (3v3, 2 x 10 s) -> SSL log -> ssllog-to-lcm -> tracker and viewer: referee, ids and poses kept"

@@ -15,6 +15,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "xb_auth.h"
 #include "xb_msg_types.h"
 #include "xb_proc_internal.h"
 #include "xb_proc_status_t.h"
@@ -45,6 +46,43 @@ int64_t xb_mono_utime(void)
     return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
+/* Time sanity (docs/robustness.md): $XB_MAX_SKEW seconds (0 = off); by
+ * default on with the simulated clock, where every message of the set is
+ * stamped on the one CLOCK, and off on the wall clock, where a replayed log
+ * or another machine's clock may carry other times (launch's live profile
+ * turns it on). */
+#define XB_SIM_MAX_SKEW_US 2000000
+
+static int64_t default_max_skew(const char *name)
+{
+    const char *env = getenv("XB_MAX_SKEW");
+    if (env && *env) {
+        char *end;
+        double s = strtod(env, &end);
+        if (!*end && s >= 0 && s < 1e9)
+            return (int64_t)(s * 1e6);
+        fprintf(stderr, "%s: XB_MAX_SKEW '%s' is not a number of seconds; using the default\n", name, env);
+    }
+    const char *clock = getenv("XB_CLOCK");
+    return clock && !strcmp(clock, "sim") ? XB_SIM_MAX_SKEW_US : 0;
+}
+
+static int load_keys(xb_proc_t *p)
+{
+    const char *dir = getenv("XB_AUTH_KEYS");
+    if (!dir || !*dir)
+        return 0;
+    char err[512];
+    p->auth = malloc(sizeof *p->auth);
+    if (!p->auth || xb_auth_load_dir(p->auth, dir, err, sizeof err)) {
+        fprintf(stderr, "%s: %s\n", p->name, p->auth ? err : "out of memory for the keys");
+        free(p->auth);
+        p->auth = NULL;
+        return -1;
+    }
+    return 0;
+}
+
 static void status_tick(void *ctx, int64_t now)
 {
     xb_proc_t *p = ctx;
@@ -58,6 +96,8 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     memset(p, 0, sizeof *p);
     p->extra_fd = -1;
     snprintf(p->name, sizeof p->name, "%s", name);
+    if (load_keys(p))
+        return -1;
     p->lcm = lcm_create(lcm_url);
     if (!p->lcm) {
         fprintf(stderr, "%s: cannot open LCM at '%s'\n", name, lcm_url ? lcm_url : "(LCM_DEFAULT_URL)");
@@ -69,6 +109,7 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
+    p->max_skew_us = default_max_skew(p->name);
     if (xb_proc_clock_init(p)) {
         xb_proc_destroy(p);
         return -1;
@@ -90,6 +131,8 @@ void xb_proc_destroy(xb_proc_t *p)
     if (p->lcm)
         lcm_destroy(p->lcm);
     p->lcm = NULL;
+    free(p->auth);
+    p->auth = NULL;
     xb_proc_inputs_free(p);
 }
 
@@ -122,8 +165,12 @@ void xb_proc_bad_input(xb_proc_t *p, const char *fmt, ...)
 static int64_t count_gaps(xb_proc_t *p, xb_seq_t *s, int64_t seq)
 {
     int64_t missed = 0;
-    if (s->seen && seq > s->last + 1)
-        missed = seq - s->last - 1;
+    /* Unsigned: a seq of 2^63-1 after a negative one must not overflow.  A
+     * jump beyond XB_SEQ_MAX_GAP is a corrupt or foreign seq, not that many
+     * messages lost (those would have shown as bad input or silence). */
+    uint64_t step = (uint64_t)seq - (uint64_t)s->last;
+    if (s->seen && seq > s->last && step > 1 && step - 1 <= XB_SEQ_MAX_GAP)
+        missed = (int64_t)(step - 1);
     /* A restarted publisher begins again at 0: not a gap. */
     s->last = seq;
     s->seen = true;
@@ -164,7 +211,7 @@ static bool accept_message(xb_proc_t *p, const xb_proc_sub_t *s, const char *cha
 {
     const xb_msg_type_t *t = s->type;
     char why[256];
-    if (xb_msg_check(t, data, len, why, sizeof why) < 0) {
+    if (xb_msg_check_values(t, data, len, why, sizeof why) < 0) {
         xb_proc_bad_input(p, "%s: %s", channel, why);
         return false;
     }
@@ -176,15 +223,29 @@ static bool accept_message(xb_proc_t *p, const xb_proc_sub_t *s, const char *cha
         xb_msg_sender(t, data, len, source, sizeof source);
         count_gaps(p, seq_of(p, channel, source), xb_msg_peek_i64(data, len, t->seq_at));
     }
-    if (p->max_skew_us > 0 && t->utime_at >= 0 && xb_proc_clock_running(p)) {
-        int64_t skew = xb_msg_peek_i64(data, len, t->utime_at) - xb_proc_now(p);
-        if (skew > p->max_skew_us || skew < -p->max_skew_us) {
-            xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel, (double)skew * 1e-6,
-                              (double)p->max_skew_us * 1e-6);
+    /* The harness's own CLOCK and LOCKSTEP have their own time rules (a new simulator starts far back). */
+    if (p->max_skew_us > 0 && t->utime_at >= 0 && !s->internal && xb_proc_clock_running(p)) {
+        int64_t now = xb_proc_now(p), utime = xb_msg_peek_i64(data, len, t->utime_at);
+        /* compared without a difference: utime may be anything, now and the limit are sane */
+        if (utime > now + p->max_skew_us || utime < now - p->max_skew_us) {
+            xb_proc_bad_input(p, "%s: utime %.3f s from the clock (limit %.3f s)", channel,
+                              ((double)utime - (double)now) * 1e-6, (double)p->max_skew_us * 1e-6);
             return false;
         }
     }
     return true;
+}
+
+/* With keys on: the signature, time window and freshness of a command
+ * (xb_auth.h); the decoded message is kept for a decoding subscriber. */
+static bool authentic(xb_proc_t *p, const xb_proc_sub_t *s, const char *channel, const void *msg)
+{
+    const xb_auth_key_t *k = xb_auth_key_for(p->auth, channel);
+    char why[256];
+    if (!k || xb_auth_verify(p->auth, k, channel, s->type, msg, xb_proc_now(p), why, sizeof why) == 0)
+        return true;
+    xb_proc_bad_input(p, "%s", why);
+    return false;
 }
 
 static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -193,9 +254,10 @@ static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *
     xb_proc_t *p = s->proc;
     if (!accept_message(p, s, channel, rb->data, (int)rb->data_size))
         return;
-    if (s->record)
-        xb_proc_inputs_note(p, channel, rb->data, (int)rb->data_size);
-    if (s->raw) {
+    bool check_auth = p->auth && xb_auth_type(s->type) && xb_auth_key_for(p->auth, channel);
+    if (s->raw && !check_auth) {
+        if (s->record)
+            xb_proc_inputs_note(p, channel, rb->data, (int)rb->data_size);
         s->raw(s->ctx, channel, rb->data, (int)rb->data_size, rb->recv_utime);
         return;
     }
@@ -205,7 +267,14 @@ static void on_lcm_message(const lcm_recv_buf_t *rb, const char *channel, void *
         return;
     }
     if (s->type->c_decode(rb->data, 0, (int)rb->data_size, msg) == (int)rb->data_size) {
-        s->fn(s->ctx, channel, msg, rb->recv_utime);
+        if (!check_auth || authentic(p, s, channel, msg)) {
+            if (s->record) /* what was consumed: never a refused command */
+                xb_proc_inputs_note(p, channel, rb->data, (int)rb->data_size);
+            if (s->raw)
+                s->raw(s->ctx, channel, rb->data, (int)rb->data_size, rb->recv_utime);
+            else
+                s->fn(s->ctx, channel, msg, rb->recv_utime);
+        }
         s->type->c_cleanup(msg);
     } else {
         xb_proc_bad_input(p, "%s: %s decoder disagrees with the schema", channel, s->type->name);
@@ -249,7 +318,7 @@ void xb_proc_queue_capacity(xb_proc_t *p, int n)
         lcm_subscription_set_queue_capacity(p->subs[p->num_subs - 1].lcm_sub, n);
 }
 
-int xb_proc_publish_raw(xb_proc_t *p, const char *channel, const void *data, int len)
+static int publish_bytes(xb_proc_t *p, const char *channel, const void *data, int len)
 {
     int rc = lcm_publish(p->lcm, channel, data, (unsigned)len);
     if (rc == 0)
@@ -259,13 +328,43 @@ int xb_proc_publish_raw(xb_proc_t *p, const char *channel, const void *data, int
     return rc;
 }
 
+int xb_proc_publish_raw(xb_proc_t *p, const char *channel, const void *data, int len)
+{
+    /* Keys on: a command encoded by a C++ agent is signed like any other. */
+    const xb_msg_type_t *t = p->auth ? xb_msg_type_of(data, len) : NULL;
+    if (!t || !xb_auth_type(t) || !xb_auth_key_for(p->auth, channel))
+        return publish_bytes(p, channel, data, len);
+    void *msg = calloc(1, t->c_size);
+    char why[256];
+    int rc = -1;
+    if (msg && xb_msg_decode(t, data, len, msg, why, sizeof why) == 0) {
+        rc = xb_proc_publish(p, channel, t, msg);
+        xb_msg_free(t, msg);
+    } else {
+        fprintf(stderr, "%s: cannot sign a malformed %s on %s\n", p->name, t->name, channel);
+    }
+    free(msg);
+    return rc;
+}
+
 int xb_proc_publish(xb_proc_t *p, const char *channel, const xb_msg_type_t *t, const void *msg)
 {
+    /* Keys on: a shallow copy carries the signature (xb_auth.h). */
+    const xb_auth_key_t *k = p->auth && xb_auth_type(t) ? xb_auth_key_for(p->auth, channel) : NULL;
+    _Alignas(16) uint8_t copy[512];
+    uint8_t mac[XB_AUTH_MAC_LEN];
+    if (k) {
+        if (t->c_size > sizeof copy || (memcpy(copy, msg, t->c_size), xb_auth_sign(k, channel, t, copy, mac))) {
+            fprintf(stderr, "%s: cannot sign a %s on %s\n", p->name, t->name, channel);
+            return -1;
+        }
+        msg = copy;
+    }
     int n = t->c_encoded_size(msg);
     void *buf = malloc((size_t)n);
     int rc = -1;
     if (buf && t->c_encode(buf, 0, n, msg) == n)
-        rc = xb_proc_publish_raw(p, channel, buf, n);
+        rc = publish_bytes(p, channel, buf, n);
     else
         fprintf(stderr, "%s: cannot encode a %s for %s\n", p->name, t->name, channel);
     free(buf);

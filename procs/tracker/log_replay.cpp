@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "tracker_io.h"
+#include "xb/clock_t.hpp"
 #include "xb/inputs_t.hpp"
 
 extern "C" {
+#include "xb_logread.h"
 #include "xb_proc.h"
 }
 
@@ -32,21 +34,64 @@ struct Writer {
     bool ok;
 };
 
+/* The default skew limit once a log shows a CLOCK: everything of a simulated
+ * set is stamped on that one clock. */
+constexpr int64_t kSimSkewUs = 2000000;
+
+/* The replay's clock: the log's CLOCK once seen, else the event's timestamp. */
+struct LogClock {
+    bool sim = false;
+    int64_t now = 0;
+
+    void event(const xb_log_event_t *ev, ReplayCounts *c)
+    {
+        if (strcmp(ev->channel, "CLOCK") != 0) {
+            if (!sim)
+                now = ev->timestamp;
+            return;
+        }
+        xb::clock_t m;
+        std::string why;
+        if (!xb::checked_decode(ev->data, ev->datalen, &m, &why))
+            return bad(c, ev->eventnum, ev->channel, why.c_str());
+        /* A simulated clock moves in steps of milliseconds: a CLOCK far from
+         * the last one is damage, not time. */
+        if (sim && (m.utime - now > kSimSkewUs || now - m.utime > kSimSkewUs))
+            return bad(c, ev->eventnum, ev->channel, "CLOCK jumps by more than 2 s");
+        sim = true;
+        now = m.utime;
+    }
+
+    int64_t limit(const ReplayOptions &o) const { return o.max_skew_us >= 0 ? o.max_skew_us : (sim ? kSimSkewUs : 0); }
+};
+
+bool skewed(int64_t utime, int64_t clock, int64_t limit)
+{
+    return limit > 0 && clock > 0 && (utime > clock + limit || utime < clock - limit);
+}
+
 bool is_input(const char *channel)
 {
     return strcmp(channel, "DETECTIONS") == 0 || strcmp(channel, "COMMANDS_YELLOW") == 0 ||
            strcmp(channel, "COMMANDS_BLUE") == 0;
 }
 
-/* One input message through the tracker, exactly as the live process does. */
-void feed(Tracker *tr, Writer *w, int64_t eventnum, const char *channel, const void *data, int len, ReplayCounts *c)
+/* One input message through the tracker, exactly as the live process does;
+ * clock: the replay's clock at the event, limit: the skew check (0 = off). */
+void feed(Tracker *tr, Writer *w, int64_t eventnum, const char *channel, const void *data, int len, int64_t clock,
+          int64_t limit, ReplayCounts *c)
 {
     if (strcmp(channel, "DETECTIONS") == 0) {
         xb::detections_t d;
         std::string why;
         if (!decode_input(data, len, &d, &why))
             return bad(c, eventnum, channel, why.c_str());
+        if (skewed(d.utime, clock, limit)) {
+            c->skewed++;
+            return bad(c, eventnum, channel, "utime too far from the log's clock");
+        }
         c->detections++;
+        tr->set_clock(clock);
         std::vector<std::string> problems;
         tracker_feed(tr, d, d.utime, &problems, [&](const char *ch, const auto &msg) {
             w->ok = w->ok && log_write(w->log, &w->n, ch, msg);
@@ -57,8 +102,12 @@ void feed(Tracker *tr, Writer *w, int64_t eventnum, const char *channel, const v
     } else if (is_input(channel)) {
         xb::robot_cmd_t cmd;
         std::string problem;
-        if (!decode_input(data, len, &cmd, &problem))
+        if (!decode_input(data, len, &cmd, &problem) || !command_channel_ok(channel, cmd, &problem))
             return bad(c, eventnum, channel, problem.c_str());
+        if (skewed(cmd.utime, clock, limit)) {
+            c->skewed++;
+            return bad(c, eventnum, channel, "utime too far from the log's clock");
+        }
         c->commands++;
         if (!tr->add_commands(cmd, &problem))
             bad(c, eventnum, channel, problem.c_str());
@@ -69,6 +118,8 @@ struct Event {
     int64_t num;
     std::string channel;
     std::vector<uint8_t> data;
+    int64_t clock;     // the replay's clock when the event was logged
+    int64_t limit;     // the skew limit then
 };
 
 /* What one live tracker (source, pid) consumed, in order. */
@@ -84,7 +135,7 @@ struct LogContents {
 };
 
 void take_inputs_record(LogContents *lc, std::map<int32_t, size_t> *by_pid, const ReplayOptions &opt,
-                        const lcm_eventlog_event_t *ev, ReplayCounts *c)
+                        const xb_log_event_t *ev, ReplayCounts *c)
 {
     xb::inputs_t m;
     std::string why;
@@ -110,24 +161,35 @@ void take_inputs_record(LogContents *lc, std::map<int32_t, size_t> *by_pid, cons
 
 int read_log(const char *in, const ReplayOptions &opt, LogContents *lc, ReplayCounts *c, std::string *err)
 {
-    lcm_eventlog_t *src = lcm_eventlog_create(in, "r");
-    if (!src) {
-        *err = std::string("cannot read log file ") + in;
+    xb_logread_t src;
+    char why[512];
+    if (xb_logread_open(&src, in, why, sizeof why)) {
+        *err = why;
         return -1;
     }
     std::map<int32_t, size_t> by_pid;
-    for (lcm_eventlog_event_t *ev; (ev = lcm_eventlog_read_next_event(src));) {
-        if (is_input(ev->channel)) {
-            const uint8_t *d = static_cast<const uint8_t *>(ev->data);
-            lc->by_hash.emplace(std::make_pair(std::string(ev->channel), xb_input_hash(ev->data, ev->datalen)),
+    LogClock clk;
+    xb_log_event_t ev;
+    int got;
+    while ((got = xb_logread_next(&src, &ev)) == 1) {
+        clk.event(&ev, c);
+        if (is_input(ev.channel)) {
+            lc->by_hash.emplace(std::make_pair(std::string(ev.channel), xb_input_hash(ev.data, ev.datalen)),
                                 lc->inputs.size());
-            lc->inputs.push_back({ev->eventnum, ev->channel, std::vector<uint8_t>(d, d + ev->datalen)});
-        } else if (opt.use_inputs && strcmp(ev->channel, "INPUTS") == 0) {
-            take_inputs_record(lc, &by_pid, opt, ev, c);
+            lc->inputs.push_back({ev.eventnum, ev.channel, std::vector<uint8_t>(ev.data, ev.data + ev.datalen),
+                                  clk.now, clk.limit(opt)});
+        } else if (opt.use_inputs && strcmp(ev.channel, "INPUTS") == 0) {
+            take_inputs_record(lc, &by_pid, opt, &ev, c);
         }
-        lcm_eventlog_free_event(ev);
     }
-    lcm_eventlog_destroy(src);
+    xb_logread_summary(&src, why, sizeof why);
+    c->log_summary = why;
+    c->lost = xb_logread_lost(&src);
+    xb_logread_close(&src);
+    if (got < 0) {
+        *err = std::string("reading ") + in + " failed";
+        return -1;
+    }
     return 0;
 }
 
@@ -136,7 +198,7 @@ void replay_in_log_order(const LogContents &lc, const Config &cfg, Writer *w, Re
     Tracker tracker(cfg);
     for (size_t i = 0; i < lc.inputs.size() && w->ok; i++) {
         const Event &e = lc.inputs[i];
-        feed(&tracker, w, e.num, e.channel.c_str(), e.data.data(), (int)e.data.size(), c);
+        feed(&tracker, w, e.num, e.channel.c_str(), e.data.data(), (int)e.data.size(), e.clock, e.limit, c);
     }
 }
 
@@ -154,7 +216,8 @@ void replay_instances(const LogContents &lc, const Config &cfg, Writer *w, Repla
                 continue;
             }
             const Event &e = lc.inputs[it->second];
-            feed(&tracker, w, e.num, e.channel.c_str(), e.data.data(), (int)e.data.size(), c);
+            /* consumed live: it passed the live skew check already */
+            feed(&tracker, w, e.num, e.channel.c_str(), e.data.data(), (int)e.data.size(), e.clock, 0, c);
         }
     }
 }

@@ -28,7 +28,7 @@ void act_config_defaults(act_config_t *c)
     c->opponent_grow = 0.1;
     c->opponent_grow_max = 0.06;
     c->ball_margin = 0.06;
-    c->ball_far_margin = 0.5;
+    c->ball_far_margin = 0.6;
     c->boundary_margin = 0.02;
     c->field_margin = 0.3;
     c->defence_margin = 0.05;

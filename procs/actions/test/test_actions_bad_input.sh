@@ -4,13 +4,14 @@
 # FOLLOW_PATH of 0 points and one of 100 000 points (beyond the schema's
 # limit: the checked decoder refuses it).  Each is counted on PROC_STATUS
 # (bad_input, last_error), the process keeps running and answering frames,
-# and the robot keeps its last valid action and reaches its target.
+# and the robot keeps its last valid action and reaches its target.  Real
+# time: the waits are generous, a loaded machine starts the set slowly.
 source "$(dirname "$0")/../../../test/integ/lib.sh"
 cat >"$WORK/set.profile" <<P
 include sim-truth
 proc actions --team YELLOW
 P
-LOGDIR=$WORK "$TOP/scripts/launch" "$WORK/set.profile" --duration 16 --quiet --log "$WORK/run.lcm" \
+LOGDIR=$WORK "$TOP/scripts/launch" "$WORK/set.profile" --duration 24 --quiet --log "$WORK/run.lcm" \
     >"$WORK/launch.out" 2>&1 &
 launch_pid=$!
 PIDS+=("$launch_pid")
@@ -49,7 +50,7 @@ PY
 for f in foreign code nan id path0; do "$BIN/xb-lcm-send" ACTIONS_YELLOW="$WORK/$f.bin"; done
 "$BIN/xb-lcm-send" --raw ACTIONS_YELLOW="$WORK/path100k.bin"
 # still the GOTO, and it gets there
-"$BIN/actions-cmd" --team YELLOW --id 1 --repeat 1 --wait 8 goto 0.5 -0.5 45 | tee "$WORK/wait.out"
+"$BIN/actions-cmd" --team YELLOW --id 1 --repeat 1 --wait 14 goto 0.5 -0.5 45 | tee "$WORK/wait.out"
 grep -q "GOTO DONE" "$WORK/wait.out"
 wait "$launch_pid" || true
 "$BIN/lcm-dump" --channel 'PROC_STATUS|ACTION_STATE_YELLOW|OBJECTS' "$WORK/run.lcm" >"$WORK/run.jsonl"

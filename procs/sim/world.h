@@ -54,6 +54,7 @@ struct WorldParams {
     int64_t control_us = 1600;
     double front = 0.07;            // m, flat front (kicker plate) ahead of the centre: chosen
     double restitution_robot = 0.3; // robot-robot and robot-wall: chosen
+    bool broad_phase = true;        // false: every pair through the narrow phase (bench baseline)
     BallParams ball;
     KickerParams kicker;
 };

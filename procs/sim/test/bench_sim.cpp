@@ -1,17 +1,52 @@
-/* make bench: simulated seconds per wall second of the default scenario
- * (12 robots, each running the firmware), without and with rendering
- * (768 x 576, 50 fps); the baseline in the same run is one robot. */
+/* make bench: simulated seconds per wall second of the simulator alone
+ * (Runner: physics, firmware, detections, SIM_TRUTH; no LCM), every robot
+ * running the RoboCon firmware.  Robots stand in two teams on the Division A
+ * field (11 v 11 at most) and are driven as in a match: a body-velocity
+ * command per robot every 20 ms (1.5 m/s along a direction turning at
+ * 0.8 rad/s, spinning at 2 rad/s), so they drive, meet each other and the
+ * walls.  Lines: 1, 10 and 22 driven robots, 22 standing, and 12 robots of
+ * the default scenario rendering frames.  Baselines in the same run: one
+ * robot, and 22 robots with the brute-force contact loops (every robot pair
+ * and robot-wall pair through the full narrow phase, as before the broad
+ * phase; WorldParams::broad_phase = false gives the same trajectory). */
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "radio_util.h"
 #include "runner.h"
 
 using namespace sim;
 
 namespace {
 
-double sim_per_wall(const Scenario &sc, bool render, double sim_s)
+constexpr int64_t kCommandUs = 20000;  // the radio's command period
+
+// n robots (at most 11 a side) on a 0.9 m grid in their own halves.
+Scenario match_scenario(const Scenario &base, const xb_field_params_t &field, const xb_camera_params_t &cam, int n)
+{
+    Scenario sc = base;
+    sc.field = field;
+    sc.camera = cam;
+    sc.robots.clear();
+    for (int i = 0; i < n; i++) {
+        const int team = i % 2, k = i / 2;
+        const double x = (0.7 + 0.9 * (k / 4)) * (team ? 1 : -1), y = 0.9 * (k % 4) - 1.35;
+        sc.robots.push_back({team, k, x, y, team ? M_PI : 0.0, Drive::FIRMWARE});
+    }
+    return sc;
+}
+
+void command_all(Runner &r, const Scenario &sc, double t)
+{
+    for (size_t i = 0; i < sc.robots.size(); i++) {
+        const double a = 0.8 * t + 0.7 * (double)i;
+        send_body_velocity(r.world(), sc.robots[i].team, sc.robots[i].id, 1.5 * std::cos(a), 1.5 * std::sin(a), 2.0);
+    }
+}
+
+double sim_per_wall(const Scenario &sc, bool render, bool drive, double sim_s)
 {
     RunnerOptions ro;
     ro.render = render;
@@ -23,8 +58,13 @@ double sim_per_wall(const Scenario &sc, bool render, double sim_s)
         return 0;
     }
     Sink null_sink;
+    const int64_t end = (int64_t)(sim_s * 1e6);
     const auto t0 = std::chrono::steady_clock::now();
-    r.advance((int64_t)(sim_s * 1e6), null_sink);
+    while (r.time_us() < end) {
+        if (drive)
+            command_all(r, sc, r.time_us() * 1e-6);
+        r.advance(r.time_us() + kCommandUs, null_sink);
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return sim_s / wall;
 }
@@ -35,16 +75,30 @@ int main()
 {
     Scenario sc;
     std::string err;
-    const std::string path = std::string(xb_config_dir()) + "/scenarios/default.cfg";
-    if (load_scenario(path, &sc, &err)) {
+    const std::string dir = xb_config_dir();
+    if (load_scenario(dir + "/scenarios/default.cfg", &sc, &err)) {
         fprintf(stderr, "bench_sim: %s\n", err.c_str());
         return 1;
     }
-    Scenario one = sc;
-    one.robots.resize(1);
-    printf("baseline, 1 robot, no rendering:  %8.1f simulated s per wall s\n", sim_per_wall(one, false, 10));
-    printf("12 robots, no rendering:          %8.1f simulated s per wall s\n", sim_per_wall(sc, false, 10));
-    printf("12 robots, rendering %dx%d @ %.0f fps: %6.2f simulated s per wall s\n", sc.camera.width,
-           sc.camera.height, sc.noise.fps, sim_per_wall(sc, true, 1));
+    xb_field_params_t diva;
+    xb_camera_params_t cam;
+    char ferr[256];
+    if (xb_load_field_params((dir + "/field-diva.cfg").c_str(), &diva, &cam, ferr, sizeof ferr)) {
+        fprintf(stderr, "bench_sim: %s\n", ferr);
+        return 1;
+    }
+    const double secs = 10;
+    printf("bench_sim: simulated s per wall s, no rendering unless said; robots driven by a command each 20 ms\n");
+    printf("baseline, 1 robot:                            %7.1f\n", sim_per_wall(match_scenario(sc, diva, cam, 1), false, true, secs));
+    printf("10 robots (5 v 5):                            %7.1f\n", sim_per_wall(match_scenario(sc, diva, cam, 10), false, true, secs));
+    const Scenario m22 = match_scenario(sc, diva, cam, 22);
+    const double r22 = sim_per_wall(m22, false, true, secs);
+    printf("22 robots (11 v 11):                          %7.1f  (goal >= 50: %s)\n", r22, r22 >= 50 ? "met" : "NOT met");
+    Scenario brute = m22;
+    brute.world.broad_phase = false;
+    printf("baseline, 22 robots, brute-force contacts:    %7.1f\n", sim_per_wall(brute, false, true, secs));
+    printf("22 robots standing (no commands):             %7.1f\n", sim_per_wall(m22, false, false, secs));
+    printf("12 robots standing, rendering %dx%d @ %.0f fps: %6.2f\n", sc.camera.width, sc.camera.height, sc.noise.fps,
+           sim_per_wall(sc, true, false, 1));
     return 0;
 }

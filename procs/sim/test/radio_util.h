@@ -2,6 +2,8 @@
  * `radio` puts them on PACKETS (lib/xb_protocol.h xb_encode + xb_frame_packet). */
 #ifndef SIM_RADIO_UTIL_H
 #define SIM_RADIO_UTIL_H
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "world.h"
@@ -15,7 +17,10 @@ static inline std::vector<uint8_t> frame_msg(const xb_msg_t &m, uint8_t tag = 0)
 {
     xb_packet_t pk[XB_MAX_PARTS];
     const int n = xb_encode(&m, tag, pk);
-    ck_assert_int_gt(n, 0);
+    if (n <= 0) {  // no Check here: bench_sim uses it outside a test
+        fprintf(stderr, "frame_msg: xb_encode failed (code %d)\n", m.code);
+        abort();
+    }
     std::vector<uint8_t> out(n * XB_FRAME_LEN);
     for (int i = 0; i < n; i++)
         xb_frame_packet(&pk[i], &out[i * XB_FRAME_LEN]);

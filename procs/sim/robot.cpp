@@ -1,6 +1,7 @@
 #include "robot.h"
 
 #include <cmath>
+#include <utility>
 
 extern "C" {
 #include "xb_kinematics.h"
@@ -83,17 +84,16 @@ void robot_place(const RobotModel &m, RobotState &s, double x, double y, double 
 }
 
 // Rows map (V_x, V_y, omega) of S in the field frame to each wheel's ground
-// speed along its drive direction (and, with perp, across it).
-static Mat3 ground_jacobian(const RobotModel &m, double phi, bool perp)
+// speed along its drive direction (and, with perp, across it); R = rot(phi).
+static Mat3 ground_jacobian(const RobotModel &m, const Eigen::Matrix2d &R, bool perp)
 {
-    const Eigen::Matrix2d Rt = rot(phi).transpose();
     Mat3 J;
     for (int i = 0; i < 3; i++) {
         Vec2 d = m.dir.col(i);
         if (perp)
             d = Vec2(-d.y(), d.x());
         const Vec2 q = m.pos.col(i) - m.cog;
-        J.row(i).head<2>() = (Rt.transpose() * d).transpose();
+        J.row(i).head<2>() = (R * d).transpose();
         J(i, 2) = d.dot(Vec2(-q.y(), q.x()));
     }
     return J;
@@ -101,15 +101,20 @@ static Mat3 ground_jacobian(const RobotModel &m, double phi, bool perp)
 
 Vec3 ground_speeds(const RobotModel &m, const RobotState &s)
 {
-    return ground_jacobian(m, s.phi, false) * Vec3(s.cog_vel.x(), s.cog_vel.y(), s.omega);
+    return ground_jacobian(m, rot(s.phi), false) * Vec3(s.cog_vel.x(), s.cog_vel.y(), s.omega);
 }
 
-// Eq. 3.35: f_r = (E - mu F)^-1 mu G.  A wheel whose load would go negative
-// has lifted: its load is zero and the others keep their computed share.
-void wheel_forces(const RobotModel &m, const Vec3 &mu, Vec3 *f_r, Vec3 *f_z)
+// (E - mu F)^-1 of eq. 3.35, closed form (a fixed 3x3; E - mu F stays close
+// to E, since |mu| <= mu_max and F is the small load transfer h / wheelbase).
+static Mat3 load_inverse(const RobotModel &m, const Vec3 &mu)
 {
-    const Mat3 A = Mat3::Identity() - mu.asDiagonal() * m.F;
-    Vec3 f = A.partialPivLu().solve(mu.cwiseProduct(m.G));
+    return (Mat3::Identity() - mu.asDiagonal() * m.F).inverse();
+}
+
+// Eq. 3.35 with Ainv = load_inverse(m, mu).
+static void wheel_forces(const RobotModel &m, const Vec3 &mu, const Mat3 &Ainv, Vec3 *f_r, Vec3 *f_z)
+{
+    Vec3 f = Ainv * mu.cwiseProduct(m.G);
     Vec3 z = m.F * f + m.G;
     if (z.minCoeff() < 0) {
         z = z.cwiseMax(0.0);
@@ -119,17 +124,60 @@ void wheel_forces(const RobotModel &m, const Vec3 &mu, Vec3 *f_r, Vec3 *f_z)
     *f_z = z;
 }
 
+// Eq. 3.35: f_r = (E - mu F)^-1 mu G.  A wheel whose load would go negative
+// has lifted: its load is zero and the others keep their computed share.
+void wheel_forces(const RobotModel &m, const Vec3 &mu, Vec3 *f_r, Vec3 *f_z)
+{
+    wheel_forces(m, mu, load_inverse(m, mu), f_r, f_z);
+}
+
 namespace {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-// Generalised forces phi(z) on z = (v_r, V_x, V_y, omega) and their Jacobian.
-// Rim forces act on the body through the transpose of the ground-speed
-// Jacobian (virtual work), so the torque about S is eq. 3.33.
-void forces(const RobotModel &m, const Mat3 &Jb, const Mat3 &Jp, const Vec6 &z, const Vec3 &u, RobotState &s,
-            Vec6 *phi_v, Mat6 *jac)
+// Gaussian elimination with partial pivoting of the fixed 6x6 Newton system
+// (Eigen's PartialPivLU runs its dynamic-size blocked kernels here).
+Vec6 solve6(Mat6 a, Vec6 b)
 {
+    for (int c = 0; c < 6; c++) {
+        int p = c;
+        for (int r = c + 1; r < 6; r++)
+            if (std::fabs(a(r, c)) > std::fabs(a(p, c)))
+                p = r;
+        if (p != c) {
+            a.row(c).swap(a.row(p));
+            std::swap(b(c), b(p));
+        }
+        for (int r = c + 1; r < 6; r++) {
+            const double f = a(r, c) / a(c, c);
+            for (int k = c + 1; k < 6; k++)
+                a(r, k) -= f * a(c, k);
+            b(r) -= f * b(c);
+        }
+    }
+    for (int c = 5; c >= 0; c--) {
+        double v = b(c);
+        for (int k = c + 1; k < 6; k++)
+            v -= a(c, k) * b(k);
+        b(c) = v / a(c, c);
+    }
+    return b;
+}
+
+// What a step's Newton iterations share: phi is constant within a step.
+struct StepFrame {
+    Mat3 Jb, Jp;  // ground-speed Jacobians along and across the wheels
+    Mat3 damp;    // roller_damping Jp^T Jp
+};
+
+// Generalised forces phi(z) on z = (v_r, V_x, V_y, omega) and, if jac, their
+// Jacobian.  Rim forces act on the body through the transpose of the
+// ground-speed Jacobian (virtual work), so the torque about S is eq. 3.33.
+void forces(const RobotModel &m, const StepFrame &fr, const Vec6 &z, const Vec3 &u, RobotState &s, Vec6 *phi_v,
+            Mat6 *jac)
+{
+    const Mat3 &Jb = fr.Jb, &Jp = fr.Jp;
     const Vec3 v_r = z.head<3>(), body = z.tail<3>();
     const Vec3 v_b = Jb * body;
     Vec3 mu, dmu_dv;  // dmu_dv: dmu/ds over the slip denominator (frozen)
@@ -139,25 +187,24 @@ void forces(const RobotModel &m, const Mat3 &Jb, const Mat3 &Jp, const Vec6 &z, 
         mu(i) = mu_of_slip(m.adhesion, s.slip(i), &d);
         dmu_dv(i) = d / slip_scale(m.adhesion, v_r(i), v_b(i));
     }
-    wheel_forces(m, mu, &s.f_r, &s.f_z);
-    // df/dz = (E - mu F)^-1 diag(f_Z) dmu/dz
-    const Mat3 A = Mat3::Identity() - mu.asDiagonal() * m.F;
-    const Mat3 dfdmu = A.partialPivLu().solve(Mat3(s.f_z.asDiagonal()));
-    Eigen::Matrix<double, 3, 6> dmu_dz;
-    dmu_dz << Mat3(dmu_dv.asDiagonal()), -(dmu_dv.asDiagonal() * Jb);
-    const Eigen::Matrix<double, 3, 6> dfdz = dfdmu * dmu_dz;
-
-    jac->setZero();
-    for (int i = 0; i < 3; i++) {
-        double dF;
-        (*phi_v)(i) = motor_force(m.wheel[i], u(i), v_r(i), m.v_coulomb, &dF) - s.f_r(i);
-        (*jac)(i, i) = dF;
-    }
-    jac->topRows<3>() -= dfdz;
+    const Mat3 Ainv = load_inverse(m, mu);
+    wheel_forces(m, mu, Ainv, &s.f_r, &s.f_z);
+    double dF[3];
+    for (int i = 0; i < 3; i++)
+        (*phi_v)(i) = motor_force(m.wheel[i], u(i), v_r(i), m.v_coulomb, &dF[i]) - s.f_r(i);
     const Mat3 Jt = Jb.transpose(), Jpt = Jp.transpose();
     phi_v->tail<3>() = Jt * s.f_r - m.roller_damping * (Jpt * (Jp * body));
+    if (!jac)
+        return;
+    // df/dz = (E - mu F)^-1 diag(f_Z) dmu/dz = [D, -D Jb], D = dfdmu diag(dmu_dv)
+    const Mat3 D = Ainv * (s.f_z.cwiseProduct(dmu_dv)).asDiagonal();
+    Eigen::Matrix<double, 3, 6> dfdz;
+    dfdz << D, -(D * Jb);
+    jac->topRows<3>() = -dfdz;
+    for (int i = 0; i < 3; i++)
+        (*jac)(i, i) += dF[i];
     jac->bottomRows<3>() = Jt * dfdz;
-    jac->bottomRightCorner<3, 3>() -= m.roller_damping * Jpt * Jp;
+    jac->bottomRightCorner<3, 3>() -= fr.damp;
 }
 
 }  // namespace
@@ -170,37 +217,57 @@ void forces(const RobotModel &m, const Mat3 &Jb, const Mat3 &Jp, const Vec6 &z, 
 // search on the residual keeps Newton on the root next to the state.
 void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
 {
-    const Mat3 Jb = ground_jacobian(m, s.phi, false);
-    const Mat3 Jp = ground_jacobian(m, s.phi, true);
     Vec6 z0;
     z0 << s.v_r, s.cog_vel, s.omega;
+    if (u.isZero(0) && z0.isZero(0)) {
+        // At rest and unpowered every force is exactly zero (slip 0, mu 0,
+        // motor and Coulomb terms 0): the step leaves the state as it is.
+        s.slip.setZero();
+        s.f_r.setZero();
+        s.f_z = m.G.cwiseMax(0.0);
+        s.voltage = u;
+        return;
+    }
+    StepFrame fr;
+    const Eigen::Matrix2d R = rot(s.phi);
+    fr.Jb = ground_jacobian(m, R, false);
+    fr.Jp = ground_jacobian(m, R, true);
+    fr.damp = m.roller_damping * (fr.Jp.transpose() * fr.Jp);
     Vec6 mass;
     mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
-    Vec6 phi_v;
-    Mat6 jac;
     // Residual in velocity units (each row over its mass), so rows compare.
-    auto residual = [&](const Vec6 &z, bool with_jac) {
-        Mat6 j;
-        forces(m, Jb, Jp, z, u, s, &phi_v, with_jac ? &jac : &j);
+    // Each evaluation leaves its slips and forces in s: the last one is at
+    // the solution.
+    auto residual = [&](const Vec6 &z, Mat6 *jac) {
+        Vec6 phi_v;
+        forces(m, fr, z, u, s, &phi_v, jac);
         return Vec6((mass.cwiseProduct(z - z0) - dt * phi_v).cwiseQuotient(mass));
     };
     Vec6 z = z0;
-    Vec6 g = residual(z, true);
+    Mat6 jac, jac1;
+    Vec6 g = residual(z, &jac);
     for (int it = 0; it < 20 && g.cwiseAbs().maxCoeff() > 1e-10; it++) {
-        const Vec6 dz = (Mat6(mass.asDiagonal()) - dt * jac).partialPivLu().solve(-g.cwiseProduct(mass));
+        const Vec6 dz = solve6(Mat6(mass.asDiagonal()) - dt * jac, -g.cwiseProduct(mass));
         double alpha = 1;
-        Vec6 z1 = z + dz, g1 = residual(z1, false);
+        // The full step usually holds: its Jacobian is the next iteration's.
+        Vec6 z1 = z + dz, g1 = residual(z1, &jac1);
+        bool full = true;
         while (g1.norm() >= g.norm() && alpha > 1e-3) {
             alpha *= 0.5;
             z1 = z + alpha * dz;
-            g1 = residual(z1, false);
+            g1 = residual(z1, nullptr);
+            full = false;
         }
         z = z1;
-        g = residual(z, true);
+        if (full) {
+            g = g1;
+            jac = jac1;
+        } else {
+            g = residual(z, &jac);
+        }
         if (alpha * dz.cwiseAbs().maxCoeff() < 1e-9)
             break;
     }
-    residual(z, false);  // the step's forces and slips at the solution
     const Vec3 body0 = z0.tail<3>(), body1 = z.tail<3>();
     s.v_r = z.head<3>();
     s.cog_vel = body1.head<2>();

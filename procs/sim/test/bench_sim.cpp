@@ -10,6 +10,7 @@
  * and robot-wall pair through the full narrow phase, as before the broad
  * phase; WorldParams::broad_phase = false gives the same trajectory). */
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -46,7 +47,18 @@ void command_all(Runner &r, const Scenario &sc, double t)
     }
 }
 
-double sim_per_wall(const Scenario &sc, bool render, bool drive, double sim_s)
+double cpu_seconds()
+{
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+struct Speed {
+    double wall, cpu;  // simulated s per wall s, per CPU s of this process
+};
+
+Speed sim_speed(const Scenario &sc, bool render, bool drive, double sim_s)
 {
     RunnerOptions ro;
     ro.render = render;
@@ -55,18 +67,19 @@ double sim_per_wall(const Scenario &sc, bool render, bool drive, double sim_s)
     Runner r(sc, ro, cam);
     if (!r.render_error().empty()) {
         fprintf(stderr, "bench_sim: renderer: %s\n", r.render_error().c_str());
-        return 0;
+        return {0, 0};
     }
     Sink null_sink;
     const int64_t end = (int64_t)(sim_s * 1e6);
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     while (r.time_us() < end) {
         if (drive)
             command_all(r, sc, r.time_us() * 1e-6);
         r.advance(r.time_us() + kCommandUs, null_sink);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return sim_s / wall;
+    return {sim_s / wall, sim_s / (cpu_seconds() - c0)};
 }
 
 }  // namespace
@@ -88,17 +101,25 @@ int main()
         return 1;
     }
     const double secs = 10;
-    printf("bench_sim: simulated s per wall s, no rendering unless said; robots driven by a command each 20 ms\n");
-    printf("baseline, 1 robot:                            %7.1f\n", sim_per_wall(match_scenario(sc, diva, cam, 1), false, true, secs));
-    printf("10 robots (5 v 5):                            %7.1f\n", sim_per_wall(match_scenario(sc, diva, cam, 10), false, true, secs));
+    auto line = [](const char *what, Speed v) {
+        printf("%-46s %7.1f  %7.1f\n", what, v.wall, v.cpu);
+        return v;
+    };
+    printf("bench_sim: simulated s per wall s / per CPU s (the machine is shared: CPU s is the steadier);\n"
+           "robots driven by a body-velocity command each 20 ms, no rendering unless said\n");
+    line("baseline, 1 robot", sim_speed(match_scenario(sc, diva, cam, 1), false, true, secs));
+    line("10 robots (5 v 5)", sim_speed(match_scenario(sc, diva, cam, 10), false, true, secs));
     const Scenario m22 = match_scenario(sc, diva, cam, 22);
-    const double r22 = sim_per_wall(m22, false, true, secs);
-    printf("22 robots (11 v 11):                          %7.1f  (goal >= 50: %s)\n", r22, r22 >= 50 ? "met" : "NOT met");
+    const Speed v22 = line("22 robots (11 v 11)", sim_speed(m22, false, true, secs));
     Scenario brute = m22;
     brute.world.broad_phase = false;
-    printf("baseline, 22 robots, brute-force contacts:    %7.1f\n", sim_per_wall(brute, false, true, secs));
-    printf("22 robots standing (no commands):             %7.1f\n", sim_per_wall(m22, false, false, secs));
-    printf("12 robots standing, rendering %dx%d @ %.0f fps: %6.2f\n", sc.camera.width, sc.camera.height, sc.noise.fps,
-           sim_per_wall(sc, true, false, 1));
+    line("baseline, 22 robots, brute-force contacts", sim_speed(brute, false, true, secs));
+    line("22 robots standing (no commands)", sim_speed(m22, false, false, secs));
+    char what[96];
+    snprintf(what, sizeof what, "12 robots standing, rendering %dx%d @ %.0f fps", sc.camera.width, sc.camera.height,
+             sc.noise.fps);
+    line(what, sim_speed(sc, true, false, 1));
+    printf("goal 22 robots >= 50x real time: %s (wall), %s (CPU)\n", v22.wall >= 50 ? "met" : "NOT met",
+           v22.cpu >= 50 ? "met" : "NOT met");
     return 0;
 }

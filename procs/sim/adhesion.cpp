@@ -15,6 +15,18 @@ double slip(const Adhesion &a, double v_r, double v_b)
     return (v_r - v_b) / slip_scale(a, v_r, v_b);
 }
 
+void slip_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb)
+{
+    const double scale = slip_scale(a, v_r, v_b), s = (v_r - v_b) / scale;
+    *ds_dvr = 1 / scale;
+    *ds_dvb = -1 / scale;
+    // d(scale)/dv is sign(v) for the speed that sets the denominator
+    if (scale == std::fabs(v_r) && scale > a.v_min)
+        *ds_dvr -= s * (v_r < 0 ? -1 : 1) / scale;
+    else if (scale == std::fabs(v_b) && scale > a.v_min)
+        *ds_dvb -= s * (v_b < 0 ? -1 : 1) / scale;
+}
+
 double mu_of_slip(const Adhesion &a, double s, double *dmu_ds)
 {
     const double sign = s < 0 ? -1 : 1, x = std::min(std::fabs(s), 1.0);

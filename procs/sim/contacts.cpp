@@ -3,7 +3,13 @@
  * Penetration is removed along the contact normal and the approaching
  * normal velocity reflected with a restitution coefficient (impulses
  * between the two bodies' masses); tangential friction at contacts is not
- * modelled. */
+ * modelled.
+ * Broad phase (WorldParams::broad_phase): before the narrow phase a pair is
+ * skipped when the bodies' bounding discs about the robots' centres of gravity
+ * (no trigonometry: radius + |cog offset|) cannot touch, or a robot's
+ * bounding box misses a wall's.  The test is conservative and runs in the
+ * same pair order on the current positions, so the trajectory is the same
+ * bit for bit as with every pair through the narrow phase. */
 #include <algorithm>
 #include <cmath>
 
@@ -64,6 +70,17 @@ Vec2 bounce(SimRobot &r, const Vec2 &n, const Vec2 &v_rel, double m_other, doubl
     return m_other > 0 ? Vec2(j / m_other * n) : Vec2::Zero();
 }
 
+// Radius about the centre of gravity that holds the whole robot.
+double bound_radius(const SimRobot &r) { return r.model.p.radius + r.model.cog.norm(); }
+
+bool far_from_wall(const Vec2 &c, double bound, const Wall &w)
+{
+    return std::max(w.a.x(), w.b.x()) < c.x() - bound || std::min(w.a.x(), w.b.x()) > c.x() + bound ||
+           std::max(w.a.y(), w.b.y()) < c.y() - bound || std::min(w.a.y(), w.b.y()) > c.y() + bound;
+}
+
+bool far_apart(const Vec2 &a, const Vec2 &b, double reach) { return (a - b).squaredNorm() >= reach * reach; }
+
 }  // namespace
 
 void World::collide()
@@ -71,10 +88,14 @@ void World::collide()
     const double e = wp_.restitution_robot;
     double depth;
     Vec2 n;
+    const bool broad = wp_.broad_phase;
     // robots against the walls (discs)
     for (auto &rp : robots_) {
         SimRobot &r = *rp;
+        const double bound = bound_radius(r);
         for (const Wall &w : walls_) {
+            if (broad && far_from_wall(r.state.cog_pos, bound, w))
+                continue;
             const Vec3 o = robot_pose(r.model, r.state);
             if (!disc_wall_contact(o.head<2>(), r.model.p.radius, w, &depth, &n))
                 continue;
@@ -87,6 +108,8 @@ void World::collide()
     for (size_t i = 0; i < robots_.size(); i++)
         for (size_t k = i + 1; k < robots_.size(); k++) {
             SimRobot &a = *robots_[i], &b = *robots_[k];
+            if (broad && far_apart(a.state.cog_pos, b.state.cog_pos, bound_radius(a) + bound_radius(b)))
+                continue;
             const Vec3 pa = robot_pose(a.model, a.state), pb = robot_pose(b.model, b.state);
             const Vec2 d = pb.head<2>() - pa.head<2>();
             const double dist = d.norm();
@@ -105,6 +128,8 @@ void World::collide()
     // ball against robots
     for (auto &rp : robots_) {
         SimRobot &r = *rp;
+        if (broad && far_apart(r.state.cog_pos, ball_.pos, bound_radius(r) + wp_.ball.radius))
+            continue;
         const Contact c = hull_contact(r, wp_.front, ball_.pos, wp_.ball.radius);
         if (c.depth <= 0)
             continue;

@@ -4,6 +4,7 @@
 SIM_LIB_OBJS := $(filter-out $(BUILD)/obj/procs/sim/main.o,$(call objs,procs/sim))
 SIM_LIB := $(BUILD)/libsim.a
 $(BUILD)/obj/procs/sim/%.o: CXXFLAGS += -Iprocs/sim -Iprocs/sim/render $(ROBOCON_CFLAGS)
+$(BUILD)/obj/procs/sim/%.o: CXXFLAGS += -O3
 SIM_DEPS = $(SIM_LIB) $(BUILD)/libsimrender.a $(ROBOCON_HOST_LIB) $(XB_LIBS)
 SIM_LINK = $(SIM_LIB) $(BUILD)/libsimrender.a $(ROBOCON_HOST_LIB) $(XB_LIBS) $(XB_LDLIBS) $(OPENCV_LIBS)
 

@@ -180,12 +180,14 @@ void forces(const RobotModel &m, const StepFrame &fr, const Vec6 &z, const Vec3 
     const Mat3 &Jb = fr.Jb, &Jp = fr.Jp;
     const Vec3 v_r = z.head<3>(), body = z.tail<3>();
     const Vec3 v_b = Jb * body;
-    Vec3 mu, dmu_dv;  // dmu_dv: dmu/ds over the slip denominator (frozen)
+    Vec3 mu, dmu_dr, dmu_db;  // dmu/dv_r, dmu/dv_b
     for (int i = 0; i < 3; i++) {
-        double d;
+        double d, ds_dr, ds_db;
         s.slip(i) = slip(m.adhesion, v_r(i), v_b(i));
         mu(i) = mu_of_slip(m.adhesion, s.slip(i), &d);
-        dmu_dv(i) = d / slip_scale(m.adhesion, v_r(i), v_b(i));
+        slip_gradient(m.adhesion, v_r(i), v_b(i), &ds_dr, &ds_db);
+        dmu_dr(i) = d * ds_dr;
+        dmu_db(i) = d * ds_db;
     }
     const Mat3 Ainv = load_inverse(m, mu);
     wheel_forces(m, mu, Ainv, &s.f_r, &s.f_z);
@@ -196,10 +198,10 @@ void forces(const RobotModel &m, const StepFrame &fr, const Vec6 &z, const Vec3 
     phi_v->tail<3>() = Jt * s.f_r - m.roller_damping * (Jpt * (Jp * body));
     if (!jac)
         return;
-    // df/dz = (E - mu F)^-1 diag(f_Z) dmu/dz = [D, -D Jb], D = dfdmu diag(dmu_dv)
-    const Mat3 D = Ainv * (s.f_z.cwiseProduct(dmu_dv)).asDiagonal();
+    // df/dz = (E - mu F)^-1 diag(f_Z) dmu/dz, dmu/dz = [diag(dmu_dr), diag(dmu_db) Jb]
+    const Mat3 Af = Ainv * s.f_z.asDiagonal();
     Eigen::Matrix<double, 3, 6> dfdz;
-    dfdz << D, -(D * Jb);
+    dfdz << Af * dmu_dr.asDiagonal(), Af * (dmu_db.asDiagonal() * Jb);
     jac->topRows<3>() = -dfdz;
     for (int i = 0; i < 3; i++)
         (*jac)(i, i) += dF[i];

@@ -2,10 +2,12 @@
 
 uint16_t xb_crc16_update(uint16_t crc, const uint8_t *buf, size_t len)
 {
+    // A byte at a time without a table: the polynomial's three terms
+    // (x^12, x^5, 1) applied to the high nibble-folded byte.
     for (size_t i = 0; i < len; i++) {
-        crc ^= (uint16_t)(buf[i] << 8);
-        for (int b = 0; b < 8; b++)
-            crc = (crc & 0x8000u) ? (uint16_t)((crc << 1) ^ 0x1021u) : (uint16_t)(crc << 1);
+        uint16_t x = (uint16_t)((crc >> 8) ^ buf[i]);
+        x ^= (uint16_t)(x >> 4);
+        crc = (uint16_t)((crc << 8) ^ (x << 12) ^ (x << 5) ^ x);
     }
     return crc;
 }

@@ -19,8 +19,6 @@ namespace sim {
 
 namespace {
 
-Eigen::Matrix2d rot(double phi) { return Eigen::Rotation2Dd(phi).toRotationMatrix(); }
-
 struct Contact {
     double depth;  // > 0 when overlapping
     Vec2 normal;   // field frame, from the robot towards the other body
@@ -31,7 +29,7 @@ struct Contact {
 Contact hull_contact(const SimRobot &r, double front, const Vec2 &q, double other_radius)
 {
     const Vec3 o = robot_pose(r.model, r.state);
-    const Eigen::Matrix2d R = rot(o(2));
+    const Eigen::Matrix2d &R = robot_rotation(r.state);
     const Vec2 p = R.transpose() * (q - o.head<2>());
     const double rad = r.model.p.radius, half = std::sqrt(std::max(rad * rad - front * front, 0.0));
     Vec2 c, n;

@@ -64,15 +64,24 @@ RobotModel make_robot_model(const xb_robot_params_t &p, double wheel_mass, doubl
     return m;
 }
 
+const Eigen::Matrix2d &robot_rotation(const RobotState &s)
+{
+    if (!(s.rot_phi == s.phi)) {
+        s.rot = rot(s.phi);
+        s.rot_phi = s.phi;
+    }
+    return s.rot;
+}
+
 Vec3 robot_pose(const RobotModel &m, const RobotState &s)
 {
-    const Vec2 o = s.cog_pos - rot(s.phi) * m.cog;
+    const Vec2 o = s.cog_pos - robot_rotation(s) * m.cog;
     return Vec3(o.x(), o.y(), s.phi);
 }
 
 Vec3 robot_velocity(const RobotModel &m, const RobotState &s)
 {
-    const Vec2 v = s.cog_vel - cross_w(s.omega, rot(s.phi) * m.cog);
+    const Vec2 v = s.cog_vel - cross_w(s.omega, robot_rotation(s) * m.cog);
     return Vec3(v.x(), v.y(), s.omega);
 }
 
@@ -101,7 +110,7 @@ static Mat3 ground_jacobian(const RobotModel &m, const Eigen::Matrix2d &R, bool 
 
 Vec3 ground_speeds(const RobotModel &m, const RobotState &s)
 {
-    return ground_jacobian(m, rot(s.phi), false) * Vec3(s.cog_vel.x(), s.cog_vel.y(), s.omega);
+    return ground_jacobian(m, robot_rotation(s), false) * Vec3(s.cog_vel.x(), s.cog_vel.y(), s.omega);
 }
 
 // (E - mu F)^-1 of eq. 3.35, closed form (a fixed 3x3; E - mu F stays close
@@ -231,7 +240,7 @@ void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
         return;
     }
     StepFrame fr;
-    const Eigen::Matrix2d R = rot(s.phi);
+    const Eigen::Matrix2d R = robot_rotation(s);
     fr.Jb = ground_jacobian(m, R, false);
     fr.Jp = ground_jacobian(m, R, true);
     fr.damp = m.roller_damping * (fr.Jp.transpose() * fr.Jp);

@@ -17,6 +17,7 @@
 #ifndef SIM_ROBOT_H
 #define SIM_ROBOT_H
 #include <Eigen/Dense>
+#include <limits>
 
 #include "adhesion.h"
 #include "drivetrain.h"
@@ -58,7 +59,14 @@ struct RobotState {
     Vec3 wheel_angle = Vec3::Zero();  // rad, integrated wheel rotation
     // Results of the last step, for SIM_TRUTH and tests.
     Vec3 slip = Vec3::Zero(), f_r = Vec3::Zero(), f_z = Vec3::Zero(), voltage = Vec3::Zero();
+    // robot_rotation()'s cache: rot(phi) for the phi it was computed at.
+    mutable double rot_phi = std::numeric_limits<double>::quiet_NaN();
+    mutable Eigen::Matrix2d rot = Eigen::Matrix2d::Identity();
 };
+
+// Rotation of the heading, robot frame -> field frame; the sine and cosine
+// are computed once per value of s.phi (contacts ask many times a step).
+const Eigen::Matrix2d &robot_rotation(const RobotState &s);
 
 // Pose of the wheel-axes crossing (the jersey centre): x, y, phi.
 Vec3 robot_pose(const RobotModel &m, const RobotState &s);

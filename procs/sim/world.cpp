@@ -12,14 +12,12 @@ constexpr double kBarrierDepth = 0.015;  // m the ball may sit ahead of the plat
 constexpr double kBarrierHalfWidth = 0.03;
 constexpr double kDribblerOn = 0.1;      // duty above which the dribbler holds the ball
 
-Eigen::Matrix2d rot(double phi) { return Eigen::Rotation2Dd(phi).toRotationMatrix(); }
-
 }  // namespace
 
 Vec2 ball_in_robot(const SimRobot &r, const BallState &b)
 {
     const Vec3 o = robot_pose(r.model, r.state);
-    return rot(o(2)).transpose() * (b.pos - o.head<2>());
+    return robot_rotation(r.state).transpose() * (b.pos - o.head<2>());
 }
 
 World::World(const WorldParams &wp, const xb_field_params_t &field)
@@ -132,7 +130,7 @@ void World::actuate_ball(SimRobot &r)
     const Vec3 o = robot_pose(r.model, r.state), v = robot_velocity(r.model, r.state);
     const Vec2 p = ball_in_robot(r, ball_);
     const Vec2 at(wp_.front + wp_.ball.radius, std::clamp(p.y(), -0.02, 0.02));
-    const Vec2 arm = rot(o(2)) * at;
+    const Vec2 arm = robot_rotation(r.state) * at;
     ball_.pos = o.head<2>() + arm;
     ball_.vel = v.head<2>() + v(2) * Vec2(-arm.y(), arm.x());
     ball_.roll_vel = ball_.vel;

@@ -145,33 +145,40 @@ namespace {
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
-// Gaussian elimination with partial pivoting of the fixed 6x6 Newton system
-// (Eigen's PartialPivLU runs its dynamic-size blocked kernels here).
-Vec6 solve6(Mat6 a, Vec6 b)
+// (diag(mass) - dt jac) dz = b by Gaussian elimination with partial
+// pivoting on a row-major array (Eigen's PartialPivLU runs its dynamic-size
+// blocked kernels for a 6x6; this is a fifth of their time).
+Vec6 newton_solve(const Vec6 &mass, double dt, const Mat6 &jac, const Vec6 &b)
 {
+    double a[6][7];
+    for (int r = 0; r < 6; r++) {
+        for (int c = 0; c < 6; c++)
+            a[r][c] = -dt * jac(r, c);
+        a[r][r] += mass(r);
+        a[r][6] = b(r);
+    }
     for (int c = 0; c < 6; c++) {
         int p = c;
         for (int r = c + 1; r < 6; r++)
-            if (std::fabs(a(r, c)) > std::fabs(a(p, c)))
+            if (std::fabs(a[r][c]) > std::fabs(a[p][c]))
                 p = r;
-        if (p != c) {
-            a.row(c).swap(a.row(p));
-            std::swap(b(c), b(p));
-        }
+        if (p != c)
+            for (int k = c; k < 7; k++)
+                std::swap(a[c][k], a[p][k]);
         for (int r = c + 1; r < 6; r++) {
-            const double f = a(r, c) / a(c, c);
-            for (int k = c + 1; k < 6; k++)
-                a(r, k) -= f * a(c, k);
-            b(r) -= f * b(c);
+            const double f = a[r][c] / a[c][c];
+            for (int k = c + 1; k < 7; k++)
+                a[r][k] -= f * a[c][k];
         }
     }
+    Vec6 x;
     for (int c = 5; c >= 0; c--) {
-        double v = b(c);
+        double v = a[c][6];
         for (int k = c + 1; k < 6; k++)
-            v -= a(c, k) * b(k);
-        b(c) = v / a(c, c);
+            v -= a[c][k] * x(k);
+        x(c) = v / a[c][c];
     }
-    return b;
+    return x;
 }
 
 // What a step's Newton iterations share: phi is constant within a step.
@@ -258,7 +265,7 @@ void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
     Mat6 jac, jac1;
     Vec6 g = residual(z, &jac);
     for (int it = 0; it < 20 && g.cwiseAbs().maxCoeff() > 1e-10; it++) {
-        const Vec6 dz = solve6(Mat6(mass.asDiagonal()) - dt * jac, -g.cwiseProduct(mass));
+        const Vec6 dz = newton_solve(mass, dt, jac, -g.cwiseProduct(mass));
         double alpha = 1;
         // The full step usually holds: its Jacobian is the next iteration's.
         Vec6 z1 = z + dz, g1 = residual(z1, &jac1);

@@ -21,4 +21,4 @@ FUZZERS += $(BUILD)/fuzz/fuzz_msg
 fuzzers: $(FUZZERS)
 
 # Whole-chain benchmarks (scripts, run inside scripts/netns-run by run-bench).
-BENCHES += test/bench/bench_chain_latency.sh test/bench/bench_lockstep_speed.sh
+BENCHES += test/bench/bench_chain_latency.sh test/bench/bench_lockstep_speed.sh test/bench/bench_match_chain_speed.sh

@@ -157,6 +157,7 @@ Vec6 newton_solve(const Vec6 &mass, double dt, const Mat6 &jac, const Vec6 &b)
         a[r][r] += mass(r);
         a[r][6] = b(r);
     }
+    double inv[6];  // pivot reciprocals: one division per column, none chained
     for (int c = 0; c < 6; c++) {
         int p = c;
         for (int r = c + 1; r < 6; r++)
@@ -165,8 +166,9 @@ Vec6 newton_solve(const Vec6 &mass, double dt, const Mat6 &jac, const Vec6 &b)
         if (p != c)
             for (int k = c; k < 7; k++)
                 std::swap(a[c][k], a[p][k]);
+        inv[c] = 1 / a[c][c];
         for (int r = c + 1; r < 6; r++) {
-            const double f = a[r][c] / a[c][c];
+            const double f = a[r][c] * inv[c];
             for (int k = c + 1; k < 7; k++)
                 a[r][k] -= f * a[c][k];
         }
@@ -176,7 +178,7 @@ Vec6 newton_solve(const Vec6 &mass, double dt, const Mat6 &jac, const Vec6 &b)
         double v = a[c][6];
         for (int k = c + 1; k < 6; k++)
             v -= a[c][k] * x(k);
-        x(c) = v / a[c][c];
+        x(c) = v * inv[c];
     }
     return x;
 }

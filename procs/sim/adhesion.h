@@ -18,7 +18,7 @@ struct Adhesion {
 };
 
 double slip(const Adhesion &a, double v_r, double v_b);
-// Denominator of eq. 3.30 as used by slip(); the integrator linearises with it.
+// Denominator of eq. 3.30 as used by slip().
 double slip_scale(const Adhesion &a, double v_r, double v_b);
 // ds/dv_r and ds/dv_b of slip(), the denominator's change included (Newton
 // converges quadratically on it).

@@ -15,6 +15,7 @@
 
 #include "lockstep.h"
 #include "runner.h"
+#include "sim_control.h"
 
 extern "C" {
 #include "xb_clock_t.h"
@@ -71,7 +72,7 @@ void usage(FILE *f)
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
             "Publishes CLOCK, SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS, and in\n"
-            "lockstep MISSING on LOCKSTEP; subscribes PACKETS (and LOCKSTEP).\n");
+            "lockstep MISSING on LOCKSTEP; subscribes PACKETS, SIM_CONTROL (and LOCKSTEP).\n");
 }
 
 int parse(int argc, char **argv, Options *o)
@@ -226,6 +227,16 @@ void on_packets(void *ctx, const char *channel, const void *msg, int64_t)
     a->runner->radio_input(m->bytes, (size_t)m->num_bytes);
 }
 
+// SIM_CONTROL: robots and the ball placed (sim_control.h); bad entries counted.
+void on_sim_control(void *ctx, const char *, const void *msg, int64_t)
+{
+    App *a = static_cast<App *>(ctx);
+    std::vector<std::string> problems;
+    apply_sim_control(a->runner->world(), *static_cast<const xb_sim_control_t *>(msg), &problems);
+    for (const std::string &why : problems)
+        xb_proc_bad_input(&a->proc, "%s", why.c_str());
+}
+
 void on_lockstep(void *ctx, const char *, const void *msg, int64_t)
 {
     App *a = static_cast<App *>(ctx);
@@ -347,12 +358,23 @@ int await_answers(App *a)
 
 int run(App *a)
 {
-    if (a->opt.lockstep && wait_for_members(a))
-        return -1;
+    if (a->opt.lockstep) {
+        if (wait_for_members(a))
+            return -1;
+        // The time starts at the epoch for everyone: a member that joined
+        // after the last paused CLOCK would otherwise start its timers at the
+        // first frame (30 ms later without rendering), not in step.
+        publish_clock(a, a->runner->epoch(), false);
+        a->ls->clock_published(a->runner->epoch(), mono_us());
+        if (await_answers(a))
+            return -1;
+    }
     a->wall0_us = mono_us();
     a->sim0_us = a->runner->time_us();
-    // The first frame falls at t = 0: CLOCK goes out with it.
-    while (!xb_proc_stopping() && !finished(a)) {
+    // The first frame falls at t = 0: CLOCK goes out with it.  The run ends
+    // only after the last frame's waits: its answers belong in the log (else
+    // whether they reach it depends on how fast the set is stopped).
+    while (!xb_proc_stopping() && ((a->ls && a->ls->waiting()) || !finished(a))) {
         if (a->ls && a->ls->waiting()) {
             bool ticking = a->ls->ticking();
             if (await_answers(a))
@@ -432,7 +454,8 @@ int setup(App *a, Scenario *sc)
     }
     xb_proc_drive_clock(&a->proc, a->runner->epoch());
     a->sink = std::make_unique<LcmSink>(a, &a->proc, !a->opt.render || a->opt.detections);
-    if (xb_proc_subscribe(&a->proc, "PACKETS", XB_MSG(radio_packet_t), on_packets, a))
+    if (xb_proc_subscribe(&a->proc, "PACKETS", XB_MSG(radio_packet_t), on_packets, a) ||
+        xb_proc_subscribe(&a->proc, "SIM_CONTROL", XB_MSG(sim_control_t), on_sim_control, a))
         return 1;
     if (a->opt.lockstep) {
         a->ls = std::make_unique<Lockstep>(a->opt.ls);

@@ -44,6 +44,15 @@ double segment_distance(const V2 &c, const Wall &w, V2 *closest)
     return (c - *closest).norm();
 }
 
+// Whether the gap between a disc of radius r at c and wall w is surely beyond
+// kRelease (their boxes apart by more): then the pair needs no distance.
+bool wall_far(const V2 &c, double r, const Wall &w)
+{
+    const double reach = r + ContactLog::kRelease;
+    return std::max(w.a.x(), w.b.x()) < c.x() - reach || std::min(w.a.x(), w.b.x()) > c.x() + reach ||
+           std::max(w.a.y(), w.b.y()) < c.y() - reach || std::min(w.a.y(), w.b.y()) > c.y() + reach;
+}
+
 // Hysteresis: touching below kTouch, released beyond kRelease.  Returns true
 // when a touch begins.
 bool update(uint8_t *state, double gap)
@@ -106,6 +115,11 @@ void ContactLog::observe(const World &w)
         for (int j = i + 1; j < n; j++, k++) {
             const V2 d = pose[j].head<2>() - pose[i].head<2>();
             const double ri = w.robot(i).model.p.radius, rj = w.robot(j).model.p.radius;
+            const double reach = ri + rj + kRelease;
+            if (d.squaredNorm() > reach * reach) {  // gap > kRelease: released, no touch begins
+                rr_[k] = 0;
+                continue;
+            }
             const double gap = d.norm() - ri - rj;
             if (update(&rr_[k], gap) && count) {
                 const V2 nn = d.normalized();
@@ -116,6 +130,10 @@ void ContactLog::observe(const World &w)
     for (int i = 0; i < n; i++) {
         const double r = w.robot(i).model.p.radius;
         for (size_t m = 0; m < walls.size(); m++) {
+            if (wall_far(pose[i].head<2>(), r, walls[m])) {
+                rw_[i * walls.size() + m] = 0;
+                continue;
+            }
             V2 c;
             const double dist = segment_distance(pose[i].head<2>(), walls[m], &c);
             if (update(&rw_[i * walls.size() + m], dist - r) && count) {
@@ -125,6 +143,11 @@ void ContactLog::observe(const World &w)
         }
         V2 nn;
         const double br = w.params().ball.radius;
+        // the hull lies within the disc: beyond it plus kRelease the gap is too
+        if ((w.ball().pos - pose[i].head<2>()).norm() > r + br + kRelease) {
+            rb_[i] = 0;
+            continue;
+        }
         const double gap = hull_gap(pose[i], r, w.params().front, w.ball().pos, br, &nn);
         if (update(&rb_[i], gap) && count) {
             const V2 arm = w.ball().pos - br * nn - prev_[i].pos;

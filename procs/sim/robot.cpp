@@ -113,8 +113,8 @@ Vec3 ground_speeds(const RobotModel &m, const RobotState &s)
     return ground_jacobian(m, robot_rotation(s), false) * Vec3(s.cog_vel.x(), s.cog_vel.y(), s.omega);
 }
 
-// (E - mu F)^-1 of eq. 3.35, closed form (a fixed 3x3; E - mu F stays close
-// to E, since |mu| <= mu_max and F is the small load transfer h / wheelbase).
+// (E - mu F)^-1 of eq. 3.35 by cofactors (a fixed 3x3), computed once per
+// evaluation for the forces and their Jacobian (two LU solves before).
 static Mat3 load_inverse(const RobotModel &m, const Vec3 &mu)
 {
     return (Mat3::Identity() - mu.asDiagonal() * m.F).inverse();
@@ -147,7 +147,7 @@ using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 // (diag(mass) - dt jac) dz = b by Gaussian elimination with partial
 // pivoting on a row-major array (Eigen's PartialPivLU runs its dynamic-size
-// blocked kernels for a 6x6; this is a fifth of their time).
+// blocked kernels for a 6x6).
 Vec6 newton_solve(const Vec6 &mass, double dt, const Mat6 &jac, const Vec6 &b)
 {
     double a[6][7];

@@ -1,7 +1,9 @@
 /* The schema walk behind xb_msg_check (see xb_msg.h). */
 #include "xb_msg.h"
 
+#include <math.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -16,6 +18,10 @@ typedef struct {
     int64_t len, pos;
     char *why;
     size_t why_len;
+    bool finite; /* also every float and double must be finite */
+    xb_msg_visit_fn visit; /* xb_msg_visit: told of every field as it is passed */
+    void *visit_ctx;
+    const xb_msg_type_t *in; /* the struct whose field is being walked */
 } cursor_t;
 
 static int fail(cursor_t *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -54,6 +60,29 @@ static int prim_size(xb_field_kind_t k)
 
 static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth);
 
+/* NaN and infinities: no field of ours means them (xb_msg_check_values). */
+static int check_finite(cursor_t *c, const xb_msg_field_t *f, int64_t count)
+{
+    int size = f->kind == XB_F_F64 ? 8 : 4;
+    for (int64_t i = 0; i < count; i++) {
+        const uint8_t *p = c->b + c->pos + i * size;
+        uint64_t bits = (uint64_t)be(p, size);
+        double v;
+        if (size == 8) {
+            memcpy(&v, &bits, 8);
+        } else {
+            uint32_t b32 = (uint32_t)bits;
+            float fv;
+            memcpy(&fv, &b32, 4);
+            v = fv;
+        }
+        if (!isfinite(v))
+            return fail(c, "%s = %s at byte %lld", f->name, isnan(v) ? "nan" : v > 0 ? "inf" : "-inf",
+                        (long long)(c->pos + i * size));
+    }
+    return 0;
+}
+
 static int walk_strings(cursor_t *c, const xb_msg_field_t *f, int64_t count)
 {
     int64_t max = f->max ? f->max : MAX_STRING;
@@ -67,6 +96,8 @@ static int walk_strings(cursor_t *c, const xb_msg_field_t *f, int64_t count)
         /* exactly one NUL, at the end: the C bindings' strings are C strings */
         if (memchr(c->b + c->pos + 4, 0, (size_t)n) != c->b + c->pos + 4 + n - 1)
             return fail(c, "%s: string at byte %lld does not end in its only NUL", f->name, (long long)c->pos);
+        if (c->visit)
+            c->visit(c->visit_ctx, c->in, f, c->pos, 1);
         c->pos += 4 + n;
     }
     return 0;
@@ -102,6 +133,10 @@ static int walk_field(cursor_t *c, const xb_msg_field_t *f, int64_t count, int64
     int64_t n = prim_size(f->kind) * count;
     if (n > c->len - c->pos)
         return fail(c, "%s: cut off at byte %lld", f->name, (long long)c->pos);
+    if (c->finite && (f->kind == XB_F_F32 || f->kind == XB_F_F64) && check_finite(c, f, count) < 0)
+        return -1;
+    if (c->visit && count > 0)
+        c->visit(c->visit_ctx, c->in, f, c->pos, count);
     if (count == 1 && f->fixed_count == 1 && f->kind != XB_F_F32 && f->kind != XB_F_F64)
         *int_value = be(c->b + c->pos, prim_size(f->kind));
     c->pos += n;
@@ -115,6 +150,7 @@ static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth)
     int64_t ints[MAX_FIELDS];
     for (int i = 0; i < t->num_fields; i++) {
         const xb_msg_field_t *f = &t->fields[i];
+        c->in = t;
         int64_t count;
         ints[i] = 0;
         if (field_count(c, f, ints, &count) < 0 || walk_field(c, f, count, &ints[i], depth) < 0) {
@@ -129,9 +165,9 @@ static int walk_struct(cursor_t *c, const xb_msg_type_t *t, int depth)
     return 0;
 }
 
-int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
+static int check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len, bool finite)
 {
-    cursor_t c = {buf, len, 0, why, why_len};
+    cursor_t c = {buf, len, 0, why, why_len, finite, NULL, NULL, NULL};
     if (why && why_len)
         why[0] = 0;
     if (!buf || len < 8)
@@ -146,6 +182,24 @@ int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, si
     if (c.pos != c.len)
         return fail(&c, "%lld bytes after the end of the %s", (long long)(c.len - c.pos), t->name);
     return 0;
+}
+
+int xb_msg_check(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
+{
+    return check(t, buf, len, why, why_len, false);
+}
+
+int xb_msg_check_values(const xb_msg_type_t *t, const void *buf, int len, char *why, size_t why_len)
+{
+    return check(t, buf, len, why, why_len, true);
+}
+
+int xb_msg_visit(const xb_msg_type_t *t, const void *buf, int len, xb_msg_visit_fn fn, void *ctx)
+{
+    cursor_t c = {buf, len, 8, NULL, 0, false, fn, ctx, t};
+    if (xb_msg_check(t, buf, len, NULL, 0) < 0)
+        return -1;
+    return walk_struct(&c, t, 0);
 }
 
 int xb_msg_decode(const xb_msg_type_t *t, const void *buf, int len, void *out, char *why, size_t why_len)

@@ -23,6 +23,7 @@ extern "C" {
 #define XB_MAX_SUBS 16
 #define XB_MAX_SEQ_KEYS 64
 #define XB_QUEUE_DEFAULT 1000 /* messages a subscription holds before LCM drops (LCM's own: 30) */
+#define XB_SEQ_MAX_GAP 1000000 /* a larger seq jump is not counted as missed messages */
 
 typedef void (*xb_timer_fn)(void *ctx, int64_t now_utime);
 
@@ -45,6 +46,7 @@ typedef void (*xb_msg_fn)(void *ctx, const char *channel, const void *msg, int64
 typedef void (*xb_raw_fn)(void *ctx, const char *channel, const void *data, int len, int64_t recv_utime);
 
 typedef struct xb_proc xb_proc_t;
+struct xb_auth;
 typedef struct {
     xb_proc_t *proc;
     const xb_msg_type_t *type;
@@ -124,7 +126,9 @@ struct xb_proc {
     int num_subs;
     xb_seq_key_t seqs[XB_MAX_SEQ_KEYS];
     int num_seqs, next_seq_evict;
-    int64_t max_skew_us;  /* reject messages whose utime is further from xb_proc_now (0 = off) */
+    int64_t max_skew_us;  /* reject messages whose utime is further from xb_proc_now (0 = off);
+                           * default $XB_MAX_SKEW s, else 2 s on the sim clock, off on the wall clock */
+    struct xb_auth *auth; /* team keys (XB_AUTH_KEYS=DIR, lib/xb_auth.h): sign and check commands; NULL = off */
     xb_set_clock_t clock;
     xb_proc_lockstep_t ls;
     bool started;         /* the loop ran once (JOIN sent) */
@@ -137,7 +141,12 @@ int64_t xb_now_utime(void);
 
 /* Opens LCM on url (NULL = LCM_DEFAULT_URL), installs signal handlers, and
  * takes the clock (XB_CLOCK=wall|sim) and lockstep (XB_LOCKSTEP=1) settings
- * from the environment.  Returns 0, or -1 after printing a one-line error. */
+ * from the environment; with XB_AUTH_KEYS=DIR loads the team keys
+ * (lib/xb_auth.h): every robot_cmd_t / action_cmd_t published on a keyed
+ * COMMANDS_ / ACTIONS_ channel is then signed, and one received there
+ * unsigned, wrongly signed, outside the time window or replayed is counted
+ * as bad input and dropped.  Returns 0, or -1 after printing a one-line
+ * error. */
 int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url);
 /* Publishes LEAVE (lockstep), releases the subscriptions and LCM. */
 void xb_proc_destroy(xb_proc_t *p);
@@ -171,7 +180,8 @@ int xb_proc_subscribe_raw(xb_proc_t *p, const char *channel, const xb_msg_type_t
 void xb_proc_queue_capacity(xb_proc_t *p, int n);
 /* Encodes msg (a const xb_<type> *) and publishes it; counts it in messages_out. */
 int xb_proc_publish(xb_proc_t *p, const char *channel, const xb_msg_type_t *type, const void *msg);
-/* Publishes bytes encoded elsewhere (the C++ bindings); counts them. */
+/* Publishes bytes encoded elsewhere (the C++ bindings); counts them.  With
+ * keys on, a robot_cmd_t / action_cmd_t on a keyed channel is signed first. */
 int xb_proc_publish_raw(xb_proc_t *p, const char *channel, const void *data, int len);
 
 /* ---- time (xb_proc_clock.c) ---- */

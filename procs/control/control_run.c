@@ -2,6 +2,8 @@
 
 #include <string.h>
 
+#include "xb_sane.h"
+
 void control_run_init(control_run_t *r, const script_t *script)
 {
     memset(r, 0, sizeof *r);
@@ -34,6 +36,25 @@ void control_run_attach_pose(const control_run_t *r, int64_t now, xb_robot_comma
     out->pose_y = r->fix.y;
     out->pose_phi = r->fix.phi;
     out->pose_utime = r->fix_utime;
+}
+
+int control_run_objects(control_run_t *r, const xb_objects_t *m, int team, int id, int64_t now, char *why,
+                        size_t why_len)
+{
+    for (int i = 0; i < m->num_robots; i++) {
+        const xb_robot_state_t *st = &m->robots[i];
+        if (st->team != team || st->id != id)
+            continue;
+        if (!xb_sane_robot_state(st, why, why_len))
+            return -1;
+        xb_pose_t pose = {st->x, st->y, st->phi};
+        control_run_observe(r, pose, now);
+        /* Only a pose measured in this frame corrects the odometry, not a coasted one. */
+        if (st->track_state == XB_ROBOT_STATE_T_TRACK_CONFIRMED && st->last_seen_utime == m->frame_utime)
+            control_run_observe_fix(r, pose, now, m->predict_utime);
+        return 1;
+    }
+    return 0;
 }
 
 static void start_step(control_run_t *r, int64_t now)

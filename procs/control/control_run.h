@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "script.h"
+#include "xb_objects_t.h"
 
 typedef struct {
     const script_t *script;
@@ -36,6 +37,12 @@ void control_run_observe(control_run_t *r, xb_pose_t robot, int64_t utime);
 void control_run_observe_fix(control_run_t *r, xb_pose_t robot, int64_t utime, int64_t pose_utime);
 /* Sets out->pose_* from a fix not older than stale_s at now. */
 void control_run_attach_pose(const control_run_t *r, int64_t now, xb_robot_command_t *out);
+/* Takes the pose of robot (team, id) from an OBJECTS message received at
+ * now (observe, and observe_fix when measured in this frame): 1 taken, 0 not
+ * in it, -1 with the reason in why when its state is out of range
+ * (xb_sane.h: a pose of 1e300 m is no target to drive to at full speed). */
+int control_run_objects(control_run_t *r, const xb_objects_t *m, int team, int id, int64_t now, char *why,
+                        size_t why_len);
 /* Fills *out (track elements point into the script) for time now; false
  * when the script has finished. */
 bool control_run_tick(control_run_t *r, int64_t now, xb_robot_command_t *out);

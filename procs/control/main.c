@@ -13,6 +13,7 @@
 #include "teleop.h"
 #include "xb_objects_t.h"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 #include "xb_robot_cmd_t.h"
 
@@ -101,20 +102,13 @@ static void command(control_t *c, int64_t now, int64_t frame_utime)
 /* Frame-driven (DESIGN.md §8): each OBJECTS is answered at once. */
 static void on_objects(void *user, const char *channel, const void *m, int64_t recv_utime)
 {
-    (void)channel, (void)recv_utime;
+    (void)recv_utime;
     control_t *c = user;
     const xb_objects_t *msg = m;
     int64_t now = xb_proc_now(&c->proc);
-    for (int i = 0; i < msg->num_robots; i++) {
-        const xb_robot_state_t *r = &msg->robots[i];
-        if (r->team != c->team || r->id != c->id)
-            continue;
-        xb_pose_t pose = {r->x, r->y, r->phi};
-        control_run_observe(&c->run, pose, now);
-        /* Only a pose measured in this frame corrects the odometry, not a coasted one. */
-        if (r->track_state == XB_ROBOT_STATE_T_TRACK_CONFIRMED && r->last_seen_utime == msg->frame_utime)
-            control_run_observe_fix(&c->run, pose, now, msg->predict_utime);
-    }
+    char why[200];
+    if (control_run_objects(&c->run, msg, c->team, c->id, now, why, sizeof why) < 0)
+        xb_proc_bad_input(&c->proc, "%s: %s", channel, why);
     c->last_frame = now;
     /* Without the set's time yet (no CLOCK) a command could carry no time. */
     if (!xb_proc_stopping() && xb_proc_clock_running(&c->proc))
@@ -182,10 +176,24 @@ int main(int argc, char **argv)
     int o;
     while ((o = getopt_long(argc, argv, "+", opts, NULL)) != -1) {
         switch (o) {
-        case 't': c.team = parse_team(optarg); break;
-        case 'i': c.id = atoi(optarg); break;
-        case 'r': rate = atof(optarg); break;
-        case 'd': duration = atof(optarg); break;
+        case 't':
+            if ((c.team = parse_team(optarg)) < 0) {
+                fprintf(stderr, "control: --team '%s' is neither YELLOW nor BLUE\n", optarg);
+                return 1;
+            }
+            break;
+        case 'i':
+            if (xb_opt_int("control", "--id", optarg, 0, 15, &c.id))
+                return 1;
+            break;
+        case 'r':
+            if (xb_opt_double("control", "--rate", optarg, 0.1, 1000, &rate))
+                return 1;
+            break;
+        case 'd':
+            if (xb_opt_double("control", "--duration", optarg, 0, 1e7, &duration))
+                return 1;
+            break;
         case 'u': url = optarg; break;
         case 'h': usage(stdout); return 0;
         default:

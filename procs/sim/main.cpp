@@ -9,17 +9,20 @@
 #include <getopt.h>
 #include <unistd.h>
 
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
 #include "lockstep.h"
+#include "resume.h"
 #include "runner.h"
 #include "sim_control.h"
 
 extern "C" {
 #include "xb_clock_t.h"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 #include "xb_radio_packet_t.h"
 }
@@ -35,7 +38,7 @@ constexpr int64_t kLockstepEpoch = 1767225600000000LL;
 
 struct Options {
     std::string scenario = std::string(xb_config_dir()) + "/scenarios/default.cfg";
-    std::string lcm_url, camera_out, camera_in;
+    std::string lcm_url, camera_out, camera_in, resume;
     double speed = 1, duration = 0, truth_rate = 100, light_ramp = 0, light_tint = 0;
     uint64_t seed = 1;
     bool have_epoch = false, render = false, detections = false, lockstep = false;
@@ -69,6 +72,8 @@ void usage(FILE *f)
             "  --light-tint F      rendered light: warm on the left (red x 1+F), cool on the right (blue x 1+F)\n"
             "                      (default 0)\n"
             "  --camera-out FILE   write the camera calibration in use (OpenCV YAML)\n"
+            "  --resume LOG        start where the last SIM_TRUTH of LOG left the robots and the ball, the clock\n"
+            "                      continuing from its time (a restart by launch); the scenario if LOG has none\n"
             "  --lcm-url URL       LCM provider (default LCM_DEFAULT_URL)\n"
             "  --help              this text\n"
             "Publishes CLOCK, SIM_TRUTH, PACKETS_REPLY, DETECTIONS or FRAME (--render), PROC_STATUS, and in\n"
@@ -79,7 +84,7 @@ int parse(int argc, char **argv, Options *o)
 {
     enum {
         SPEED = 1, DURATION, SEED, EPOCH, TRUTH, RENDER, DETECTIONS, CAMERA, CAMERA_OUT, URL, HELP, CONFIG,
-        LOCKSTEP, LS_TIMEOUT, LS_START, RAMP, TINT
+        LOCKSTEP, LS_TIMEOUT, LS_START, RESUME, RAMP, TINT
     };
     static const struct option opts[] = {
         {"config", required_argument, 0, CONFIG}, {"scenario", required_argument, 0, CONFIG},
@@ -90,11 +95,14 @@ int parse(int argc, char **argv, Options *o)
         {"camera", required_argument, 0, CAMERA}, {"camera-out", required_argument, 0, CAMERA_OUT},
         {"lockstep", required_argument, 0, LOCKSTEP}, {"lockstep-timeout", required_argument, 0, LS_TIMEOUT},
         {"lockstep-start-timeout", required_argument, 0, LS_START},
+        {"resume", required_argument, 0, RESUME},
         {"light-ramp", required_argument, 0, RAMP}, {"light-tint", required_argument, 0, TINT},
         {"lcm-url", required_argument, 0, URL},   {"help", no_argument, 0, HELP}, {0, 0, 0, 0}};
     int c;
-    char *end;
+    long seed = 1, epoch = 0;
     while ((c = getopt_long(argc, argv, "", opts, nullptr)) != -1) {
+        /* every number whole and in range, or a one-line error naming the option (exit 1) */
+        int bad = 0;
         switch (c) {
         case CONFIG: o->scenario = optarg; continue;
         case SPEED:
@@ -102,22 +110,23 @@ int parse(int argc, char **argv, Options *o)
                 o->speed = 0;
                 continue;
             }
-            o->speed = strtod(optarg, &end);
+            bad = xb_opt_double("sim", "--speed", optarg, 0, 1e6, &o->speed);
             break;
-        case DURATION: o->duration = strtod(optarg, &end); break;
-        case SEED: o->seed = strtoull(optarg, &end, 10); break;
-        case EPOCH: o->epoch = strtoll(optarg, &end, 10); o->have_epoch = true; break;
-        case TRUTH: o->truth_rate = strtod(optarg, &end); break;
-        case LS_TIMEOUT: o->ls.timeout = strtod(optarg, &end); break;
-        case LS_START: o->ls.start_timeout = strtod(optarg, &end); break;
-        case RAMP: o->light_ramp = strtod(optarg, &end); break;
-        case TINT: o->light_tint = strtod(optarg, &end); break;
+        case DURATION: bad = xb_opt_double("sim", "--duration", optarg, 0, 1e9, &o->duration); break;
+        case SEED: bad = xb_opt_long("sim", "--seed", optarg, 0, LONG_MAX, &seed), o->seed = (uint64_t)seed; break;
+        case EPOCH: bad = xb_opt_long("sim", "--epoch", optarg, 0, LONG_MAX, &epoch), o->epoch = epoch, o->have_epoch = true; break;
+        case TRUTH: bad = xb_opt_double("sim", "--truth-rate", optarg, 0.001, 1e6, &o->truth_rate); break;
+        case LS_TIMEOUT: bad = xb_opt_double("sim", "--lockstep-timeout", optarg, 0.001, 1e6, &o->ls.timeout); break;
+        case LS_START: bad = xb_opt_double("sim", "--lockstep-start-timeout", optarg, 0, 1e6, &o->ls.start_timeout); break;
+        case RESUME: o->resume = optarg; continue;
+        case RAMP: bad = xb_opt_double("sim", "--light-ramp", optarg, -1, 1, &o->light_ramp); break;
+        case TINT: bad = xb_opt_double("sim", "--light-tint", optarg, -1, 10, &o->light_tint); break;
         case LOCKSTEP:
             o->lockstep = true;
             if (!parse_lockstep_who(optarg, &o->ls)) {
                 fprintf(stderr, "sim: --lockstep takes NAME,NAME..., a number 0..%d or 'join', not '%s'\n",
                         XB_LS_MAX_MEMBERS, optarg);
-                return -1;
+                return 1;
             }
             continue;
         case RENDER: o->render = true; continue;
@@ -126,20 +135,19 @@ int parse(int argc, char **argv, Options *o)
         case CAMERA_OUT: o->camera_out = optarg; continue;
         case URL: o->lcm_url = optarg; continue;
         case HELP: usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
-        if (*end || end == optarg) {
-            const struct option *op = opts;
-            while (op->val != c)
-                op++;
-            fprintf(stderr, "sim: bad number '%s' for option --%s\n", optarg, op->name);
-            return -1;
-        }
+        if (bad)
+            return 1;
+    }
+    if (optind < argc) {
+        fprintf(stderr, "sim: unexpected argument '%s' (options are --name VALUE; see --help)\n", argv[optind]);
+        return 1;
     }
     if (o->speed < 0 || o->duration < 0 || o->truth_rate <= 0 || o->ls.timeout <= 0 || o->ls.start_timeout < 0) {
         fprintf(stderr, "sim: --speed, --duration and --lockstep-start-timeout must be >= 0, --truth-rate and "
                         "--lockstep-timeout > 0\n");
-        return -1;
+        return 1;
     }
     return 0;
 }
@@ -422,6 +430,13 @@ int setup(App *a, Scenario *sc)
         fprintf(stderr, "sim: %s\n", err.c_str());
         return 1;
     }
+    int64_t resume_utime = 0;
+    if (!a->opt.resume.empty()) {
+        if (resume_from_log(a->opt.resume, sc, &resume_utime, &err))
+            fprintf(stderr, "sim: %s: starting from the scenario\n", err.c_str());
+        else
+            fprintf(stderr, "sim: resuming from %s at utime %lld\n", a->opt.resume.c_str(), (long long)resume_utime);
+    }
     xb_camera_model_t cam;
     char cerr[512];
     if (!a->opt.camera_in.empty()) {
@@ -443,6 +458,8 @@ int setup(App *a, Scenario *sc)
     RunnerOptions ro;
     ro.seed = a->opt.seed;
     ro.epoch_us = a->opt.have_epoch ? a->opt.epoch : (a->opt.lockstep ? kLockstepEpoch : xb_now_utime());
+    if (resume_utime) /* the set's clock goes on where the simulator that died left it */
+        ro.epoch_us = resume_utime + 1000;
     ro.truth_rate = a->opt.truth_rate;
     ro.render = a->opt.render;
     ro.light_ramp = a->opt.light_ramp;
@@ -463,7 +480,7 @@ int setup(App *a, Scenario *sc)
             return 1;
     }
     // The clock starts with the loop, not before the renderer's set-up.
-    if (!a->opt.have_epoch && !a->opt.lockstep) {
+    if (!a->opt.have_epoch && !a->opt.lockstep && !resume_utime) {
         a->runner->set_epoch(xb_now_utime());
         xb_proc_drive_clock(&a->proc, a->runner->epoch());
     }
@@ -475,8 +492,8 @@ int setup(App *a, Scenario *sc)
 int main(int argc, char **argv)
 {
     static App a;
-    if (parse(argc, argv, &a.opt))
-        return 2;
+    if (int bad = parse(argc, argv, &a.opt))
+        return bad;
     Scenario sc;
     int rc = setup(&a, &sc);
     if (rc == 0) {

@@ -6,7 +6,10 @@
  * xb-logger's queue has no limit, it writes in the loop, and on SIGINT or
  * SIGTERM it first writes what LCM still holds.  Event times are the kernel's
  * receive times, as with lcm-logger.
- *   xb-logger [--channel REGEX [--invert-channels]] [--force] [--quiet] [--lcm-url URL] FILE */
+ * --append continues an existing log (launch restarting a killed logger): its
+ * events are numbered from 0 again, which the checked reader
+ * (lib/xb_logread.h) counts as a logger restart.
+ *   xb-logger [--channel REGEX [--invert-channels]] [--force|--append] [--quiet] [--lcm-url URL] FILE */
 #include <getopt.h>
 #include <lcm/eventlog.h>
 #include <regex.h>
@@ -60,6 +63,7 @@ static void usage(FILE *f)
                "  --channel REGEX      only channels matching REGEX (default: all)\n"
                "  --invert-channels    all channels but those matching --channel\n"
                "  --force              overwrite FILE if it exists\n"
+               "  --append             add to FILE if it exists (a restarted logger)\n"
                "  --quiet              no summary at exit\n"
                "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
                "  --help\n");
@@ -69,16 +73,18 @@ int main(int argc, char **argv)
 {
     static logger_t l;
     const char *url = NULL, *channel = NULL;
-    int force = 0, quiet = 0;
+    int force = 0, quiet = 0, append = 0;
     static const struct option opts[] = {
         {"channel", required_argument, 0, 'c'}, {"invert-channels", no_argument, 0, 'v'},
         {"force", no_argument, 0, 'f'},         {"quiet", no_argument, 0, 'q'},
+        {"append", no_argument, 0, 'a'},
         {"lcm-url", required_argument, 0, 'l'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     for (int c; (c = getopt_long(argc, argv, "", opts, NULL)) != -1;) {
         switch (c) {
         case 'c': channel = optarg; break;
         case 'v': l.invert = true; break;
         case 'f': force = 1; break;
+        case 'a': append = 1; break;
         case 'q': quiet = 1; break;
         case 'l': url = optarg; break;
         case 'h': usage(stdout); return 0;
@@ -91,7 +97,7 @@ int main(int argc, char **argv)
     }
     const char *path = argv[optind];
     struct stat st;
-    if (!force && stat(path, &st) == 0) {
+    if (!force && !append && stat(path, &st) == 0) {
         fprintf(stderr, "xb-logger: %s exists (--force overwrites it)\n", path);
         return 1;
     }
@@ -104,7 +110,7 @@ int main(int argc, char **argv)
         }
         l.have_filter = true;
     }
-    if (!(l.log = lcm_eventlog_create(path, "w"))) {
+    if (!(l.log = lcm_eventlog_create(path, append ? "a" : "w"))) {
         fprintf(stderr, "xb-logger: cannot create %s\n", path);
         return 1;
     }

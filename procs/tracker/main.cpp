@@ -16,6 +16,7 @@
 #include "tracker_io.h"
 #include "xb_msg.hpp"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
 #include "xb_proc.h"
 
 namespace {
@@ -46,6 +47,7 @@ struct App {
         std::vector<std::string> problems;
         std::vector<int64_t> answered;
         int64_t now = a->wall_clock ? xb_now_utime() : d.utime;
+        a->tracker->set_clock(xb_proc_now(&a->proc));
         xbt::tracker_feed(a->tracker, d, now, &problems, [a, &answered](const char *channel, const auto &msg) {
             std::vector<uint8_t> buf(msg.getEncodedSize());
             msg.encode(buf.data(), 0, (int)buf.size());
@@ -70,7 +72,7 @@ struct App {
         std::string problem;
         if (!a->decode(data, len, chan, &c))
             return;
-        if (!a->tracker->add_commands(c, &problem))
+        if (!xbt::command_channel_ok(chan, c, &problem) || !a->tracker->add_commands(c, &problem))
             xb_proc_bad_input(&a->proc, "%s: %s", chan, problem.c_str());
     }
 };
@@ -87,8 +89,12 @@ void usage(FILE *f)
             "  --wall-clock     stamp OBJECTS with the wall clock, not the DETECTIONS utime\n"
             "  --replay IN --out OUT  offline: DETECTIONS and COMMANDS_* of log file IN through\n"
             "                   the tracker, OBJECTS and PATHS into log file OUT; no LCM.  Where the log\n"
-            "                   holds the live tracker's INPUTS, exactly the messages it consumed, in its order\n"
+            "                   holds the live tracker's INPUTS, exactly the messages it consumed, in its order.\n"
+            "                   A damaged log is read to its end; exit status 3 when events were lost\n"
             "  --log-order      with --replay: ignore INPUTS, take the log's order\n"
+            "  --max-skew S     reject messages whose utime is more than S seconds from the clock\n"
+            "                   (live: the set's clock, default $XB_MAX_SKEW; replay in log order: the log's\n"
+            "                   CLOCK or event times, default 2 s on a CLOCK, else off); 0 = off\n"
             XB_PROC_TIME_USAGE
             "  --help           this text\n");
 }
@@ -102,12 +108,14 @@ int main(int argc, char **argv)
                                          {"wall-clock", no_argument, nullptr, 'w'},
                                          {"replay", required_argument, nullptr, 'r'},
                                          {"out", required_argument, nullptr, 'o'},
+                                         {"max-skew", required_argument, nullptr, 's'},
                                          {"log-order", no_argument, nullptr, 'L'},
                                          {"help", no_argument, nullptr, 'h'},
                                          XB_PROC_TIME_LONGOPTS,
                                          {nullptr, 0, nullptr, 0}};
     const char *config_path = nullptr, *url = nullptr, *replay_in = nullptr, *replay_out = nullptr;
     bool wall = false;
+    double max_skew = -1;
     xbt::ReplayOptions ropt;
     for (int c; (c = getopt_long(argc, argv, "", opts, nullptr)) != -1;) {
         switch (c) {
@@ -116,6 +124,10 @@ int main(int argc, char **argv)
         case 'w': wall = true; break;
         case 'r': replay_in = optarg; break;
         case 'o': replay_out = optarg; break;
+        case 's':
+            if (xb_opt_double("tracker", "--max-skew", optarg, 0, 1e9, &max_skew))
+                return 1;
+            break;
         case 'L': ropt.use_inputs = false; break;
         case 'h': usage(stdout); return 0;
         default:
@@ -141,22 +153,29 @@ int main(int argc, char **argv)
             return 2;
         }
         xbt::ReplayCounts n;
+        if (max_skew >= 0)
+            ropt.max_skew_us = (int64_t)(max_skew * 1e6);
         if (xbt::replay_log(replay_in, replay_out, cfg, &n, &err, ropt) != 0) {
             fprintf(stderr, "tracker: %s\n", err.c_str());
             return 1;
         }
-        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad; ", n.detections,
-               n.commands, n.objects, n.paths, n.bad);
+        printf("tracker: %ld DETECTIONS, %ld COMMANDS -> %ld OBJECTS, %ld PATHS; %ld bad (%ld off the clock); ",
+               n.detections, n.commands, n.objects, n.paths, n.bad, n.skewed);
         if (n.instances)
             printf("as consumed by %ld live tracker(s) (INPUTS): %ld input(s) not in the log, %ld INPUTS lost\n",
                    n.instances, n.missing, n.inputs_lost);
         else
             printf("in log order\n");
-        return 0;
+        printf("tracker: log %s: %s\n", replay_in, n.log_summary.c_str());
+        if (n.lost)
+            fprintf(stderr, "tracker: %s: events lost to damage (%s)\n", replay_in, n.log_summary.c_str());
+        return n.lost ? 3 : 0;
     }
     App app{};
     if (xb_proc_init(&app.proc, "tracker", url) != 0)
         return 1;
+    if (max_skew >= 0)
+        app.proc.max_skew_us = (int64_t)(max_skew * 1e6);
     xbt::Tracker tracker(cfg);
     app.tracker = &tracker;
     app.wall_clock = wall;

@@ -22,6 +22,8 @@
 #include "teach.hpp"
 #include "vision_loop.hpp"
 #include "xb_msg_types.h"
+#include "xb_opt.h"
+#include "xb_proc.h"
 #include "xbv_frame_view.h"
 
 namespace {
@@ -137,33 +139,40 @@ int parse(int argc, char **argv, Options &o)
         case QUEUE: ok = number(optarg, 0, 64, &v) && v == (int)v && (v == 0 || v >= 3), o.cap.queue = (int)v; break;
         case 'u': o.url = optarg; break;
         case 'h': usage(stdout); exit(0);
-        default:
-            if (xb_proc_time_option(c, optarg) > 0)
+        default: {
+            int t = xb_proc_time_option(c, optarg);
+            if (t > 0)
                 break;
-            usage(stderr);
-            return -1;
+            if (t == 0)
+                usage(stderr);
+            return t < 0 ? 1 : 2;
+        }
         }
         if (!ok) {
             fprintf(stderr, "vision: bad value '%s' for --%s\n", optarg, longopts[idx].name);
-            return -1;
+            return 1;
         }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "vision: unexpected argument '%s'\n", argv[optind]);
+        return 1;
     }
     o.capture = sources > 0;
     if (o.lut.empty() || o.calibration.empty() || sources > 1) {
         usage(stderr);
-        return -1;
+        return 2;
     }
     if (o.refine && o.stats.empty()) {
         fprintf(stderr, "vision: --refine needs --stats (the class statistics of teach-colors --stats)\n");
-        return -1;
+        return 1;
     }
     if (!o.capture && (o.cap.preload || o.count || o.out.frame_rate > 0 || o.cap.loop)) {
         fprintf(stderr, "vision: --preload, --count, --frame-rate and --loop need a capture source\n");
-        return -1;
+        return 1;
     }
     if (o.cap.preload && o.cap.kind != xbv::CaptureSource::IMAGES) {
         fprintf(stderr, "vision: --preload needs --images\n");
-        return -1;
+        return 1;
     }
     return 0;
 }
@@ -315,8 +324,8 @@ std::unique_ptr<xbv::Pipeline> make_pipeline(const Options &o)
 int main(int argc, char **argv)
 {
     Vision v;
-    if (parse(argc, argv, v.opt))
-        return 2;
+    if (int bad = parse(argc, argv, v.opt))
+        return bad;
     /* Frames are megabytes: keep freed buffers (LCM's reassembly, OpenCV's conversions) in the
      * heap instead of mapping and faulting in fresh pages for every frame. */
     mallopt(M_MMAP_THRESHOLD, 32 << 20);

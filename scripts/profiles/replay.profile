@@ -3,4 +3,4 @@
 #   LOG=logs/...lcm scripts/launch replay
 proc tracker
 after 0.5
-proc lcm-logplayer --regexp=^(DETECTIONS|COMMANDS_.*)$ ${LOG:?set LOG}
+proc xb-logplay '--channels=DETECTIONS|COMMANDS_.*' ${LOG:?set LOG}

@@ -21,7 +21,7 @@ FUZZERS += $(BUILD)/fuzz/fuzz_msg
 fuzzers: $(FUZZERS)
 
 # Whole-chain benchmarks (scripts, run inside scripts/netns-run by run-bench).
-BENCHES += test/bench/bench_chain_latency.sh test/bench/bench_lockstep_speed.sh
+BENCHES += test/bench/bench_chain_latency.sh test/bench/bench_lockstep_speed.sh test/bench/bench_match_chain_speed.sh
 include test/robustness/module.mk
 
 # The harness's receive path on every process's channels, keys on (fuzz_proc.c).

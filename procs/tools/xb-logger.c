@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 
 #include "xb_proc.h"
 
@@ -67,6 +68,13 @@ static void usage(FILE *f)
                "  --quiet              no summary at exit\n"
                "  --lcm-url URL        LCM provider (default $LCM_DEFAULT_URL)\n"
                "  --help\n");
+}
+
+static int64_t mono_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
 int main(int argc, char **argv)
@@ -131,8 +139,11 @@ int main(int argc, char **argv)
     lcm_subscription_set_queue_capacity(sub, 0); /* no limit */
     xb_proc_add_timer(&l.proc, 0.1, flush, &l);
     int rc = xb_proc_run(&l.proc);
-    /* What arrived before the stop is written too: the log ends where the set did. */
-    while (lcm_handle_timeout(l.proc.lcm, 100) > 0)
+    /* What arrived before the stop is written too: the log ends where the set
+     * did.  A set that is still running (the logger stopped first) would keep
+     * this going for ever: it ends at a 20 ms pause or 1 s after the stop. */
+    const int64_t until = mono_us() + 1000000;
+    while (mono_us() < until && lcm_handle_timeout(l.proc.lcm, 20) > 0)
         ;
     lcm_unsubscribe(l.proc.lcm, sub);
     xb_proc_destroy(&l.proc);

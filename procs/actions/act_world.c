@@ -4,15 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static bool finite6(const xb_robot_state_t *r)
-{
-    return isfinite(r->x) && isfinite(r->y) && isfinite(r->phi) && isfinite(r->vx) && isfinite(r->vy) &&
-           isfinite(r->omega);
-}
-
-/* Positions beyond this are no field position (a corrupt track). */
-#define ACT_FAR 50.0
-#define ACT_FAST 20.0
+#include "xb_sane.h"
 
 int act_world_from_objects(act_world_t *w, const xb_objects_t *m, char *why, size_t whylen)
 {
@@ -22,8 +14,8 @@ int act_world_from_objects(act_world_t *w, const xb_objects_t *m, char *why, siz
     int bad = 0;
     for (int i = 0; i < m->num_robots; i++) {
         const xb_robot_state_t *r = &m->robots[i];
-        if (r->team < 0 || r->team >= ACT_TEAMS || r->id < 0 || r->id >= ACT_IDS || !finite6(r) ||
-            fabs(r->x) > ACT_FAR || fabs(r->y) > ACT_FAR || hypot(r->vx, r->vy) > ACT_FAST) {
+        /* beyond the field, faster than a robot, an angle of 1e300: a corrupt track (xb_sane.h) */
+        if (r->team < 0 || r->team >= ACT_TEAMS || r->id < 0 || r->id >= ACT_IDS || !xb_sane_robot_state(r, NULL, 0)) {
             snprintf(why, whylen, "OBJECTS: robot entry %d (team %d id %d) out of range or not finite", i, r->team,
                      r->id);
             bad++;
@@ -39,8 +31,7 @@ int act_world_from_objects(act_world_t *w, const xb_objects_t *m, char *why, siz
     }
     const xb_ball_state_t *bs = &m->ball;
     if (bs->valid) {
-        if (!isfinite(bs->x) || !isfinite(bs->y) || !isfinite(bs->vx) || !isfinite(bs->vy) || fabs(bs->x) > ACT_FAR ||
-            fabs(bs->y) > ACT_FAR || hypot(bs->vx, bs->vy) > ACT_FAST) {
+        if (!xb_sane_ball_state(bs, NULL, 0)) {
             snprintf(why, whylen, "OBJECTS: ball out of range or not finite");
             bad++;
         } else {

@@ -422,5 +422,6 @@ const probe_target_t *probe_target(const char *name)
 
 const char *probe_target_names(void)
 {
-    return "tracker radio sim vision control-yellow-0 xb-monitor referee regie-YELLOW match-monitor ssl-bridge";
+    return "tracker radio sim vision control-yellow-0 xb-monitor referee regie-YELLOW actions-YELLOW match-monitor \
+           ssl-bridge";
 }

@@ -1,15 +1,19 @@
 /* Probe targets of the match processes (probe_targets.h): referee, regie,
- * match-monitor and ssl-bridge.  The referee answers a person's command on
- * USER_REFEREE with a REFEREE message carrying it; regie, match-monitor and
+ * actions, match-monitor and ssl-bridge.  The referee answers a person's
+ * command on USER_REFEREE with a REFEREE message carrying it, actions every
+ * OBJECTS frame with COMMANDS of that frame; regie, match-monitor and
  * ssl-bridge answer nothing on LCM that a single input decides at once
  * (regie publishes its state at most every 100 ms of frame time, ssl-bridge
  * sends UDP), so for them counting and survival are checked. */
 #include <string.h>
 
 #include "probe_msgs.h"
+#include "xb_action_cmd_t.h"
 #include "xb_msg_types.h"
+#include "xb_paths_t.h"
 #include "xb_referee_t.h"
 #include "xb_regie_state_t.h"
+#include "xb_robot_cmd_t.h"
 #include "xb_sim_truth_t.h"
 #include "xb_user_cmd_t.h"
 
@@ -87,6 +91,44 @@ static int regie_base(int k, int64_t now, uint8_t *buf, int cap)
     return user_msg(now, 0, XB_USER_CMD_T_KIND_REGIE, "auto", buf, cap);
 }
 
+/* ---- actions (YELLOW): OBJECTS, ACTIONS_YELLOW, USER_YELLOW, PATHS; answers each frame with COMMANDS ---- */
+
+static int64_t actions_frame[1 << 16];
+
+static int actions_base(int k, int64_t now, uint8_t *buf, int cap)
+{
+    if (k == 0)
+        return probe_objects_v(0, &(const char *){0}, now, 0, -0.5, buf, cap);
+    if (k == 1) {
+        double params[1] = {0.5};
+        xb_robot_action_t a = {.id = 0, .action = XB_ROBOT_ACTION_T_ACTION_GOTO, .target_x = -0.5, .target_y = 0.5,
+                               .target_phi = 0.3, .ref_team = -1, .ref_id = -1, .num_params = 1, .params = params};
+        xb_action_cmd_t m = {.utime = now, .team = 0, .source = "probe", .frame_utime = now - 20000, .num_actions = 1,
+                             .actions = &a};
+        return ENCODE(action_cmd_t, &m, buf, cap);
+    }
+    if (k == 2)
+        return user_msg(now, 0, XB_USER_CMD_T_KIND_TARGET, "", buf, cap);
+    double x[2] = {0, 0.1}, y[2] = {0, 0.1};
+    int64_t t[2] = {now - 20000, now};
+    xb_path_t path = {.kind = XB_PATH_T_KIND_RECORDED, .object = XB_PATH_T_OBJECT_ROBOT, .team = 1, .id = 7,
+                      .num_points = 2, .x = x, .y = y, .t = t};
+    xb_paths_t m = {.utime = now, .num_paths = 1, .paths = &path};
+    return ENCODE(paths_t, &m, buf, cap);
+}
+
+static int actions_follow(int64_t i, int64_t now, uint8_t *buf, int cap, const char **ch)
+{
+    *ch = "OBJECTS";
+    actions_frame[i % (1 << 16)] = now - 20000; /* the frame_utime probe_objects_v stamps */
+    return probe_objects_v(0, &(const char *){0}, now, i, i % 2 ? 0.5 : -0.5, buf, cap);
+}
+
+static bool actions_answers(const void *m, int64_t i)
+{
+    return ((const xb_robot_cmd_t *)m)->frame_utime == actions_frame[i % (1 << 16)];
+}
+
 /* ---- match-monitor: REFEREE, REGIE_STATE_YELLOW ---- */
 
 static int monitor_base(int k, int64_t now, uint8_t *buf, int cap)
@@ -128,6 +170,9 @@ const probe_target_t probe_match_targets[] = {
     {"regie-YELLOW", 3, {{"OBJECTS", XB_MSG(objects_t)}, {"REFEREE", XB_MSG(referee_t)},
                          {"USER_YELLOW", XB_MSG(user_cmd_t)}},
      regie_base, NULL, NULL, NULL, NULL, objects_value, 0},
+    {"actions-YELLOW", 4, {{"OBJECTS", XB_MSG(objects_t)}, {"ACTIONS_YELLOW", XB_MSG(action_cmd_t)},
+                           {"USER_YELLOW", XB_MSG(user_cmd_t)}, {"PATHS", XB_MSG(paths_t)}},
+     actions_base, actions_follow, "COMMANDS_YELLOW", XB_MSG(robot_cmd_t), actions_answers, objects_value, 0},
     {"match-monitor", 2, {{"REFEREE", XB_MSG(referee_t)}, {"REGIE_STATE_YELLOW", XB_MSG(regie_state_t)}},
      monitor_base, NULL, NULL, NULL, NULL, NULL, 0},
     {"ssl-bridge", 4, {{"DETECTIONS", XB_MSG(detections_t)}, {"OBJECTS", XB_MSG(objects_t)},

@@ -81,6 +81,7 @@ probe control control-yellow-0 "$BIN/control" --team YELLOW --id 0 --duration 60
 probe xb-monitor xb-monitor "$BIN/xb-monitor"
 probe referee referee "$BIN/referee"
 probe regie regie-YELLOW "$BIN/regie" --team YELLOW
+probe actions actions-YELLOW "$BIN/actions" --team YELLOW
 probe match-monitor match-monitor "$BIN/match-monitor"
 probe ssl-bridge ssl-bridge "$BIN/ssl-bridge" --vision-out --tracked-out --referee-out --commands-out --sim-host 127.0.0.1
 [ "$failed" = 0 ] || { echo "RESULT probe suite FAILED"; exit 1; }

@@ -51,3 +51,14 @@ $(BUILD)/bench/bench_act_planner: $(BUILD)/obj/procs/actions/test/bench_act_plan
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
 BENCHES += $(BUILD)/bench/bench_act_planner
+
+# libFuzzer target: any sequence of OBJECTS, ACTIONS, USER and PATHS through the
+# checked decoder into the action core (the firmware's track shapes linked as built).
+ACTIONS_FUZZ_SRCS := $(filter-out procs/actions/main.c procs/actions/actions_cmd_main.c,$(wildcard procs/actions/*.c))
+$(BUILD)/fuzz/fuzz_actions: procs/actions/test/fuzz_actions.c test/fuzz/fuzz_records.h $(ACTIONS_FUZZ_SRCS) procs/actions/*.h \
+                            $(FUZZ_MSG_LIB) $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a | $(GEN_STAMP)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) -D_DEFAULT_SOURCE -Iprocs/actions -Ifirmware -Itest/fuzz -I$(GEN)/c -I$(GEN) $(PKG_CFLAGS) \
+	    -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"' -o $@ $< $(ACTIONS_FUZZ_SRCS) lib/xb_field.c $(FUZZ_MSG_LIB) \
+	    $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a $(LCM_LIBS) $(CONFIG_LIBS) -lm
+FUZZERS += $(BUILD)/fuzz/fuzz_actions

@@ -223,8 +223,10 @@ static bool accept_message(xb_proc_t *p, const xb_proc_sub_t *s, const char *cha
         xb_msg_sender(t, data, len, source, sizeof source);
         count_gaps(p, seq_of(p, channel, source), xb_msg_peek_i64(data, len, t->seq_at));
     }
-    /* The harness's own CLOCK and LOCKSTEP have their own time rules (a new simulator starts far back). */
-    if (p->max_skew_us > 0 && t->utime_at >= 0 && !s->internal && xb_proc_clock_running(p)) {
+    /* CLOCK and LOCKSTEP have their own time rules (a new simulator starts far back; a member
+     * joins before its clock runs, stamping 0), also where a process subscribes to them itself. */
+    if (p->max_skew_us > 0 && t->utime_at >= 0 && !s->internal && t != XB_MSG(lockstep_t) &&
+        t != XB_MSG(clock_t) && xb_proc_clock_running(p)) {
         int64_t now = xb_proc_now(p), utime = xb_msg_peek_i64(data, len, t->utime_at);
         /* compared without a difference: utime may be anything, now and the limit are sane */
         if (utime > now + p->max_skew_us || utime < now - p->max_skew_us) {

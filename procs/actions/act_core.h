@@ -68,6 +68,7 @@ typedef struct {
     int8_t kick_mode, dribbler;
     double kick_speed;
     bool stop_on_ball;
+    uint16_t mates_along;     /* our robots that move with this one (a formation): checked as going on as now */
 } act_out_t;
 
 typedef struct {
@@ -147,6 +148,7 @@ typedef struct {
     act_stats_t st;
     act_report_fn report;
     void *report_ctx;
+    struct fm_set *formations; /* NULL: none (formation_set.h; virtual ids on ACTIONS, formation kinds on USER) */
     int64_t seq_cmd, seq_state, seq_paths;
     /* output buffers (valid until the next call) */
     xb_robot_command_t cmd[ACT_IDS];
@@ -174,6 +176,10 @@ void act_core_free(act_core_t *c);
 int act_core_on_actions(act_core_t *c, const xb_action_cmd_t *m);
 /* USER_<team>: returns 1 if refused. */
 int act_core_on_user(act_core_t *c, const xb_user_cmd_t *m);
+/* An action for one of our robots as if regie gave it (a formation's
+ * member or head); points: FOLLOW_PATH source 0's.  Clearing stops it. */
+void act_core_set_action(act_core_t *c, int id, const act_action_t *a, const act_path_t *points);
+void act_core_clear_action(act_core_t *c, int id);
 /* PATHS: recorded paths (planned ones are ignored). */
 void act_core_on_paths(act_core_t *c, const xb_paths_t *m);
 /* OBJECTS: the frame's outputs, stamped utime = now. */

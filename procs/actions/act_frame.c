@@ -6,6 +6,7 @@
 
 #include "act_actions.h"
 #include "act_catalogue.h"
+#include "formation_set.h"
 
 #define PI 3.14159265358979323846
 
@@ -131,6 +132,21 @@ static int make_obstacles(act_core_t *c, int self, act_obstacle_t *obs)
             }
         }
     return n;
+}
+
+/* Mates that move with the robot (one formation) are checked as going on
+ * as now: braking models of them would block every formation's motion. */
+static void mates_along(const act_core_t *c, act_obstacle_t *obs, int n, uint16_t along)
+{
+    for (int j = 0; along && j < n; j++)
+        if (obs[j].team == c->team && obs[j].id >= 0 && (along & (1u << obs[j].id))) {
+            obs[j].kind = ACT_OBS_BRAKING;
+            obs[j].react = 1.0;
+            obs[j].a = (act_xy_t){0, 0};
+            obs[j].decel = c->cfg.plan.amax;
+            obs[j].margin = 0.02;
+            obs[j].grow = obs[j].grow_max = 0;
+        }
 }
 
 static void add_ball(const act_core_t *c, const act_out_t *o, act_obstacle_t *obs, int *n)
@@ -499,6 +515,8 @@ void act_core_on_objects(act_core_t *c, const xb_objects_t *m, int64_t now, act_
             c->report(c->report_ctx, why);
     }
     c->st.frames++;
+    if (c->formations)
+        fm_set_frame(c->formations, c);
     int nc = 0, ns = 0, np = 0;
     for (int id = 0; id < ACT_IDS; id++) {
         if (!(c->ids & (1u << id)))
@@ -532,6 +550,7 @@ void act_core_on_objects(act_core_t *c, const xb_objects_t *m, int64_t now, act_
         make_zones(&c->cfg, &o, &zones);
         const act_ctx_t ctx = {&c->cfg, &c->world, c, c->team, id, me, obs, n, &zones};
         run[s->a.code](&ctx, s, &o);
+        mates_along(c, obs, n, o.mates_along);
         apply_flags(c, &s->a, &o);
         make_zones(&c->cfg, &o, &c->zones);
         add_ball(c, &o, obs, &n);

@@ -10,6 +10,7 @@
 #include <strings.h>
 
 #include "act_actions.h"
+#include "formation_set.h"
 
 static const char *const names[ACT_NUM_ACTIONS] = {"STOP", "GOTO", "FOLLOW_OBJECT", "FIND_SPACE", "SHOOT",
                                                    "RECEIVE_PASS", "LINE_DEFENCE", "FETCH_BALL", "FOLLOW_PATH",
@@ -176,6 +177,25 @@ static void take(act_slot_t *s, const act_action_t *a, const act_path_t *points)
     s->mem.have_sub = false;
 }
 
+void act_core_set_action(act_core_t *c, int id, const act_action_t *a, const act_path_t *points)
+{
+    act_slot_t *s = &c->slot[id];
+    s->regie = *a;
+    s->has_regie = true;
+    if (points)
+        act_path_set(&s->regie_path, points->x, points->y, points->n, 0);
+    if (!s->manual)
+        take(s, &s->regie, &s->regie_path);
+}
+
+void act_core_clear_action(act_core_t *c, int id)
+{
+    act_slot_t *s = &c->slot[id];
+    s->has_regie = false;
+    if (!s->manual)
+        s->running = false;
+}
+
 int act_core_on_actions(act_core_t *c, const xb_action_cmd_t *m)
 {
     c->st.actions_in++;
@@ -189,6 +209,10 @@ int act_core_on_actions(act_core_t *c, const xb_action_cmd_t *m)
     int refused = 0;
     for (int i = 0; i < m->num_actions; i++) {
         const xb_robot_action_t *r = &m->actions[i];
+        if (r->id >= FM_VIRTUAL_ID0 && c->formations) { /* a virtual formation object */
+            refused += fm_set_on_action(c->formations, c, r);
+            continue;
+        }
         if (r->id < 0 || r->id >= ACT_IDS) {
             c->st.bad_value++;
             refused++;
@@ -259,6 +283,9 @@ int act_core_on_user(act_core_t *c, const xb_user_cmd_t *m)
         report(c, "USER: command for team %d on our channel (team %d): refused", m->team, c->team);
         return 1;
     }
+    if (c->formations && (m->kind == XB_USER_CMD_T_KIND_GROUP || m->kind == XB_USER_CMD_T_KIND_FORMATION ||
+                          m->kind == XB_USER_CMD_T_KIND_FORMATION_MOVE))
+        return fm_set_on_user(c->formations, c, m);
     if (user_ids(c, m, &mask)) {
         c->st.bad_value++;
         report(c, "USER: a selected robot id is out of range: refused");

@@ -45,3 +45,15 @@ UNIT_TESTS += $(ACT_LOOP_TESTS)
 
 # Process-level tests (scripts/netns-run, launch, logs checked with lcm-dump).
 INTEG_TESTS += $(sort $(wildcard procs/actions/test/test_*.sh))
+
+# Formations (docs/formations.md): unit tests (C) and closed-loop tests (C++).
+FM_UNIT := $(patsubst procs/actions/test/%.c,$(BUILD)/test/%,$(wildcard procs/actions/test/test_formation_*.c))
+$(FM_UNIT): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK) $(CHECK_LIBS)
+UNIT_TESTS += $(FM_UNIT)
+FM_LOOP := $(patsubst procs/actions/test/%.cpp,$(BUILD)/test/%,$(wildcard procs/actions/test/test_formation_loop_*.cpp))
+$(FM_LOOP): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACT_LOOP_DEPS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(ACT_LOOP_LINK) $(CHECK_LIBS)
+UNIT_TESTS += $(FM_LOOP)

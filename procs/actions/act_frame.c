@@ -135,13 +135,19 @@ static int make_obstacles(act_core_t *c, int self, act_obstacle_t *obs)
 }
 
 /* Mates that move with the robot (one formation) are checked as going on
- * as now: braking models of them would block every formation's motion. */
+ * as now for as long as velocity_safe holds the robot's own velocity, then
+ * braking as hard as it does: the formation stops together.  Braking at
+ * once (the usual model) would put the mate ahead in the way of every
+ * formation's motion, and the one behind would run into us. */
 static void mates_along(const act_core_t *c, act_obstacle_t *obs, int n, uint16_t along)
 {
     for (int j = 0; along && j < n; j++)
         if (obs[j].team == c->team && obs[j].id >= 0 && (along & (1u << obs[j].id))) {
             obs[j].kind = ACT_OBS_BRAKING;
-            obs[j].react = 1.0;
+            obs[j].react = 0.3;
+            const act_slot_t *m = &c->slot[obs[j].id]; /* its own command is known better than the camera's lag */
+            if (m->have_cmd && c->world.t - m->cmd_t <= 60000)
+                obs[j].v = (act_xy_t){m->cmd_vx, m->cmd_vy};
             obs[j].a = (act_xy_t){0, 0};
             obs[j].decel = c->cfg.plan.amax;
             obs[j].margin = 0.02;

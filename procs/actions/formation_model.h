@@ -86,6 +86,7 @@ typedef struct {
     int place[FM_MAX_MEMBERS];        /* rout: the base place member i holds now (swaps) */
     double rel[FM_MAX_MEMBERS][2];    /* rout: mask i in the virtual object's frame */
     double trace_s[FM_MAX_MEMBERS];   /* line: arc length of mask i on the head's trace */
+    double trace_v[FM_MAX_MEMBERS];   /* line: its speed along the trace, m/s */
     fm_trace_t trace;                 /* line: the head's path buffer */
     bool valid;
 } fm_masks_t;

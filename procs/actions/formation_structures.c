@@ -79,14 +79,15 @@ void fm_line_start(const fm_formation_t *f, const fm_pose_t *head, fm_masks_t *m
         }
     }
     fm_trace_push(&m->trace, head->x, head->y);
-    double sprev = m->trace.s[m->trace.n - 1];
     m->mask[0] = (fm_state_t){head->x, head->y, head->phi, 0, 0, 0};
-    m->trace_s[0] = sprev;
+    m->trace_s[f->n - 1] = 0; /* arc lengths of the places along the seeded trace */
+    for (int i = f->n - 1; i > 0; i--)
+        m->trace_s[i - 1] = m->trace_s[i] + hypot(f->base[i - 1].x - f->base[i].x, f->base[i - 1].y - f->base[i].y);
     for (int i = 1; i < f->n; i++) {
         const fm_pose_t *p = &f->base[i];
         m->mask[i] = (fm_state_t){head->x + c * p->x - s * p->y, head->y + s * p->x + c * p->y,
                                   fm_wrap(head->phi + p->phi), 0, 0, 0};
-        m->trace_s[i] = 0;
+        m->trace_v[i] = 0;
     }
     m->valid = true;
 }
@@ -119,10 +120,16 @@ void fm_line_masks(const fm_formation_t *f, fm_masks_t *m, double dt)
         const double s = back_along(&m->trace, m->trace_s[i - 1], pre->x, pre->y, f->bond[i].distance);
         if (s < 0)
             continue; /* Tab. 4.4 line 09: the head's path is not long enough yet: the mask stays */
-        double x, y, phi;
+        double x, y, phi, ax, ay, aphi;
         fm_trace_at(&m->trace, s, &x, &y, &phi);
+        if (dt > 1e-4)
+            m->trace_v[i] += 0.5 * (fmax(s - m->trace_s[i], 0) / dt - m->trace_v[i]);
         m->trace_s[i] = s;
-        set_velocity(&m->mask[i], x, y, phi, dt);
+        /* the way ahead is known (the head drove it): the velocity is along
+         * the trace where the mask will be after the robot's response time */
+        fm_trace_at(&m->trace, s + m->trace_v[i] * FM_LINE_LEAD, &ax, &ay, &aphi);
+        m->mask[i].omega = dt > 1e-4 ? fm_wrap(phi - m->mask[i].phi) / dt : 0;
+        m->mask[i] = (fm_state_t){x, y, phi, m->trace_v[i] * cos(aphi), m->trace_v[i] * sin(aphi), m->mask[i].omega};
     }
 }
 

@@ -6,7 +6,9 @@
  * distance: the bond's fixed distance, its angle free) behind its
  * predecessor's mask, heading along the trace.  The trace starts as the
  * base constellation's polyline, so the masks are defined at once; where
- * the trace is too short the mask stays (line 09).
+ * the trace is too short the mask stays (line 09).  A mask's velocity is
+ * its speed along the trace in the trace's direction FM_LINE_LEAD ahead:
+ * the way is known, and the robot needs that long to turn its velocity.
  *
  * Rout (Rotte, lines 11-29): each mask keeps its own position in the
  * virtual object's frame (carried along as it moves) and drifts back to
@@ -23,6 +25,7 @@
 #include "formation_model.h"
 
 #define FM_TRACE_STEP 0.02
+#define FM_LINE_LEAD 0.12 /* s: a line mask's velocity is the trace's direction this far ahead */
 
 typedef struct {
     double x, y, vx, vy, radius;

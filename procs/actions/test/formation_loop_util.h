@@ -109,6 +109,7 @@ inline void print_contacts(acttest::Loop &loop)
     for (const sim::ContactEvent &e : loop.robot_contacts())
         printf("  contact at %.2f s: %d/%d - %d/%d at (%.2f, %.2f), %.2f m/s\n", e.t_us * 1e-6, e.team_a, e.id_a,
                e.team_b, e.id_b, e.point.x(), e.point.y(), e.rel_speed);
+    fflush(stdout);  // before an assertion ends the test's process
 }
 
 }  // namespace fmtest

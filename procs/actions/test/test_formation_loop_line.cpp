@@ -1,5 +1,5 @@
 /* A line of 5 in the closed loop: the head drives FOLLOW_PATH along an
- * S-curve (4 m, amplitude 0.5 m) at 0.8 m/s; the four others follow its
+ * S-curve (3.2 m long, +-0.46 m, tangent to the line at both ends) at 0.8 m/s; the four others follow its
  * trace.  From SIM_TRUTH: every member's distance from the head's real path
  * (RMS <= 30 mm), the spacing of neighbours (within 30 mm of the 0.4 m
  * bond distance), no contact.  Then the line is switched to a block (a
@@ -30,10 +30,10 @@ double to_polyline(const std::vector<Eigen::Vector2d> &p, Eigen::Vector2d q)
 START_TEST(line_follows_s_curve_then_block)
 {
     const int ids[5] = {0, 1, 2, 3, 4};
-    const double sp = 0.4, xh = -1.5;
+    const double sp = 0.4, xh = -1.2, y0 = -1.0;  // clear of the defence areas
     std::vector<LoopRobot> robots;
     for (int i = 0; i < 5; i++)
-        robots.push_back({0, i, xh - i * sp, 0, 0});
+        robots.push_back({0, i, xh - i * sp, y0, 0});
     Loop loop(robots, 31);
     act_core_t *core = loop.add_actions(0, 0x001F);
     fm_set_t fs;
@@ -48,9 +48,10 @@ START_TEST(line_follows_s_curve_then_block)
     // the S-curve from the head's place
     std::vector<double> px, py;
     for (int i = 0; i <= 400; i++) {
-        const double x = xh + 4.0 * i / 400;
+        const double x = xh + 3.2 * i / 400;
         px.push_back(x);
-        py.push_back(0.5 * std::sin(M_PI * (x - xh) / 2));
+        const double u = (x - xh) / 3.2;  // an S that leaves and ends along the line's axis
+        py.push_back(y0 + 0.6 * std::sin(2 * M_PI * u) * std::sin(M_PI * u));
     }
     act_path_t path = {};
     act_path_set(&path, px.data(), py.data(), (int)px.size(), 0);

@@ -34,7 +34,7 @@ void fm_init(fm_formation_t *f, const char *name, int structure, int virtual_id)
     f->spacing = 0.4;
     f->drift_speed = 0.6;
     f->limit = 0.8;
-    f->clearance = 0.06;
+    f->clearance = 0.15;
     f->lag = 0.25;
     f->speed = 1.0;
     f->accel = 1.5;

@@ -98,7 +98,8 @@ typedef struct {
 } fm_robots_t;
 
 /* Defaults: name, structure, 0 members, speed 1 m/s, accel 1.5, omega 1.5,
- * spacing 0.4, drift 0.6 m/s, limit 0.8 m, clearance 0.06 m, lag 0.25 m. */
+ * spacing 0.4, drift 0.6 m/s, limit 0.8 m, clearance 0.15 m (beyond the
+ * planner's clearance to opponents, so a robot can reach its mask), lag 0.25 m. */
 void fm_init(fm_formation_t *f, const char *name, int structure, int virtual_id);
 
 /* The base constellation around its pivot from n poses (ids[i], poses[i]),

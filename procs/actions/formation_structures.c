@@ -150,14 +150,32 @@ void fm_rout_start(const fm_formation_t *f, fm_masks_t *m)
     m->valid = true;
 }
 
-static void toward(double *x, double *y, double tx, double ty, double step)
+/* Drift toward the place; where an obstacle near the mask stands in the
+ * straight way, along its rim on the side nearer the place (20-21: the
+ * shortest way round), so a mask whose place lies behind it does not rest
+ * in front of it. */
+static void drift(double *x, double *y, double px, double py, double step, const fm_obstacle_t *obs, int n,
+                  double r)
 {
-    const double dx = tx - *x, dy = ty - *y, d = hypot(dx, dy);
-    if (d <= step) {
-        *x = tx, *y = ty;
-    } else {
-        *x += dx * step / d, *y += dy * step / d;
+    double dx = px - *x, dy = py - *y;
+    const double d = hypot(dx, dy);
+    if (d < 1e-9)
+        return;
+    dx /= d, dy /= d;
+    for (int j = 0; j < n; j++) {
+        const double R = r + obs[j].radius, ox = obs[j].x - *x, oy = obs[j].y - *y, od = hypot(ox, oy);
+        const double along = ox * dx + oy * dy, off = fabs(ox * dy - oy * dx);
+        if (od > R + 0.1 || along <= 0 || along > d + R || off >= R)
+            continue; /* not near, behind the mask, beyond the place, or beside the way */
+        double tx = -oy / od, ty = ox / od; /* the rim's tangent, toward the place's side */
+        if (tx * dx + ty * dy < 0 || (fabs(tx * dx + ty * dy) < 1e-9 && ox * dy - oy * dx > 0))
+            tx = -tx, ty = -ty;
+        dx = tx, dy = ty;
+        break;
     }
+    if (step > d)
+        step = d;
+    *x += dx * step, *y += dy * step;
 }
 
 /* Out of every obstacle (its position and where it is in 0.5 s) by the shortest way. */
@@ -210,7 +228,7 @@ void fm_rout_step(const fm_formation_t *f, fm_masks_t *m, const fm_robots_t *r, 
         }
     for (int i = 0; i < f->n; i++) {
         place[i] = fm_place(f, v, m->place[i]);
-        toward(&x[i], &y[i], place[i].x, place[i].y, f->drift_speed * dt); /* 12-13 */
+        drift(&x[i], &y[i], place[i].x, place[i].y, f->drift_speed * dt, obs, n_obs, radius + f->clearance); /* 12-13 */
         const int id = f->id[i];
         if (r->valid[id]) { /* 14-15: wait for the robot */
             const double dx = x[i] - r->pose[id].x, dy = y[i] - r->pose[id].y, d = hypot(dx, dy);

@@ -1,6 +1,6 @@
 /* A rout of 5 through an obstacle field in the closed loop (Abb. 4.15):
  * 6 standing robots and 2 moving ones (the other team's actions driving
- * GOTO back and forth across the way) between the start and the goal 4.4 m
+ * GOTO back and forth across the way) between the start and the goal 4.0 m
  * on.  From SIM_TRUTH: no robot-robot contact; after the last member is
  * clear of the obstacles the constellation is back (every member within
  * 50 mm of a place of the stored shape) within 2 s; at the end no member is
@@ -21,9 +21,9 @@ static void rout_run(int layout, double *restore_s, double *worst_end)
     const double layouts[2][6][2] = {{{-1.0, 0.05}, {-0.6, -0.55}, {-0.3, 0.6}, {0.3, -0.1}, {0.7, 0.45}, {1.0, -0.6}},
                                      {{-1.1, -0.3}, {-0.8, 0.4}, {-0.1, 0.0}, {0.4, 0.7}, {0.5, -0.5}, {1.1, 0.15}}};
     for (int k = 0; k < 6; k++)
-        robots.push_back({1, k, layouts[layout][k][0], layouts[layout][k][1], 0});
-    robots.push_back({1, 6, -0.3, -1.6, M_PI / 2});
-    robots.push_back({1, 7, 0.8, 1.6, -M_PI / 2});
+        robots.push_back({1, k, layouts[layout][k][0] - 0.3, layouts[layout][k][1], 0});
+    robots.push_back({1, 6, -0.6, -1.6, M_PI / 2});
+    robots.push_back({1, 7, 0.5, 1.6, -M_PI / 2});
     Loop loop(robots, 41 + layout);
     act_core_t *core = loop.add_actions(0, 0x001F);
     loop.add_actions(1, 0x00C0);
@@ -37,13 +37,13 @@ static void rout_run(int layout, double *restore_s, double *worst_end)
     loop.run_for(1.0);
     act_action_t go = {};
     go.code = XB_ROBOT_ACTION_T_ACTION_GOTO;
-    go.tx = e->m.virt.x + 4.4, go.ty = e->m.virt.y, go.tphi = 0;
+    go.tx = e->m.virt.x + 4.0, go.ty = e->m.virt.y, go.tphi = 0;
     ck_assert_int_eq(fm_set_move(&fs, core, 16, &go, nullptr, why, sizeof why), 0);
     // the moving obstacles cross the way at 0.6 m/s, back and forth
     int leg[2] = {0, 0};
     auto cross = [&](Loop &l, int k) {
         const int id = 6 + k;
-        const double y = l.pose(1, id).y(), x = k ? 0.8 : -0.3;
+        const double y = l.pose(1, id).y(), x = k ? 0.5 : -0.6;
         const double ty = (leg[k] % 2 == 0) == (k == 0) ? 1.6 : -1.6;
         if (std::fabs(y - ty) < 0.05 || leg[k] == 0) {
             leg[k]++;
@@ -75,12 +75,19 @@ static void rout_run(int layout, double *restore_s, double *worst_end)
         return true;
     };
     int swaps = 0, prev_place[5] = {0, 1, 2, 3, 4};
+    double deformed = 0, closest = 1e9;  // the masks' greatest distance from their places; members to obstacles
     const bool arrived = loop.run_until(
         [&](Loop &l) {
             cross(l, 0), cross(l, 1);
             for (int i = 0; i < 5; i++) {
                 swaps += e->m.place[i] != prev_place[i];
                 prev_place[i] = e->m.place[i];
+            }
+            for (int i = 0; i < 5; i++) {
+                const fm_state_t p = fm_place(&e->f, &e->m.virt, e->m.place[i]);
+                deformed = std::max(deformed, std::hypot(e->m.mask[i].x - p.x, e->m.mask[i].y - p.y));
+                for (int k = 0; k < 8; k++)
+                    closest = std::min(closest, (l.pose(0, i).head<2>() - l.pose(1, k).head<2>()).norm());
             }
             const bool near = near_obstacle(l);
             if (near)
@@ -104,12 +111,13 @@ static void rout_run(int layout, double *restore_s, double *worst_end)
     *restore_s = t_back - t_clear;
     *worst_end = worst_robot;
     printf("rout layout %d: %s at %.1f s; clear of the obstacles at %.1f s, constellation back %.2f s later; "
-           "%d place changes; at the end masks within %.0f mm of their places (limit %.0f), robots within %.1f mm of "
+           "%d place changes; masks deformed up to %.0f mm; closest member-obstacle %.0f mm; at the end masks within %.0f mm of their places (limit %.0f), robots within %.1f mm of "
            "their masks; %zu contacts\n",
            layout, arrived ? "arrived" : "NOT arrived", loop.time(), t_clear, t_back - t_clear, swaps / 2,
-           worst_mask * 1000, e->f.limit * 1000, worst_robot * 1000, loop.robot_contacts().size());
+           deformed * 1000, closest * 1000, worst_mask * 1000, e->f.limit * 1000, worst_robot * 1000, loop.robot_contacts().size());
     print_contacts(loop);
     ck_assert(arrived);
+    ck_assert_double_gt(deformed, 0.15);  // the obstacles were in the way: the rout gave way
     ck_assert_int_eq((int)loop.robot_contacts().size(), 0);
     ck_assert_double_le(t_back - t_clear, 2.0);
     ck_assert_double_le(worst_mask, e->f.limit);

@@ -215,7 +215,7 @@ START_TEST(rout_obstacle_drift_limit_swap)
     const double R = 0.09 + 0.09 + f.clearance;
     const double d = hypot(m.mask[0].x - o.x, m.mask[0].y - o.y);
     ck_assert_double_ge(d, R - 1e-9);
-    ck_assert_double_le(d, R + 0.01); /* as near as allowed: the shortest way */
+    ck_assert_double_le(d, R + 0.015); /* as near as allowed (one drift step along the rim): the shortest way */
     ck_assert_double_lt(m.mask[0].y, o.y);
     for (int i = 0; i < 4; i++)
         for (int j = i + 1; j < 4; j++)

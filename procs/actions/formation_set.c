@@ -9,6 +9,7 @@
 #include <strings.h>
 
 #include "act_actions.h"
+#include "formation_file.h"
 
 static int refuse(fm_set_t *s, act_core_t *c, char *why, size_t len, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
@@ -290,6 +291,43 @@ static fm_entry_t *move_target(fm_set_t *s, const xb_user_cmd_t *m)
     return e;
 }
 
+/* KIND_FORMATION with a file's name: the stored formation, for the
+ * selected robots (in its members' order) when as many are selected. */
+static int from_file(fm_set_t *s, act_core_t *c, const xb_user_cmd_t *m)
+{
+    const char *name = m->name ? m->name : "";
+    if (!s->dir[0] || !name[0] || strchr(name, '/') || name[0] == '.')
+        return refuse(s, c, NULL, 0, "USER: unknown structure '%s' (block, line, rout[:template], or a file name)",
+                      name) ? 1 : 0;
+    char path[400], why[240];
+    snprintf(path, sizeof path, "%s/%s.cfg", s->dir, name);
+    fm_formation_t f;
+    if (fm_file_load(path, &f, why, sizeof why))
+        return refuse(s, c, NULL, 0, "USER: %s", why) ? 1 : 0;
+    if (m->num_ids == f.n) { /* the selected robots take the stored places */
+        int map[16];
+        for (int i = 0; i < 16; i++)
+            map[i] = i;
+        for (int i = 0; i < f.n; i++)
+            map[f.id[i]] = m->ids[i] >= 0 && m->ids[i] < 16 ? m->ids[i] : f.id[i];
+        for (int i = 0; i < f.n; i++) {
+            f.id[i] = map[f.id[i]];
+            if (f.bond[i].ref_kind != FM_REF_VIRTUAL)
+                f.bond[i].ref_id = map[f.bond[i].ref_id];
+        }
+        if (f.pivot == FM_PIVOT_MEMBER)
+            f.pivot_member = map[f.pivot_member];
+    }
+    for (int i = 0; i < f.n; i++) { /* the newer grouping wins */
+        fm_entry_t *o = fm_set_of_member(s, f.id[i], NULL);
+        if (o)
+            fm_set_dissolve(s, c, o->f.virtual_id);
+    }
+    if (fm_set_find(s, f.virtual_id))
+        f.virtual_id = next_virtual_id(s);
+    return fm_set_define(s, c, &f, NULL, NULL, 0) ? 1 : 0;
+}
+
 int fm_set_on_user(fm_set_t *s, act_core_t *c, const xb_user_cmd_t *m)
 {
     if (m->num_ids < 0 || m->num_ids > 32 || (m->num_ids > 0 && !m->ids))
@@ -310,8 +348,7 @@ int fm_set_on_user(fm_set_t *s, act_core_t *c, const xb_user_cmd_t *m)
      * another formation leaves it first: the newer grouping wins) */
     int tmpl = -1, structure = m->kind == XB_USER_CMD_T_KIND_GROUP ? FM_BLOCK : structure_of(m->name, &tmpl);
     if (structure < 0)
-        return refuse(s, c, NULL, 0, "USER: unknown structure '%s' (block, line, rout[:template])",
-                      m->name ? m->name : "") ? 1 : 0;
+        return from_file(s, c, m);
     int ids[32];
     for (int i = 0; i < m->num_ids; i++) {
         ids[i] = m->ids[i];

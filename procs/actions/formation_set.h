@@ -48,6 +48,7 @@ typedef struct fm_set {
     fm_entry_t e[FM_SET_MAX];
     int64_t refused, defined;
     xb_formation_bond_t bonds[FM_MAX_MEMBERS]; /* output buffer of fm_set_message */
+    char dir[256];             /* formation files by name (KIND_FORMATION); "" = none */
     int64_t seq;
 } fm_set_t;
 
@@ -77,7 +78,9 @@ int fm_set_move(fm_set_t *s, act_core_t *c, int virtual_id, const act_action_t *
 /* Entry of ACTIONS_<team> with a virtual id.  Returns 0 if taken, 1 if refused. */
 int fm_set_on_action(fm_set_t *s, act_core_t *c, const xb_robot_action_t *r);
 /* USER_<team> KIND_GROUP / KIND_FORMATION (name "block", "line", "rout",
- * optionally ":line", ":wedge", ":circle", ":grid" for a template) /
+ * optionally ":line", ":wedge", ":circle", ":grid" for a template, or the
+ * name of a file in dir: its members, or the selected robots in its
+ * members' order when as many are selected) /
  * KIND_FORMATION_MOVE (formation by name or by its members) / KIND_RELEASE
  * of a member.  Returns 0 if taken, 1 if refused. */
 int fm_set_on_user(fm_set_t *s, act_core_t *c, const xb_user_cmd_t *m);

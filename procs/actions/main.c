@@ -2,7 +2,8 @@
  * One per team, or per robot group with --ids.  Subscribes OBJECTS,
  * ACTIONS_<team>, USER_<team>, PATHS; answers every OBJECTS at once with
  * COMMANDS_<team> (frame_utime set), ACTION_STATE_<team> and, every
- * paths_every frames, the planned paths on PATHS. */
+ * paths_every frames, the planned paths on PATHS; its formations
+ * (docs/formations.md) on FORMATION_<team> at 10 Hz and on change. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,13 +12,15 @@
 
 #include "act_core.h"
 #include "act_sync.h"
+#include "formation_set.h"
 #include "xb_msg_types.h"
 #include "xb_proc.h"
 
 typedef struct {
     xb_proc_t proc;
     act_core_t core;
-    char ch_actions[48], ch_user[48], ch_cmd[48], ch_state[48];
+    fm_set_t formations;
+    char ch_actions[48], ch_user[48], ch_cmd[48], ch_state[48], ch_formation[48];
     act_sync_t sync;
     xb_objects_t *pending; /* OBJECTS waiting for regie's ACTIONS of its frame (act_sync.h) */
 } app_t;
@@ -33,11 +36,12 @@ static void usage(FILE *f)
             "  --config FILE   parameters (default config/actions.cfg)\n"
             "  --planner P     bangbang (default) or catalogue: overrides the config\n"
             "  --name NAME     process name on PROC_STATUS and robot_cmd_t.source (default actions-<team>)\n"
+            "  --formations DIR formation files USER_<team> KIND_FORMATION names (default config/formations)\n"
             "  --lcm-url URL   LCM provider (default LCM_DEFAULT_URL)\n"
             XB_PROC_TIME_USAGE
             "  --help          this text\n"
             "In: OBJECTS, ACTIONS_<team>, USER_<team>, PATHS.  Out: COMMANDS_<team>, ACTION_STATE_<team>, PATHS,\n"
-            "PROC_STATUS.\n");
+            "FORMATION_<team>, PROC_STATUS.\n");
 }
 
 static int parse_ids(const char *s, uint16_t *mask)
@@ -82,6 +86,10 @@ static void answer(app_t *a, const xb_objects_t *m)
     xb_proc_publish(&a->proc, a->ch_state, XB_MSG(action_state_t), &out.state);
     if (out.paths_due && out.paths.num_paths > 0)
         xb_proc_publish(&a->proc, "PATHS", XB_MSG(paths_t), &out.paths);
+    xb_formation_t f;
+    for (int k = 0; k < FM_SET_MAX; k++)
+        if (fm_set_message(&a->formations, k, xb_proc_now(&a->proc), false, &f))
+            xb_proc_publish(&a->proc, a->ch_formation, XB_MSG(formation_t), &f);
     xb_proc_answered(&a->proc, m->frame_utime);
 }
 
@@ -133,15 +141,16 @@ static void on_paths(void *ctx, const char *ch, const void *msg, int64_t recv)
 
 int main(int argc, char **argv)
 {
-    enum { TEAM = 1, IDS, CONFIG, PLANNER, NAME, URL, HELP };
+    enum { TEAM = 1, IDS, CONFIG, PLANNER, NAME, URL, FORMATIONS, HELP };
     static const struct option opts[] = {{"team", required_argument, 0, TEAM},    {"ids", required_argument, 0, IDS},
                                          {"config", required_argument, 0, CONFIG}, {"planner", required_argument, 0, PLANNER},
                                          {"name", required_argument, 0, NAME},    {"lcm-url", required_argument, 0, URL},
+                                         {"formations", required_argument, 0, FORMATIONS},
                                          {"help", no_argument, 0, HELP},          XB_PROC_TIME_LONGOPTS,
                                          {0, 0, 0, 0}};
     int team = -1, c;
     uint16_t ids = 0xFFFF;
-    const char *config = NULL, *planner = NULL, *name = NULL, *url = NULL;
+    const char *config = NULL, *planner = NULL, *name = NULL, *url = NULL, *formations = NULL;
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case TEAM:
@@ -157,6 +166,7 @@ int main(int argc, char **argv)
         case PLANNER: planner = optarg; break;
         case NAME: name = optarg; break;
         case URL: url = optarg; break;
+        case FORMATIONS: formations = optarg; break;
         case HELP: usage(stdout); return 0;
         default:
             if (xb_proc_time_option(c, optarg) > 0)
@@ -193,14 +203,22 @@ int main(int argc, char **argv)
     if (xb_proc_init(&a.proc, pname, url))
         return 1;
     act_core_init(&a.core, &cfg, team, ids, pname, on_report, &a);
+    fm_set_init(&a.formations, team);
+    if (formations)
+        snprintf(a.formations.dir, sizeof a.formations.dir, "%s", formations);
+    else
+        snprintf(a.formations.dir, sizeof a.formations.dir, "%s/formations", xb_config_dir());
+    a.core.formations = &a.formations;
     snprintf(a.ch_actions, sizeof a.ch_actions, "ACTIONS_%s", tn);
     snprintf(a.ch_user, sizeof a.ch_user, "USER_%s", tn);
     snprintf(a.ch_cmd, sizeof a.ch_cmd, "COMMANDS_%s", tn);
     snprintf(a.ch_state, sizeof a.ch_state, "ACTION_STATE_%s", tn);
+    snprintf(a.ch_formation, sizeof a.ch_formation, "FORMATION_%s", tn);
     if (xb_proc_subscribe(&a.proc, "OBJECTS", XB_MSG(objects_t), on_objects, &a) ||
         xb_proc_subscribe(&a.proc, a.ch_actions, XB_MSG(action_cmd_t), on_actions, &a) ||
         xb_proc_subscribe(&a.proc, a.ch_user, XB_MSG(user_cmd_t), on_user, &a) ||
         xb_proc_subscribe(&a.proc, "PATHS", XB_MSG(paths_t), on_paths, &a)) {
+        fm_set_free(&a.formations);
         act_core_free(&a.core);
         xb_proc_destroy(&a.proc);
         return 1;
@@ -213,6 +231,7 @@ int main(int argc, char **argv)
     const int rc = xb_proc_run(&a.proc);
     if (a.pending)
         xb_objects_t_destroy(a.pending);
+    fm_set_free(&a.formations);
     act_core_free(&a.core);
     xb_proc_destroy(&a.proc);
     return rc ? 1 : 0;

@@ -2,7 +2,9 @@
 # the planner and collision checking, the catalogue avoidance, formations.
 #   libactions.a   the pure library (tests and the closed-loop harness link it)
 #   bin/actions    the process;  bin/actions-cmd  give a robot an action from the shell
-ACTIONS_MAINS := $(BUILD)/obj/procs/actions/main.o $(BUILD)/obj/procs/actions/actions_cmd_main.o
+#   bin/formation-cmd  group robots as a formation and move it from the shell
+ACTIONS_MAINS := $(BUILD)/obj/procs/actions/main.o $(BUILD)/obj/procs/actions/actions_cmd_main.o \
+                 $(BUILD)/obj/procs/actions/formation_cmd_main.o
 ACTIONS_OBJS := $(filter-out $(ACTIONS_MAINS),$(call objs,procs/actions))
 ACTIONS_LIB := $(BUILD)/libactions.a
 $(BUILD)/obj/procs/actions/%.o: CFLAGS += -Iprocs/actions -Ifirmware
@@ -19,7 +21,10 @@ $(BUILD)/bin/actions: $(BUILD)/obj/procs/actions/main.o $(ACTIONS_LIB) $(BUILD)/
 $(BUILD)/bin/actions-cmd: $(BUILD)/obj/procs/actions/actions_cmd_main.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
-BINS += $(BUILD)/bin/actions $(BUILD)/bin/actions-cmd
+$(BUILD)/bin/formation-cmd: $(BUILD)/obj/procs/actions/formation_cmd_main.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
+BINS += $(BUILD)/bin/actions $(BUILD)/bin/actions-cmd $(BUILD)/bin/formation-cmd
 
 # Unit tests of the library (C, Check).
 ACT_UNIT := $(patsubst procs/actions/test/%.c,$(BUILD)/test/%,$(wildcard procs/actions/test/test_act_*.c))

@@ -183,12 +183,47 @@ START_TEST(bad_input_and_a_lost_member)
 }
 END_TEST
 
+START_TEST(formation_from_a_file_by_name)
+{
+    fm_set_t fs;
+    act_core_t *c = make_core(&fs);
+    snprintf(fs.dir, sizeof fs.dir, "%s/formations", xb_config_dir());
+    double x[5] = {0, 0.5, 1.0, 0, 1}, y[5] = {0, 0, 0, 1, 1};
+    bool valid[5] = {true, true, true, true, true};
+    act_output_t out;
+    frame(c, x, y, valid, 1000000, &out);
+    /* line5.cfg for robots 4, 3, 2, 1, 0 (in the file's order): robot 4 is the head */
+    int8_t ids[5] = {4, 3, 2, 1, 0};
+    xb_user_cmd_t u = {0};
+    u.team = 0, u.kind = XB_USER_CMD_T_KIND_FORMATION, u.num_ids = 5, u.ids = ids, u.name = (char *)"line5";
+    ck_assert_int_eq(act_core_on_user(c, &u), 0);
+    const fm_entry_t *e = fm_set_of_member(&fs, 0, NULL);
+    ck_assert_ptr_nonnull(e);
+    ck_assert_int_eq(e->f.structure, FM_LINE);
+    ck_assert_int_eq(e->f.virtual_id, 17);
+    ck_assert_int_eq(e->f.id[0], 4);
+    ck_assert_int_eq(e->f.pivot_member, 4);
+    ck_assert_int_eq(e->f.bond[1].ref_id, 4);   /* robot 3 follows robot 4's mask */
+    ck_assert_double_eq_tol(e->m.virt.x, 1, 1e-9); /* the head's pose */
+    ck_assert_double_eq_tol(e->m.virt.y, 1, 1e-9);
+    /* a name that is no file, and one that leaves the directory */
+    u.name = (char *)"nothing-here";
+    ck_assert_int_eq(act_core_on_user(c, &u), 1);
+    u.name = (char *)"../actions";
+    ck_assert_int_eq(act_core_on_user(c, &u), 1);
+    fm_set_free(&fs);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("formation_set");
     TCase *tc = tcase_create("set");
     tcase_add_test(tc, virtual_object_goto_and_message);
     tcase_add_test(tc, bad_input_and_a_lost_member);
+    tcase_add_test(tc, formation_from_a_file_by_name);
     suite_add_tcase(s, tc);
     return xb_check_run(s);
 }

@@ -150,7 +150,7 @@ static void mates_along(const act_core_t *c, act_obstacle_t *obs, int n, uint16_
                 obs[j].v = (act_xy_t){m->cmd_vx, m->cmd_vy};
             obs[j].a = (act_xy_t){0, 0};
             obs[j].decel = c->cfg.plan.amax;
-            obs[j].margin = 0.02;
+            obs[j].margin = 0.04;
             obs[j].grow = obs[j].grow_max = 0;
         }
 }

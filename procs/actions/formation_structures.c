@@ -241,7 +241,7 @@ void fm_rout_step(const fm_formation_t *f, fm_masks_t *m, const fm_robots_t *r, 
         leave_obstacles(&x[i], &y[i], place[i].x, place[i].y, obs, n_obs, radius, f->clearance); /* 20-21 */
     }
     /* 22-24: of two masks that touch, the later one (lower priority) gives way */
-    const double gap = 2 * radius + 0.06;
+    const double gap = 2 * radius + 0.12;
     for (int i = 0; i < f->n; i++)
         for (int j = i + 1; j < f->n; j++) {
             double dx = x[j] - x[i], dy = y[j] - y[i], d = hypot(dx, dy);

@@ -55,8 +55,8 @@ static int check_ids(const fm_formation_t *f, int n, const int *ids, char *why, 
     if (n < FM_MIN_MEMBERS || n > FM_MAX_MEMBERS)
         return fail(why, len, "a formation has 2..15 members, not %d", n);
     for (int i = 0; i < n; i++) {
-        if (ids[i] < 0 || ids[i] > 15)
-            return fail(why, len, "member id %d out of range 0..15", ids[i]);
+        if (ids[i] < 0 || ids[i] >= FM_MAX_OBJECTS)
+            return fail(why, len, "member id %d out of range 0..127 (16.. virtual objects)", ids[i]);
         for (int j = 0; j < i; j++)
             if (ids[j] == ids[i])
                 return fail(why, len, "robot %d is named twice", ids[i]);
@@ -217,6 +217,8 @@ int fm_validate(const fm_formation_t *f, char *why, size_t len)
         return -1;
     if (f->virtual_id < FM_VIRTUAL_ID0 || f->virtual_id > 127)
         return fail(why, len, "virtual id %d: 16..127 (0..15 are robots)", f->virtual_id);
+    if (fm_member_index(f, f->virtual_id) >= 0)
+        return fail(why, len, "formation %d is a member of itself", f->virtual_id);
     if (f->structure < FM_BLOCK || f->structure > FM_ROUT)
         return fail(why, len, "unknown structure %d", f->structure);
     if (f->pivot < FM_PIVOT_CENTROID || f->pivot > FM_PIVOT_MEMBER ||
@@ -258,7 +260,7 @@ bool fm_pivot(const fm_formation_t *f, const fm_robots_t *r, double *x, double *
     int ids[FM_MAX_MEMBERS], n = 0;
     for (int i = 0; i < f->n; i++) {
         const int id = f->id[i];
-        if (id < 0 || id > 15 || !r->valid[id])
+        if (id < 0 || id >= FM_MAX_OBJECTS || !r->valid[id])
             continue;
         if (f->pivot == FM_PIVOT_MEMBER && id != f->pivot_member)
             continue;

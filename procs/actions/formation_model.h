@@ -28,6 +28,7 @@
 #define FM_MAX_MEMBERS 15
 #define FM_MIN_MEMBERS 2
 #define FM_VIRTUAL_ID0 16 /* the first virtual object's id */
+#define FM_MAX_OBJECTS 128 /* ids 0..15 robots, 16..127 virtual objects */
 #define FM_PATH_MAX 1024  /* points of the line's path buffer */
 
 enum { FM_BLOCK = 0, FM_LINE = 1, FM_ROUT = 2 };                /* = xb_formation_t.STRUCTURE_* */
@@ -91,10 +92,11 @@ typedef struct {
     bool valid;
 } fm_masks_t;
 
-/* Robot poses (the world as the formation sees it): valid[i], pose[i] for robot id i. */
+/* The objects a formation is made of, as it sees them: valid[i], pose[i]
+ * for robot id i (0..15) or virtual object id i (16..127: nesting). */
 typedef struct {
-    bool valid[16];
-    fm_state_t pose[16];
+    bool valid[FM_MAX_OBJECTS];
+    fm_state_t pose[FM_MAX_OBJECTS];
 } fm_robots_t;
 
 /* Defaults: name, structure, 0 members, speed 1 m/s, accel 1.5, omega 1.5,
@@ -118,7 +120,8 @@ int fm_base_from_template(fm_formation_t *f, int tmpl, int n, const int *ids, do
  * object, angle and distance dynamic (the drift), orientation free. */
 void fm_bonds_for_structure(fm_formation_t *f);
 
-/* Checks members (2..15, ids 0..15, no id twice), bonds (references to
+/* Checks members (2..15, ids 0..127 -- 16.. another formation's virtual
+ * object, not its own --, no id twice), bonds (references to
  * members of this formation, no cycle, finite values, distance >= 0) and
  * the pivot.  Returns 0, or -1 with the reason. */
 int fm_validate(const fm_formation_t *f, char *why, size_t whylen);

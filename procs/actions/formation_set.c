@@ -72,13 +72,35 @@ fm_entry_t *fm_set_of_member(fm_set_t *s, int id, int *index)
     return NULL;
 }
 
-static void robots_of(const act_core_t *c, fm_robots_t *r)
+/* The robots of our team and the virtual objects (members of nested formations). */
+static void robots_of(const fm_set_t *s, const act_core_t *c, fm_robots_t *r)
 {
+    memset(r->valid, 0, sizeof r->valid);
     for (int id = 0; id < 16; id++) {
         const act_body_t *b = &c->world.robot[c->team][id];
         r->valid[id] = b->valid;
         r->pose[id] = (fm_state_t){b->x, b->y, b->phi, b->vx, b->vy, b->omega};
     }
+    for (int k = 0; k < FM_SET_MAX; k++)
+        if (s->e[k].used) {
+            r->valid[s->e[k].f.virtual_id] = true;
+            r->pose[s->e[k].f.virtual_id] = s->e[k].m.virt;
+        }
+}
+
+/* A member that is another formation's virtual object: it must exist, be no
+ * line and belong to no other formation; only a block has such members. */
+static int check_nested(fm_set_t *s, act_core_t *c, const fm_formation_t *f, int id, char *why, size_t len)
+{
+    const fm_entry_t *child = fm_set_find(s, id);
+    if (!child)
+        return refuse(s, c, why, len, "'%s': member %d is neither a robot nor a formation", f->name, id);
+    if (f->structure != FM_BLOCK)
+        return refuse(s, c, why, len, "'%s': only a block has formations as members", f->name);
+    if (child->f.structure == FM_LINE)
+        return refuse(s, c, why, len, "'%s': the line '%s' cannot be a member (its head leads it)", f->name,
+                      child->f.name);
+    return 0;
 }
 
 int fm_set_define(fm_set_t *s, act_core_t *c, const fm_formation_t *f, const fm_pose_t *virt, char *why,
@@ -90,10 +112,13 @@ int fm_set_define(fm_set_t *s, act_core_t *c, const fm_formation_t *f, const fm_
     if (fm_set_find(s, f->virtual_id))
         return refuse(s, c, why, len, "'%s': virtual id %d is taken", f->name, f->virtual_id);
     fm_robots_t rob;
-    robots_of(c, &rob);
+    robots_of(s, c, &rob);
     for (int i = 0; i < f->n; i++) {
-        if (!(c->ids & (1u << f->id[i])))
-            return refuse(s, c, why, len, "'%s': robot %d is not one of ours", f->name, f->id[i]);
+        if (f->id[i] >= FM_VIRTUAL_ID0 ? check_nested(s, c, f, f->id[i], why, len) != 0
+                                       : !(c->ids & (1u << f->id[i])))
+            return f->id[i] >= FM_VIRTUAL_ID0 ? -1
+                                              : refuse(s, c, why, len, "'%s': robot %d is not one of ours", f->name,
+                                                       f->id[i]);
         const fm_entry_t *o = fm_set_of_member(s, f->id[i], NULL);
         if (o)
             return refuse(s, c, why, len, "'%s': robot %d is a member of formation '%s'", f->name, f->id[i],
@@ -108,6 +133,7 @@ int fm_set_define(fm_set_t *s, act_core_t *c, const fm_formation_t *f, const fm_
     act_path_free(&e->path);
     memset(e, 0, sizeof *e);
     e->used = true;
+    e->parent = -1;
     e->f = *f;
     e->scale = 1;
     e->changed = true;
@@ -134,8 +160,16 @@ int fm_set_define(fm_set_t *s, act_core_t *c, const fm_formation_t *f, const fm_
     a.code = XB_ROBOT_ACTION_T_ACTION_FORMATION_MEMBER;
     a.ref_team = (int8_t)c->team;
     a.ref_id = (int8_t)f->virtual_id;
-    for (int i = f->structure == FM_LINE ? 1 : 0; i < f->n; i++)
-        act_core_set_action(c, f->id[i], &a, NULL);
+    for (int i = f->structure == FM_LINE ? 1 : 0; i < f->n; i++) {
+        fm_entry_t *child = f->id[i] >= FM_VIRTUAL_ID0 ? fm_set_find(s, f->id[i]) : NULL;
+        if (child) { /* it moves with its mask in this one */
+            child->parent = f->virtual_id;
+            child->move = FM_MOVE_NONE;
+            child->changed = true;
+        } else {
+            act_core_set_action(c, f->id[i], &a, NULL);
+        }
+    }
     if (f->structure == FM_LINE) { /* the head holds its place until it gets a move */
         act_action_t g = {0};
         g.code = XB_ROBOT_ACTION_T_ACTION_GOTO;
@@ -164,13 +198,13 @@ int fm_set_group(fm_set_t *s, act_core_t *c, const char *name, int structure, in
     fm_formation_t f;
     fm_init(&f, name, structure, next_virtual_id(s));
     fm_robots_t rob;
-    robots_of(c, &rob);
+    robots_of(s, c, &rob);
     char r[160];
     fm_pose_t virt, poses[FM_MAX_MEMBERS];
     if (n < FM_MIN_MEMBERS || n > FM_MAX_MEMBERS)
         return refuse(s, c, why, len, "'%s': a formation has 2..15 members, not %d", f.name, n);
     for (int i = 0; i < n; i++) {
-        if (ids[i] < 0 || ids[i] > 15 || !rob.valid[ids[i]])
+        if (ids[i] < 0 || ids[i] >= FM_MAX_OBJECTS || !rob.valid[ids[i]])
             return refuse(s, c, why, len, "'%s': robot %d is not seen", f.name, ids[i]);
         poses[i] = (fm_pose_t){rob.pose[ids[i]].x, rob.pose[ids[i]].y, rob.pose[ids[i]].phi};
     }
@@ -194,7 +228,14 @@ int fm_set_dissolve(fm_set_t *s, act_core_t *c, int vid)
     if (!e)
         return -1;
     for (int i = 0; i < e->f.n; i++)
-        act_core_clear_action(c, e->f.id[i]);
+        if (e->f.id[i] < FM_VIRTUAL_ID0)
+            act_core_clear_action(c, e->f.id[i]);
+    for (int k = 0; k < FM_SET_MAX; k++) /* its formations stand where they are */
+        if (s->e[k].used && s->e[k].parent == vid) {
+            s->e[k].parent = -1;
+            s->e[k].m.virt.vx = s->e[k].m.virt.vy = s->e[k].m.virt.omega = 0;
+            s->e[k].changed = true;
+        }
     e->used = false;
     return 0;
 }
@@ -205,6 +246,8 @@ int fm_set_move(fm_set_t *s, act_core_t *c, int vid, const act_action_t *a, cons
     fm_entry_t *e = fm_set_find(s, vid);
     if (!e)
         return refuse(s, c, why, len, "no formation with virtual id %d", vid);
+    if (e->parent >= 0)
+        return refuse(s, c, why, len, "'%s' moves with formation %d, of which it is a member", e->f.name, e->parent);
     if (a->code != XB_ROBOT_ACTION_T_ACTION_GOTO && a->code != XB_ROBOT_ACTION_T_ACTION_FOLLOW_PATH &&
         a->code != XB_ROBOT_ACTION_T_ACTION_STOP)
         return refuse(s, c, why, len, "'%s': the virtual object takes GOTO, FOLLOW_PATH and STOP, not %s", e->f.name,
@@ -305,11 +348,11 @@ static int from_file(fm_set_t *s, act_core_t *c, const xb_user_cmd_t *m)
     if (fm_file_load(path, &f, why, sizeof why))
         return refuse(s, c, NULL, 0, "USER: %s", why) ? 1 : 0;
     if (m->num_ids == f.n) { /* the selected robots take the stored places */
-        int map[16];
-        for (int i = 0; i < 16; i++)
+        int map[FM_MAX_OBJECTS];
+        for (int i = 0; i < FM_MAX_OBJECTS; i++)
             map[i] = i;
         for (int i = 0; i < f.n; i++)
-            map[f.id[i]] = m->ids[i] >= 0 && m->ids[i] < 16 ? m->ids[i] : f.id[i];
+            map[f.id[i]] = m->ids[i] >= 0 ? m->ids[i] : f.id[i];
         for (int i = 0; i < f.n; i++) {
             f.id[i] = map[f.id[i]];
             if (f.bond[i].ref_kind != FM_REF_VIRTUAL)
@@ -352,7 +395,7 @@ int fm_set_on_user(fm_set_t *s, act_core_t *c, const xb_user_cmd_t *m)
     int ids[32];
     for (int i = 0; i < m->num_ids; i++) {
         ids[i] = m->ids[i];
-        fm_entry_t *o = ids[i] >= 0 && ids[i] < 16 ? fm_set_of_member(s, ids[i], NULL) : NULL;
+        fm_entry_t *o = ids[i] >= 0 ? fm_set_of_member(s, ids[i], NULL) : NULL;
         if (o)
             fm_set_dissolve(s, c, o->f.virtual_id);
     }
@@ -427,25 +470,36 @@ static int obstacles_of(const act_core_t *c, const fm_entry_t *e, fm_obstacle_t 
     return n;
 }
 
-void fm_set_frame(fm_set_t *s, act_core_t *c)
+/* The slowest robot of e and of the formations in it holds e's virtual object. */
+static double tree_leash(const fm_set_t *s, const fm_entry_t *e, const fm_robots_t *r, int depth)
 {
-    fm_robots_t rob;
-    robots_of(c, &rob);
-    for (int k = 0; k < FM_SET_MAX; k++) {
-        fm_entry_t *e = &s->e[k];
-        if (!e->used)
-            continue;
-        const double dt = fmin(fmax((c->world.t - e->t_last) * 1e-6, 0), 0.1);
-        e->t_last = c->world.t;
-        if (e->f.structure == FM_LINE) {
-            const int head = e->f.id[0];
-            if (rob.valid[head]) /* the head missing: the line stands where it is */
-                e->m.virt = rob.pose[head];
-            fm_line_masks(&e->f, &e->m, dt);
-            continue;
-        }
-        const double prev_move = e->move;
-        e->scale = leash(e, &rob);
+    double k = leash(e, r);
+    for (int j = 0; depth < FM_SET_MAX && j < FM_SET_MAX; j++)
+        if (s->e[j].used && s->e[j].parent == e->f.virtual_id)
+            k = fmin(k, tree_leash(s, &s->e[j], r, depth + 1));
+    return k;
+}
+
+/* One formation's frame: its virtual object (its own motion, its head, or
+ * its mask in the parent), then its masks. */
+static void frame_of(fm_set_t *s, act_core_t *c, fm_entry_t *e, const fm_robots_t *rob)
+{
+    const double dt = fmin(fmax((c->world.t - e->t_last) * 1e-6, 0), 0.1);
+    e->t_last = c->world.t;
+    if (e->f.structure == FM_LINE) {
+        const int head = e->f.id[0];
+        if (rob->valid[head]) /* the head missing: the line stands where it is */
+            e->m.virt = rob->pose[head];
+        fm_line_masks(&e->f, &e->m, dt);
+        return;
+    }
+    const fm_entry_t *parent = e->parent >= 0 ? fm_set_find(s, e->parent) : NULL;
+    const int in_parent = parent ? fm_member_index(&parent->f, e->f.virtual_id) : -1;
+    if (in_parent >= 0) {
+        e->m.virt = parent->m.mask[in_parent]; /* Abb. 4.13: the formation is the parent's member */
+    } else {
+        const int prev_move = e->move;
+        e->scale = tree_leash(s, e, rob, 0);
         virtual_step(e, dt * e->scale);
         e->m.virt.vx *= e->scale, e->m.virt.vy *= e->scale, e->m.virt.omega *= e->scale;
         if (e->move == FM_MOVE_GOTO && hypot(e->m.virt.x - e->gx, e->m.virt.y - e->gy) < 1e-4 &&
@@ -453,14 +507,35 @@ void fm_set_frame(fm_set_t *s, act_core_t *c)
             e->move = FM_MOVE_NONE;
         if (e->move != prev_move)
             e->changed = true;
-        if (e->f.structure == FM_ROUT) {
-            fm_obstacle_t obs[2 * ACT_IDS];
-            const int n = obstacles_of(c, e, obs);
-            fm_rout_step(&e->f, &e->m, &rob, obs, n, c->cfg.robot.radius, dt);
-        } else {
-            fm_masks_from_bonds(&e->f, &e->m.virt, &rob, e->m.mask);
-        }
     }
+    if (e->f.structure == FM_ROUT) {
+        fm_obstacle_t obs[2 * ACT_IDS];
+        const int n = obstacles_of(c, e, obs);
+        fm_rout_step(&e->f, &e->m, rob, obs, n, c->cfg.robot.radius, dt);
+    } else {
+        fm_masks_from_bonds(&e->f, &e->m.virt, rob, e->m.mask);
+    }
+}
+
+void fm_set_frame(fm_set_t *s, act_core_t *c)
+{
+    fm_robots_t rob;
+    robots_of(s, c, &rob);
+    bool done[FM_SET_MAX] = {false};
+    /* the outermost formations first, then the ones in them */
+    for (int pass = 0; pass < FM_SET_MAX; pass++)
+        for (int k = 0; k < FM_SET_MAX; k++) {
+            fm_entry_t *e = &s->e[k];
+            if (!e->used || done[k])
+                continue;
+            bool parent_done = e->parent < 0;
+            for (int j = 0; j < FM_SET_MAX && !parent_done; j++)
+                parent_done = s->e[j].used && s->e[j].f.virtual_id == e->parent && done[j];
+            if (!parent_done && fm_set_find(s, e->parent))
+                continue;
+            frame_of(s, c, e, &rob);
+            done[k] = true;
+        }
 }
 
 bool fm_set_mask(const fm_set_t *s, int id, fm_state_t *mask, uint16_t *mates)
@@ -503,7 +578,7 @@ bool fm_set_message(fm_set_t *s, int k, int64_t now, bool force, xb_formation_t 
                             .team = (int8_t)s->team,
                             .name = e->f.name,
                             .structure = (int8_t)e->f.structure,
-                            .parent_id = -1,
+                            .parent_id = (int8_t)e->parent,
                             .virtual_id = (int8_t)e->f.virtual_id,
                             .x = e->m.virt.x,
                             .y = e->m.virt.y,

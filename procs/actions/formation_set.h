@@ -14,6 +14,12 @@
  * its trace.  Every frame the masks are derived (formation_model.h,
  * formation_structures.h); members run FORMATION_MEMBER toward them.
  *
+ * Nesting (Abb. 4.13): a block's member may be another formation's virtual
+ * object (id 16..); that formation then moves with its mask in the parent
+ * (a move of its own is refused), and the parent waits for the slowest
+ * robot of the whole tree.  A line cannot be a member (its virtual object
+ * is its head robot), and only a block has formations as members.
+ *
  * Bad input is refused with a reason (report function, counted): a bond to
  * a robot that is not a member or not ours, a cycle of references, a robot
  * already in another formation, a virtual id twice.  A member that
@@ -31,6 +37,7 @@ enum { FM_MOVE_NONE = 0, FM_MOVE_GOTO = 1, FM_MOVE_PATH = 2 };
 
 typedef struct {
     bool used;
+    int parent;                /* virtual id of the formation this one is a member of, -1: none */
     fm_formation_t f;
     fm_masks_t m;
     int move;                  /* FM_MOVE_* */

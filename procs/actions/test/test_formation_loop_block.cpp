@@ -94,4 +94,70 @@ START_TEST(block_translate_and_turn)
 }
 END_TEST
 
-int main() { return run_suite("formation_loop_block", {block_translate_and_turn}); }
+// Nesting (Abb. 4.13): two blocks of two robots are the members of a third
+// block; its virtual object drives 1.5 m and turns 90 degrees, and the four
+// robots keep their masks and the whole shape.
+START_TEST(formation_of_formations)
+{
+    const std::vector<LoopRobot> robots = {
+        {0, 0, -1.5 + 0.225, 0.5, 0}, {0, 1, -1.5 - 0.225, 0.5, 0}, {0, 2, -1.5 + 0.225, -0.5, 0}, {0, 3, -1.5 - 0.225, -0.5, 0}};
+    Loop loop(robots, 8);
+    act_core_t *core = loop.add_actions(0, 0x000F);
+    fm_set_t fs;
+    fm_set_init(&fs, 0);
+    core->formations = &fs;
+    loop.run_for(0.3);
+    char why[160];
+    const int ids_a[2] = {0, 1}, ids_b[2] = {2, 3}, ids_ab[2] = {16, 17};
+    ck_assert_int_eq(fm_set_group(&fs, core, "A", FM_BLOCK, FM_TEMPLATE_LINE, 2, ids_a, 0.45, why, sizeof why), 0);
+    ck_assert_int_eq(fm_set_group(&fs, core, "B", FM_BLOCK, FM_TEMPLATE_LINE, 2, ids_b, 0.45, why, sizeof why), 0);
+    ck_assert_int_eq(fm_set_group(&fs, core, "AB", FM_BLOCK, -1, 2, ids_ab, 0, why, sizeof why), 0);
+    fm_entry_t *a = fm_set_find(&fs, 16), *b = fm_set_find(&fs, 17), *ab = fm_set_find(&fs, 18);
+    ck_assert_ptr_nonnull(ab);
+    ck_assert_int_eq(a->parent, 18);
+    act_action_t go = {};
+    go.code = XB_ROBOT_ACTION_T_ACTION_GOTO;
+    ck_assert_int_eq(fm_set_move(&fs, core, 16, &go, nullptr, why, sizeof why), -1);  // A moves with AB
+    ck_assert_ptr_nonnull(strstr(why, "moves with formation 18"));
+    Recorder ra, rb;
+    loop.run_for(1.0, [&](Loop &) { ra.add(loop, core, a), rb.add(loop, core, b); });
+    go.tx = ab->m.virt.x + 1.5, go.ty = ab->m.virt.y, go.tphi = M_PI / 2;
+    ck_assert_int_eq(fm_set_move(&fs, core, 18, &go, nullptr, why, sizeof why), 0);
+    Eigen::Vector2d p0[4];
+    for (int i = 0; i < 4; i++)
+        p0[i] = loop.pose(0, i).head<2>();
+    std::vector<double> inner;
+    const double t_go = loop.time();
+    const bool arrived = loop.run_until(
+        [&](Loop &l) {
+            ra.add(l, core, a), rb.add(l, core, b);
+            for (int i = 0; i < 4; i++)
+                for (int j = i + 1; j < 4; j++)
+                    inner.push_back((l.pose(0, i) - l.pose(0, j)).head<2>().norm() - (p0[i] - p0[j]).norm());
+            return ab->move == FM_MOVE_NONE;
+        },
+        10.0);
+    const double t_stop = loop.time();
+    loop.run_for(1.5, [&](Loop &l) { ra.add(l, core, a), rb.add(l, core, b); });
+    std::vector<double> moving = ra.errors(2, t_go, t_stop), m2 = rb.errors(2, t_go, t_stop);
+    moving.insert(moving.end(), m2.begin(), m2.end());
+    std::vector<double> rest = ra.errors(2, t_stop + 1.0, 1e9), r2 = rb.errors(2, t_stop + 1.0, 1e9);
+    rest.insert(rest.end(), r2.begin(), r2.end());
+    xb_formation_t msg;
+    ck_assert(fm_set_message(&fs, (int)(a - fs.e), 0, true, &msg));
+    printf("NESTED block of 2 blocks of 2, 1.5 m + 90 deg: %s; member-to-mask RMS moving %.1f mm (worst %.1f), at "
+           "rest %.1f mm; inner distances of the 4 within %.1f mm; A's parent_id %d; %zu contacts\n",
+           arrived ? "arrived" : "NOT arrived", rms(moving) * 1000, maxabs(moving) * 1000, rms(rest) * 1000,
+           maxabs(inner) * 1000, msg.parent_id, loop.robot_contacts().size());
+    print_contacts(loop);
+    ck_assert(arrived);
+    ck_assert_int_eq(msg.parent_id, 18);
+    ck_assert_double_le(rms(moving), 0.030);
+    ck_assert_double_le(rms(rest), 0.010);
+    ck_assert_double_le(maxabs(inner), 0.020);
+    ck_assert_double_lt(std::fabs(wrap(loop.pose(0, 0).z() - M_PI / 2)), 3 * M_PI / 180);
+    ck_assert_int_eq((int)loop.robot_contacts().size(), 0);
+}
+END_TEST
+
+int main() { return run_suite("formation_loop_block", {block_translate_and_turn, formation_of_formations}); }

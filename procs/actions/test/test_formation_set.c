@@ -217,6 +217,41 @@ START_TEST(formation_from_a_file_by_name)
 }
 END_TEST
 
+START_TEST(nesting_rules)
+{
+    fm_set_t fs;
+    act_core_t *c = make_core(&fs);
+    double x[5] = {0, 0.5, 1.0, 1.5, 2.0}, y[5] = {0, 0, 0, 0, 0};
+    bool valid[5] = {true, true, true, true, true};
+    act_output_t out;
+    frame(c, x, y, valid, 1000000, &out);
+    char why[200];
+    ck_assert_int_eq(fm_set_group(&fs, c, "a", FM_BLOCK, -1, 2, (int[]){0, 1}, 0, why, sizeof why), 0);    /* 16 */
+    ck_assert_int_eq(fm_set_group(&fs, c, "l", FM_LINE, -1, 3, (int[]){2, 3, 4}, 0, why, sizeof why), 0); /* 17 */
+    ck_assert_int_eq(fm_set_group(&fs, c, "x", FM_BLOCK, -1, 2, (int[]){16, 17}, 0, why, sizeof why), -1);
+    ck_assert_ptr_nonnull(strstr(why, "cannot be a member"));
+    ck_assert_int_eq(fm_set_group(&fs, c, "x", FM_BLOCK, -1, 2, (int[]){16, 40}, 0, why, sizeof why), -1);
+    ck_assert_int_eq(fm_set_dissolve(&fs, c, 17), 0);
+    ck_assert_int_eq(fm_set_group(&fs, c, "b", FM_BLOCK, -1, 3, (int[]){2, 3, 4}, 0, why, sizeof why), 0); /* 17 */
+    ck_assert_int_eq(fm_set_group(&fs, c, "x", FM_ROUT, -1, 2, (int[]){16, 17}, 0, why, sizeof why), -1);
+    ck_assert_ptr_nonnull(strstr(why, "only a block"));
+    ck_assert_int_eq(fm_set_group(&fs, c, "ab", FM_BLOCK, -1, 2, (int[]){16, 17}, 0, why, sizeof why), 0); /* 18 */
+    const fm_entry_t *ab = fm_set_find(&fs, 18);
+    ck_assert_double_eq_tol(ab->m.virt.x, (0.25 + 1.5) / 2, 1e-9); /* centroid of the two virtual objects */
+    /* a formation in two formations */
+    ck_assert_int_eq(fm_set_group(&fs, c, "y", FM_BLOCK, -1, 2, (int[]){16, 18}, 0, why, sizeof why), -1);
+    /* the parent's move carries the children; dissolving it sets them free */
+    xb_formation_t msg;
+    ck_assert(fm_set_message(&fs, (int)(fm_set_find(&fs, 16) - fs.e), 0, true, &msg));
+    ck_assert_int_eq(msg.parent_id, 18);
+    ck_assert_int_eq(fm_set_dissolve(&fs, c, 18), 0);
+    ck_assert_int_eq(fm_set_find(&fs, 16)->parent, -1);
+    fm_set_free(&fs);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("formation_set");
@@ -224,6 +259,7 @@ int main(void)
     tcase_add_test(tc, virtual_object_goto_and_message);
     tcase_add_test(tc, bad_input_and_a_lost_member);
     tcase_add_test(tc, formation_from_a_file_by_name);
+    tcase_add_test(tc, nesting_rules);
     suite_add_tcase(s, tc);
     return xb_check_run(s);
 }

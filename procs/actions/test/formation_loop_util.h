@@ -88,6 +88,16 @@ inline std::vector<acttest::LoopRobot> on_template(int tmpl, int n, double spaci
     return robots;
 }
 
+// Yellow's actions core over ids with the formation set fs in it, after 0.3 s of frames (the robots seen).
+inline act_core_t *with_formations(acttest::Loop &loop, uint16_t ids, fm_set_t *fs)
+{
+    act_core_t *core = loop.add_actions(0, ids);
+    fm_set_init(fs, 0);
+    core->formations = fs;
+    loop.run_for(0.3);
+    return core;
+}
+
 inline double rms(const std::vector<double> &v)
 {
     double s = 0;

@@ -16,11 +16,8 @@ static void block_run(uint64_t seed, double *out_move, double *out_rest, double 
     char why[160];
     const std::vector<LoopRobot> robots = on_template(FM_TEMPLATE_GRID, 5, 0.45, -1.5, 0.2, &tmpl);
     Loop loop(robots, seed);
-    act_core_t *core = loop.add_actions(0, 0x001F);
     fm_set_t fs;
-    fm_set_init(&fs, 0);
-    core->formations = &fs;
-    loop.run_for(0.3);
+    act_core_t *core = with_formations(loop, 0x001F, &fs);
     ck_assert_int_eq(fm_set_group(&fs, core, "block5", FM_BLOCK, FM_TEMPLATE_GRID, 5, ids, 0.45, why, sizeof why), 0);
     fm_entry_t *e = &fs.e[0];
     Recorder rec;
@@ -102,11 +99,8 @@ START_TEST(formation_of_formations)
     const std::vector<LoopRobot> robots = {
         {0, 0, -1.5 + 0.225, 0.5, 0}, {0, 1, -1.5 - 0.225, 0.5, 0}, {0, 2, -1.5 + 0.225, -0.5, 0}, {0, 3, -1.5 - 0.225, -0.5, 0}};
     Loop loop(robots, 8);
-    act_core_t *core = loop.add_actions(0, 0x000F);
     fm_set_t fs;
-    fm_set_init(&fs, 0);
-    core->formations = &fs;
-    loop.run_for(0.3);
+    act_core_t *core = with_formations(loop, 0x000F, &fs);
     char why[160];
     const int ids_a[2] = {0, 1}, ids_b[2] = {2, 3}, ids_ab[2] = {16, 17};
     ck_assert_int_eq(fm_set_group(&fs, core, "A", FM_BLOCK, FM_TEMPLATE_LINE, 2, ids_a, 0.45, why, sizeof why), 0);

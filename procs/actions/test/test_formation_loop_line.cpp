@@ -35,11 +35,8 @@ START_TEST(line_follows_s_curve_then_block)
     for (int i = 0; i < 5; i++)
         robots.push_back({0, i, xh - i * sp, y0, 0});
     Loop loop(robots, 31);
-    act_core_t *core = loop.add_actions(0, 0x001F);
     fm_set_t fs;
-    fm_set_init(&fs, 0);
-    core->formations = &fs;
-    loop.run_for(0.3);
+    act_core_t *core = with_formations(loop, 0x001F, &fs);
     char why[160];
     ck_assert_int_eq(fm_set_group(&fs, core, "line5", FM_LINE, FM_TEMPLATE_LINE, 5, ids, sp, why, sizeof why), 0);
     fm_entry_t *e = &fs.e[0];

@@ -25,12 +25,9 @@ static void rout_run(int layout, double *restore_s, double *worst_end)
     robots.push_back({1, 6, -0.6, -1.6, M_PI / 2});
     robots.push_back({1, 7, 0.5, 1.6, -M_PI / 2});
     Loop loop(robots, 41 + layout);
-    act_core_t *core = loop.add_actions(0, 0x001F);
     loop.add_actions(1, 0x00C0);
     fm_set_t fs;
-    fm_set_init(&fs, 0);
-    core->formations = &fs;
-    loop.run_for(0.3);
+    act_core_t *core = with_formations(loop, 0x001F, &fs);
     ck_assert_int_eq(fm_set_group(&fs, core, "rout5", FM_ROUT, FM_TEMPLATE_WEDGE, 5, ids, 0.5, why, sizeof why), 0);
     fm_entry_t *e = &fs.e[0];
     e->f.speed = 0.8;  // translation at 0.48 m/s

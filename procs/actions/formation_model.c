@@ -31,6 +31,7 @@ void fm_init(fm_formation_t *f, const char *name, int structure, int virtual_id)
     f->virtual_id = virtual_id;
     f->pivot = FM_PIVOT_CENTROID;
     f->pivot_member = -1;
+    f->tmpl = -1;
     f->spacing = 0.4;
     f->drift_speed = 0.6;
     f->limit = 0.8;
@@ -154,7 +155,40 @@ int fm_base_from_template(fm_formation_t *f, int tmpl, int n, const int *ids, do
     }
     if (tmpl == FM_TEMPLATE_LINE)
         f->spacing = spacing;
+    f->tmpl = tmpl;
     return 0;
+}
+
+/* Squared way of the robot id to base place k. */
+static double way2(const fm_formation_t *f, const fm_pose_t *v, const fm_robots_t *r, int id, int k)
+{
+    if (!r->valid[id])
+        return 0;
+    const double c = cos(v->phi), s = sin(v->phi);
+    const double x = v->x + c * f->base[k].x - s * f->base[k].y, y = v->y + s * f->base[k].x + c * f->base[k].y;
+    return (r->pose[id].x - x) * (r->pose[id].x - x) + (r->pose[id].y - y) * (r->pose[id].y - y);
+}
+
+void fm_assign_places(fm_formation_t *f, const fm_pose_t *virt, const fm_robots_t *r)
+{
+    if (f->tmpl < 0 || f->structure == FM_LINE)
+        return;
+    for (int i = 0; i < f->n; i++)
+        if (f->bond[i].ref_kind != FM_REF_VIRTUAL || f->id[i] >= FM_MAX_OBJECTS)
+            return;
+    for (bool better = true; better;) {
+        better = false;
+        for (int i = 0; i < f->n; i++)
+            for (int j = i + 1; j < f->n; j++) {
+                const double now = way2(f, virt, r, f->id[i], i) + way2(f, virt, r, f->id[j], j);
+                const double swapped = way2(f, virt, r, f->id[j], i) + way2(f, virt, r, f->id[i], j);
+                if (swapped < now - 1e-9) {
+                    const int t = f->id[i];
+                    f->id[i] = f->id[j], f->id[j] = t;
+                    better = true;
+                }
+            }
+    }
 }
 
 static void bond_to(fm_bond_t *b, int kind, int ref_id, double rx, double ry, double rphi, const fm_pose_t *p,

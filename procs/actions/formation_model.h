@@ -65,6 +65,7 @@ typedef struct {
     int structure;               /* FM_BLOCK / FM_LINE / FM_ROUT */
     int virtual_id;
     int pivot, pivot_member;     /* FM_PIVOT_*, the member's id for FM_PIVOT_MEMBER */
+    int tmpl;                    /* FM_TEMPLATE_* the base came from, -1: places given */
     int n;
     int id[FM_MAX_MEMBERS];
     fm_pose_t base[FM_MAX_MEMBERS]; /* R: places relative to the virtual object */
@@ -113,6 +114,12 @@ int fm_base_from_poses(fm_formation_t *f, int n, const int *ids, const fm_pose_t
  * other along -x, the head first). */
 int fm_base_from_template(fm_formation_t *f, int tmpl, int n, const int *ids, double spacing, char *why,
                           size_t whylen);
+/* A template's places to the robots seen (virt: the virtual object's pose):
+ * the assignment with the least sum of squared ways (pairwise exchanges
+ * until none shortens it), so that robots driving straight to their
+ * places do not cross each other's ways.  Only for a template's base with
+ * every bond to the virtual object (not a line: its order is its chain). */
+void fm_assign_places(fm_formation_t *f, const fm_pose_t *virt, const fm_robots_t *r);
 /* The bonds of a structure of Tab. 4.3 from the base constellation:
  * block: every member to the virtual object, all fixed; line: the head
  * (member 0) is the virtual object, each other member to its predecessor's

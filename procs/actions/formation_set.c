@@ -114,6 +114,8 @@ int fm_set_define(fm_set_t *s, act_core_t *c, const fm_formation_t *f, const fm_
     fm_robots_t rob;
     robots_of(s, c, &rob);
     for (int i = 0; i < f->n; i++) {
+        if (f->id[i] < 0 || f->id[i] >= FM_MAX_OBJECTS)
+            return refuse(s, c, why, len, "'%s': member id %d out of range", f->name, f->id[i]);
         if (f->id[i] >= FM_VIRTUAL_ID0 ? check_nested(s, c, f, f->id[i], why, len) != 0
                                        : !(c->ids & (1u << f->id[i])))
             return f->id[i] >= FM_VIRTUAL_ID0 ? -1
@@ -142,6 +144,8 @@ int fm_set_define(fm_set_t *s, act_core_t *c, const fm_formation_t *f, const fm_
     if (!virt && !fm_pivot(f, &rob, &px, &py) && f->structure != FM_LINE)
         px = py = 0;
     fm_pose_t v = virt ? *virt : (fm_pose_t){px, py, 0};
+    fm_assign_places(&e->f, &v, &rob);
+    f = &e->f;
     if (f->structure == FM_LINE) { /* the head is the virtual object */
         const int head = f->id[0];
         if (rob.valid[head])

@@ -100,7 +100,7 @@ START_TEST(line_follows_s_curve_then_block)
     loop.run_for(5.0);
     double worst = 0;
     for (int i = 0; i < 5; i++) {
-        const Eigen::Vector2d q = loop.pose(0, i).head<2>();
+        const Eigen::Vector2d q = loop.pose(0, b->f.id[i]).head<2>();  // the places go to the nearest robots
         worst = std::max(worst, (q - Eigen::Vector2d(b->m.mask[i].x, b->m.mask[i].y)).norm());
     }
     printf("switch line -> wedge block: worst member-to-mask %.1f mm after 5 s; %zu contacts\n", worst * 1000,

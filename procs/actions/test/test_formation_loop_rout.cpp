@@ -102,7 +102,7 @@ static void rout_run(int layout, double *restore_s, double *worst_end)
     for (int i = 0; i < 5; i++) {
         const fm_state_t p = fm_place(&e->f, &e->m.virt, e->m.place[i]);
         worst_mask = std::max(worst_mask, std::hypot(e->m.mask[i].x - p.x, e->m.mask[i].y - p.y));
-        worst_robot = std::max(worst_robot, (loop.pose(0, i).head<2>() -
+        worst_robot = std::max(worst_robot, (loop.pose(0, e->f.id[i]).head<2>() -
                                              Eigen::Vector2d(e->m.mask[i].x, e->m.mask[i].y)).norm());
     }
     *restore_s = t_back - t_clear;

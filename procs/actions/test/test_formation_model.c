@@ -61,6 +61,33 @@ START_TEST(templates_and_pivots)
 }
 END_TEST
 
+START_TEST(places_to_the_nearest_robots)
+{
+    /* a line template of 3 (places x = +0.5, 0, -0.5) for robots standing at x = -0.5, 0, +0.5:
+     * the assignment reverses them rather than cross */
+    fm_formation_t f;
+    char why[160];
+    fm_init(&f, "a", FM_BLOCK, 16);
+    ck_assert_int_eq(fm_base_from_template(&f, FM_TEMPLATE_LINE, 3, ids5, 0.5, why, sizeof why), 0);
+    fm_bonds_for_structure(&f);
+    fm_robots_t r = {0};
+    for (int i = 0; i < 3; i++)
+        r.valid[i] = true, r.pose[i] = (fm_state_t){-0.5 + 0.5 * i, 0.1, 0, 0, 0, 0};
+    const fm_pose_t v = {0, 0, 0};
+    fm_assign_places(&f, &v, &r);
+    ck_assert_int_eq(f.id[0], 2);
+    ck_assert_int_eq(f.id[1], 1);
+    ck_assert_int_eq(f.id[2], 0);
+    /* a line keeps its order (its chain) */
+    fm_formation_t l;
+    fm_init(&l, "l", FM_LINE, 17);
+    fm_base_from_template(&l, FM_TEMPLATE_LINE, 3, ids5, 0.5, why, sizeof why);
+    fm_bonds_for_structure(&l);
+    fm_assign_places(&l, &v, &r);
+    ck_assert_int_eq(l.id[0], 0);
+}
+END_TEST
+
 START_TEST(block_bonds_and_masks)
 {
     fm_formation_t f;
@@ -255,6 +282,7 @@ int main(void)
     Suite *s = suite_create("formation_model");
     TCase *tc = tcase_create("model");
     tcase_add_test(tc, templates_and_pivots);
+    tcase_add_test(tc, places_to_the_nearest_robots);
     tcase_add_test(tc, block_bonds_and_masks);
     tcase_add_test(tc, chains_trees_and_free_parameters);
     tcase_add_test(tc, line_masks_on_the_trace);

@@ -164,7 +164,9 @@ START_TEST(bad_input_and_a_lost_member)
     const fm_entry_t *e = fm_set_find(&fs, 16);
     int cmds_0 = 0, cmds_1 = 0;
     for (int k = 1; k <= 150; k++) {
-        x[0] = e->m.mask[0].x, x[2] = e->m.mask[2].x;
+        for (int i = 0; i < 3; i++) /* robots 0 and 2 on their masks (the places went to the nearest robots) */
+            if (e->f.id[i] != 1)
+                x[e->f.id[i]] = e->m.mask[i].x, y[e->f.id[i]] = e->m.mask[i].y;
         frame(c, x, y, valid, t + k * 20000, &out);
         for (int j = 0; j < out.cmd.num_commands; j++)
             cmds_0 += out.cmd.commands[j].id == 0, cmds_1 += out.cmd.commands[j].id == 1;

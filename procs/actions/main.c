@@ -36,7 +36,7 @@ static void usage(FILE *f)
             "  --config FILE   parameters (default config/actions.cfg)\n"
             "  --planner P     bangbang (default) or catalogue: overrides the config\n"
             "  --name NAME     process name on PROC_STATUS and robot_cmd_t.source (default actions-<team>)\n"
-            "  --formations DIR formation files USER_<team> KIND_FORMATION names (default config/formations)\n"
+            "  --formations DIR where the formation files are that USER_<team> names (default config/formations)\n"
             "  --lcm-url URL   LCM provider (default LCM_DEFAULT_URL)\n"
             XB_PROC_TIME_USAGE
             "  --help          this text\n"

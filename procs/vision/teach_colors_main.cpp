@@ -16,6 +16,7 @@
 
 #include "refine_log.hpp"
 #include "teach.hpp"
+#include "xb_opt.h"
 #include "xbv_classify.h"
 
 namespace {
@@ -89,8 +90,15 @@ int parse(int argc, char **argv, Options &o)
         case 'l': o.labels.push_back(optarg); break;
         case 'o': o.lut = optarg; break;
         case 's': o.stats = optarg; break;
-        case 'b': ok = number(optarg, &v) && (o.bits = (int)v) == v; break;
-        case 't': ok = number(optarg, &threshold) && threshold > 0, o.threshold_set = true; break;
+        case 'b':
+            if (xb_opt_int("teach-colors", "--bits", optarg, XBV_LUT_MIN_BITS, XBV_LUT_MAX_BITS, &o.bits))
+                return 1;
+            break;
+        case 't':
+            if (xb_opt_double("teach-colors", "--threshold", optarg, 1e-6, 1e6, &threshold))
+                return 1;
+            o.threshold_set = true;
+            break;
         case 'd': o.image_dir = optarg; break;
         case 'c': o.classified = optarg; break;
         case TAUGHT: o.classified_taught = optarg; break;
@@ -113,12 +121,19 @@ int parse(int argc, char **argv, Options &o)
             }
             break;
         case 'h': usage(stdout); exit(0);
-        default: usage(stderr); return -1;
+        default: usage(stderr); return 2;
         }
         if (!ok) {
-            fprintf(stderr, "teach-colors: bad value '%s' for an option\n", optarg);
-            return -1;
+            const struct option *op = longopts;
+            while (op->val != c)
+                op++;
+            fprintf(stderr, "teach-colors: bad value '%s' for --%s\n", optarg, op->name);
+            return 1;
         }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "teach-colors: unexpected argument '%s'\n", argv[optind]);
+        return 1;
     }
     o.model = xbv::default_params(space);
     if (o.threshold_set)
@@ -130,13 +145,14 @@ int parse(int argc, char **argv, Options &o)
     o.refine.bits = o.bits;
     if (!o.extract_log.empty())
         return 0;
-    if (o.labels.empty() || o.lut.empty() || o.bits < XBV_LUT_MIN_BITS || o.bits > XBV_LUT_MAX_BITS) {
+    if (o.labels.empty() || o.lut.empty()) {
+        fprintf(stderr, "teach-colors: need --labels FILE and --lut FILE\n");
         usage(stderr);
-        return -1;
+        return 2;
     }
     if (!o.refine_log.empty() && o.calibration.empty()) {
         fprintf(stderr, "teach-colors: --refine needs --calibration\n");
-        return -1;
+        return 1;
     }
     return 0;
 }
@@ -245,8 +261,8 @@ bool refine(const Options &o, xbv::ColourModel &model)
 int main(int argc, char **argv)
 {
     Options o;
-    if (parse(argc, argv, o))
-        return 2;
+    if (int bad = parse(argc, argv, o))
+        return bad;
     if (!o.extract_log.empty())
         return extract(o);
     xbv::Teacher teacher;

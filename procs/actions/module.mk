@@ -2,7 +2,9 @@
 # the planner and collision checking, the catalogue avoidance, formations.
 #   libactions.a   the pure library (tests and the closed-loop harness link it)
 #   bin/actions    the process;  bin/actions-cmd  give a robot an action from the shell
-ACTIONS_MAINS := $(BUILD)/obj/procs/actions/main.o $(BUILD)/obj/procs/actions/actions_cmd_main.o
+#   bin/formation-cmd  group robots as a formation and move it from the shell
+ACTIONS_MAINS := $(BUILD)/obj/procs/actions/main.o $(BUILD)/obj/procs/actions/actions_cmd_main.o \
+                 $(BUILD)/obj/procs/actions/formation_cmd_main.o
 ACTIONS_OBJS := $(filter-out $(ACTIONS_MAINS),$(call objs,procs/actions))
 ACTIONS_LIB := $(BUILD)/libactions.a
 $(BUILD)/obj/procs/actions/%.o: CFLAGS += -Iprocs/actions -Ifirmware
@@ -19,7 +21,10 @@ $(BUILD)/bin/actions: $(BUILD)/obj/procs/actions/main.o $(ACTIONS_LIB) $(BUILD)/
 $(BUILD)/bin/actions-cmd: $(BUILD)/obj/procs/actions/actions_cmd_main.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
-BINS += $(BUILD)/bin/actions $(BUILD)/bin/actions-cmd
+$(BUILD)/bin/formation-cmd: $(BUILD)/obj/procs/actions/formation_cmd_main.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK)
+BINS += $(BUILD)/bin/actions $(BUILD)/bin/actions-cmd $(BUILD)/bin/formation-cmd
 
 # Unit tests of the library (C, Check).
 ACT_UNIT := $(patsubst procs/actions/test/%.c,$(BUILD)/test/%,$(wildcard procs/actions/test/test_act_*.c))
@@ -54,7 +59,7 @@ BENCHES += $(BUILD)/bench/bench_act_planner
 
 # libFuzzer target: any sequence of OBJECTS, ACTIONS, USER and PATHS through the
 # checked decoder into the action core (the firmware's track shapes linked as built).
-ACTIONS_FUZZ_SRCS := $(filter-out procs/actions/main.c procs/actions/actions_cmd_main.c,$(wildcard procs/actions/*.c))
+ACTIONS_FUZZ_SRCS := $(filter-out procs/actions/main.c procs/actions/%_main.c,$(wildcard procs/actions/*.c))
 $(BUILD)/fuzz/fuzz_actions: procs/actions/test/fuzz_actions.c test/fuzz/fuzz_records.h $(ACTIONS_FUZZ_SRCS) procs/actions/*.h \
                             $(FUZZ_MSG_LIB) $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a | $(GEN_STAMP)
 	@mkdir -p $(@D)
@@ -62,3 +67,15 @@ $(BUILD)/fuzz/fuzz_actions: procs/actions/test/fuzz_actions.c test/fuzz/fuzz_rec
 	    -DXB_SOURCE_CONFIG_DIR='"$(CURDIR)/config"' -o $@ $< $(ACTIONS_FUZZ_SRCS) lib/xb_field.c $(FUZZ_MSG_LIB) \
 	    $(ROBOCON_HOST_LIB) $(BUILD)/libxbcore.a $(LCM_LIBS) $(CONFIG_LIBS) -lm
 FUZZERS += $(BUILD)/fuzz/fuzz_actions
+
+# Formations (docs/formations.md): unit tests (C) and closed-loop tests (C++).
+FM_UNIT := $(patsubst procs/actions/test/%.c,$(BUILD)/test/%,$(wildcard procs/actions/test/test_formation_*.c))
+$(FM_UNIT): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACTIONS_LIB) $(BUILD)/librobocon-host.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(ACTIONS_LINK) $(CHECK_LIBS)
+UNIT_TESTS += $(FM_UNIT)
+FM_LOOP := $(patsubst procs/actions/test/%.cpp,$(BUILD)/test/%,$(wildcard procs/actions/test/test_formation_loop_*.cpp))
+$(FM_LOOP): $(BUILD)/test/%: $(BUILD)/obj/procs/actions/test/%.o $(ACT_LOOP_DEPS)
+	@mkdir -p $(@D)
+	$(CXX) $(LDFLAGS) -o $@ $< $(ACT_LOOP_LINK) $(CHECK_LIBS)
+UNIT_TESTS += $(FM_LOOP)

@@ -11,6 +11,13 @@
 #   make spy        lcm-spy with our types decoded
 
 BUILD ?= build
+# The shared test data (a real camera frame, ../shared/data): beside this
+# checkout, or beside the repository it was cloned from (a clone elsewhere).
+XB_DATA_DIR ?= $(firstword $(wildcard $(CURDIR)/../shared/data \
+                  $(addsuffix /../shared/data,$(filter /%,$(shell git config --get remote.origin.url 2>/dev/null)))))
+ifneq ($(XB_DATA_DIR),)
+export XB_DATA_DIR
+endif
 # V=1 shows every compiler command.
 V ?= 0
 Q := $(if $(filter 1,$(V)),,@)

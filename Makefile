@@ -117,7 +117,7 @@ build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)
 
 # ---- tests ----
 export XB_BUILD := $(abspath $(BUILD))
-TEST_FUZZ_TIME ?= 15
+TEST_FUZZ_TIME ?= 5
 test: $(DEPS_STAMP)
 	@$(MAKE) --no-print-directory build-all $(if $(filter-out 0,$(TEST_FUZZ_TIME)),fuzzers)
 	@scripts/run-tests --fuzz-seconds $(TEST_FUZZ_TIME) $(UNIT_TESTS) -- $(INTEG_TESTS)

@@ -77,15 +77,16 @@ for k, (a, b) in enumerate(zip(fast, slow)):
     assert d < 0.040 and dphi < 6.0
 truth = [(e["msg"]["utime"], e["msg"]) for e in events if e["channel"] == "SIM_TRUTH"]
 cmds = [(e["msg"]["utime"], e["msg"]["commands"][0]) for e in events if e["channel"] == "COMMANDS_YELLOW"]
-# the outage: the longest pause in OBJECTS
+# the outage: the longest pause in OBJECTS.  control stops 0.25 s after its last
+# OBJECTS arrived (its own receive time): 0.15 s slack for delivery under load.
 objs = [e["msg"] for e in events if e["channel"] == "OBJECTS"]
 objs_t = [m["utime"] for m in objs]
 gap_start, gap_end = max(zip(objs_t, objs_t[1:]), key=lambda p: p[1] - p[0])
-blind = [c for t, c in cmds if gap_start + 300000 <= t <= gap_end]
+blind = [c for t, c in cmds if gap_start + 400000 <= t <= gap_end - 20000]  # the answer to the first new OBJECTS is stamped on control's clock, a few ms behind the restarted tracker's
 moving = [c for c in blind if c["level"] != 0]
 print("tracker down for %.2f s; %d commands meanwhile, %d of them not a stop"
       % ((gap_end - gap_start) / 1e6, len(blind), len(moving)))
-assert gap_end - gap_start > 400000 and blind and not moving, "control drove the robot without a fresh pose"
+assert gap_end - gap_start > 450000 and blind and not moving, "control drove the robot without a fresh pose"
 # from the first stop on the robot brakes (at least 1 m/s^2) or stands
 t_stop = min(t for t, c in cmds if gap_start + 300000 <= t <= gap_end)
 speed = [(t, math.hypot(robot(m)["vx"], robot(m)["vy"])) for t, m in truth if t_stop <= t <= gap_end]

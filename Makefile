@@ -63,7 +63,7 @@ GEN_STAMP := $(GEN)/.stamp
 
 .PHONY: all test unit integ asan fuzz bench run demo firmware qemu-test spy clean deps
 all: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 
 # System packages first: pkg-config answers are only right after this.
 $(DEPS_STAMP): scripts/deps.sh
@@ -114,20 +114,26 @@ include $(sort $(wildcard firmware/module.mk procs/*/module.mk procs/*/*/module.
 include test/module.mk
 
 build-all: $(GEN_STAMP) $(BINS) $(UNIT_TESTS) $(BENCHES) $(JARS)
+# The fuzz targets compile their sources directly: with -j they must still wait
+# for the packages (clang's runtime libraries) to be installed.
+$(FUZZERS): | $(DEPS_STAMP)
+
+# The build steps of test, run, bench … use every core (JOBS=1 for a serial build).
+JOBS ?= $(shell nproc 2>/dev/null || echo 1)
 
 # ---- tests ----
 export XB_BUILD := $(abspath $(BUILD))
 TEST_FUZZ_TIME ?= 5
 test: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all $(if $(filter-out 0,$(TEST_FUZZ_TIME)),fuzzers)
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all $(if $(filter-out 0,$(TEST_FUZZ_TIME)),fuzzers)
 	@scripts/run-tests --fuzz-seconds $(TEST_FUZZ_TIME) $(UNIT_TESTS) -- $(INTEG_TESTS)
 
 unit: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	@scripts/run-tests --fuzz-seconds 0 $(UNIT_TESTS) --
 
 integ: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	@scripts/run-tests --fuzz-seconds 0 -- $(INTEG_TESTS)
 
 asan: $(DEPS_STAMP)
@@ -135,11 +141,11 @@ asan: $(DEPS_STAMP)
 
 FUZZ_TIME ?= 600
 fuzz: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory fuzzers
+	@$(MAKE) --no-print-directory -j$(JOBS) fuzzers
 	@scripts/run-fuzz $(FUZZ_TIME) $(FUZZERS)
 
 bench: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	@scripts/run-bench $(BENCHES)
 
 # A refereed match of two team controllers in simulation (scripts/match,
@@ -155,19 +161,19 @@ DURATION ?=
 ISOLATE ?= 1
 FRAMES ?= 0
 run: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	@HALF=$(HALF) $(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/match \
 	    $(if $(SPEED),--speed $(SPEED)) $(if $(DURATION),--duration $(DURATION))
 
 demo: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	@$(if $(filter 0,$(ISOLATE)),,scripts/netns-run) scripts/launch demo --duration $(or $(DURATION),60) \
 	    $(if $(filter 1,$(FRAMES)),,--no-frames) $(if $(SPEED),--speed $(SPEED))
 	@log=$$(ls -t logs/*.lcm 2>/dev/null | head -1); [ -z "$$log" ] || \
 	    echo "watch it: $(BUILD)/bin/viewer --log $$log   (a video: --render $$log --out run.mp4)"
 
 spy: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	CLASSPATH=$(BUILD)/xbtypes.jar:/usr/share/java/lcm.jar lcm-spy
 
 clean:

@@ -20,5 +20,5 @@ INTEG_TESTS += test/robustness/test_probes.sh test/robustness/test_supervision.s
 # SOAK_MINUTES (default 30), SOAK_SPEED (1), SOAK_SEED.  Not part of make test.
 .PHONY: soak
 soak: $(DEPS_STAMP)
-	@$(MAKE) --no-print-directory build-all
+	@$(MAKE) --no-print-directory -j$(JOBS) build-all
 	@scripts/netns-run test/robustness/soak.sh

@@ -76,19 +76,25 @@ for k, (a, b) in enumerate(zip(fast, slow)):
     print("pose %d: lockstep and real time %.1f mm, %.2f deg apart" % (k, d * 1000, dphi))
     assert d < 0.040 and dphi < 6.0
 truth = [(e["msg"]["utime"], e["msg"]) for e in events if e["channel"] == "SIM_TRUTH"]
-cmds = [(e["msg"]["utime"], e["msg"]["commands"][0]) for e in events if e["channel"] == "COMMANDS_YELLOW"]
+cmds = [(e["msg"]["utime"], e["msg"]["commands"][0], e["msg"]["frame_utime"])
+        for e in events if e["channel"] == "COMMANDS_YELLOW"]
 # the outage: the longest pause in OBJECTS.  control stops 0.25 s after its last
 # OBJECTS arrived (its own receive time): 0.15 s slack for delivery under load.
 objs = [e["msg"] for e in events if e["channel"] == "OBJECTS"]
 objs_t = [m["utime"] for m in objs]
 gap_start, gap_end = max(zip(objs_t, objs_t[1:]), key=lambda p: p[1] - p[0])
-blind = [c for t, c in cmds if gap_start + 400000 <= t <= gap_end - 20000]  # the answer to the first new OBJECTS is stamped on control's clock, a few ms behind the restarted tracker's
+# A command answering a frame the restarted tracker delivered is not blind, however
+# control's clock stamped it (it may be behind the new tracker's); timer commands
+# (frame_utime 0) and answers to the old tracker's frames are.
+old_frame = next(m["frame_utime"] for m in objs if m["utime"] == gap_start)
+blind = [c for t, c, fu in cmds
+         if t >= gap_start + 400000 and (0 < fu <= old_frame or (fu == 0 and t <= gap_end - 20000))]
 moving = [c for c in blind if c["level"] != 0]
 print("tracker down for %.2f s; %d commands meanwhile, %d of them not a stop"
       % ((gap_end - gap_start) / 1e6, len(blind), len(moving)))
 assert gap_end - gap_start > 450000 and blind and not moving, "control drove the robot without a fresh pose"
 # from the first stop on the robot brakes (at least 1 m/s^2) or stands
-t_stop = min(t for t, c in cmds if gap_start + 300000 <= t <= gap_end)
+t_stop = min(t for t, c, fu in cmds if gap_start + 300000 <= t <= gap_end)
 speed = [(t, math.hypot(robot(m)["vx"], robot(m)["vy"])) for t, m in truth if t_stop <= t <= gap_end]
 v0, v1 = speed[0][1], speed[-1][1]
 allowed = max(0.05, v0 - 1.0 * (speed[-1][0] - speed[0][0]) / 1e6)

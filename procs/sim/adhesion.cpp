@@ -15,7 +15,7 @@ double slip(const Adhesion &a, double v_r, double v_b)
     return (v_r - v_b) / slip_scale(a, v_r, v_b);
 }
 
-void slip_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb)
+double slip_with_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb)
 {
     const double scale = slip_scale(a, v_r, v_b), s = (v_r - v_b) / scale;
     *ds_dvr = 1 / scale;
@@ -25,6 +25,7 @@ void slip_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, do
         *ds_dvr -= s * (v_r < 0 ? -1 : 1) / scale;
     else if (scale == std::fabs(v_b) && scale > a.v_min)
         *ds_dvb -= s * (v_b < 0 ? -1 : 1) / scale;
+    return s;
 }
 
 double mu_of_slip(const Adhesion &a, double s, double *dmu_ds)

@@ -20,9 +20,9 @@ struct Adhesion {
 double slip(const Adhesion &a, double v_r, double v_b);
 // Denominator of eq. 3.30 as used by slip().
 double slip_scale(const Adhesion &a, double v_r, double v_b);
-// ds/dv_r and ds/dv_b of slip(), the denominator's change included (Newton
-// converges quadratically on it).
-void slip_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb);
+// slip() and its derivatives ds/dv_r and ds/dv_b, the denominator's change
+// included (Newton converges quadratically on it).
+double slip_with_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb);
 // mu(s) and its derivative dmu/ds.
 double mu_of_slip(const Adhesion &a, double s, double *dmu_ds);
 

@@ -143,88 +143,177 @@ void wheel_forces(const RobotModel &m, const Vec3 &mu, Vec3 *f_r, Vec3 *f_z)
 namespace {
 
 using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-
-// (diag(mass) - dt jac) dz = b by Gaussian elimination with partial
-// pivoting on a row-major array (Eigen's PartialPivLU runs its dynamic-size
-// blocked kernels for a 6x6).
-Vec6 newton_solve(const Vec6 &mass, double dt, const Mat6 &jac, const Vec6 &b)
-{
-    double a[6][7];
-    for (int r = 0; r < 6; r++) {
-        for (int c = 0; c < 6; c++)
-            a[r][c] = -dt * jac(r, c);
-        a[r][r] += mass(r);
-        a[r][6] = b(r);
-    }
-    double inv[6];  // pivot reciprocals: one division per column, none chained
-    for (int c = 0; c < 6; c++) {
-        int p = c;
-        for (int r = c + 1; r < 6; r++)
-            if (std::fabs(a[r][c]) > std::fabs(a[p][c]))
-                p = r;
-        if (p != c)
-            for (int k = c; k < 7; k++)
-                std::swap(a[c][k], a[p][k]);
-        inv[c] = 1 / a[c][c];
-        for (int r = c + 1; r < 6; r++) {
-            const double f = a[r][c] * inv[c];
-            for (int k = c + 1; k < 7; k++)
-                a[r][k] -= f * a[c][k];
-        }
-    }
-    Vec6 x;
-    for (int c = 5; c >= 0; c--) {
-        double v = a[c][6];
-        for (int k = c + 1; k < 6; k++)
-            v -= a[c][k] * x(k);
-        x(c) = v * inv[c];
-    }
-    return x;
-}
 
 // What a step's Newton iterations share: phi is constant within a step.
 struct StepFrame {
-    Mat3 Jb, Jp;  // ground-speed Jacobians along and across the wheels
-    Mat3 damp;    // roller_damping Jp^T Jp
+    Eigen::Matrix2d R;  // rot(phi): robot frame -> field frame
+    Mat3 Jb, Jp;        // ground-speed Jacobians along and across the wheels
+    Vec6 mass, inv_mass;  // K_J per wheel, M, M, inertia
+    const RobotModel::NewtonConstants *c;
 };
 
-// Generalised forces phi(z) on z = (v_r, V_x, V_y, omega) and, if jac, their
-// Jacobian.  Rim forces act on the body through the transpose of the
-// ground-speed Jacobian (virtual work), so the torque about S is eq. 3.33.
-void forces(const RobotModel &m, const StepFrame &fr, const Vec6 &z, const Vec3 &u, RobotState &s, Vec6 *phi_v,
-            Mat6 *jac)
+const RobotModel::NewtonConstants &newton_constants(const RobotModel &m, const Vec3 &body_mass, double dt)
+{
+    RobotModel::NewtonConstants &c = m.newton;
+    if (c.dt == dt)
+        return c;
+    // B = diag(M, M, inertia) + dt roller_damping Jp^T Jp in any frame
+    // rotated about z: the mass is the same along x and y, so B^-1 and
+    // Jb B^-1 Jb^T are the robot frame's for every heading.
+    const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
+    const Mat3 Jb = ground_jacobian(m, I, false), Jp = ground_jacobian(m, I, true);
+    Mat3 B = dt * m.roller_damping * (Jp.transpose() * Jp);
+    B.diagonal() += body_mass;
+    c.Binv = B.inverse();
+    c.K = Jb * c.Binv;
+    c.H = c.K * Jb.transpose();
+    c.dt = dt;
+    return c;
+}
+
+StepFrame step_frame(const RobotModel &m, const RobotState &s, double dt)
+{
+    StepFrame fr;
+    fr.R = robot_rotation(s);
+    fr.Jb = ground_jacobian(m, fr.R, false);
+    fr.Jp = ground_jacobian(m, fr.R, true);
+    fr.mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
+    fr.inv_mass = fr.mass.cwiseInverse();
+    fr.c = &newton_constants(m, fr.mass.tail<3>(), dt);
+    return fr;
+}
+
+// One evaluation of the residual and what its Jacobian is made of.  The
+// Jacobian of the generalised forces is
+//   [ diag(dF) - D1    -D2 Jb        ]   D1 = Af diag(dmu_dr)
+//   [ Jb^T D1     Jb^T D2 Jb - damp  ]   D2 = Af diag(dmu_db)
+// with Af = (E - mu F)^-1 diag(f_Z) and damp = roller_damping Jp^T Jp:
+// newton_step() solves with it without forming it, so the evaluation that
+// ends the iteration costs no Jacobian.
+struct Eval {
+    Vec6 g;  // residual in velocity units (each row over its mass)
+    Mat3 Af;
+    Vec3 dmu_dr, dmu_db, dF;
+};
+
+// Generalised forces phi(z) on z = (v_r, V_x, V_y, omega) and the residual
+// of backward Euler.  Rim forces act on the body through the transpose of
+// the ground-speed Jacobian (virtual work), so the torque about S is eq. 3.33.
+// Leaves its slips and forces in s.
+void evaluate(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Vec6 &z, const Vec3 &u, double dt,
+              RobotState &s, Eval *e)
 {
     const Mat3 &Jb = fr.Jb, &Jp = fr.Jp;
     const Vec3 v_r = z.head<3>(), body = z.tail<3>();
     const Vec3 v_b = Jb * body;
-    Vec3 mu, dmu_dr, dmu_db;  // dmu/dv_r, dmu/dv_b
+    Vec3 mu;
     for (int i = 0; i < 3; i++) {
         double d, ds_dr, ds_db;
-        s.slip(i) = slip(m.adhesion, v_r(i), v_b(i));
+        s.slip(i) = slip_with_gradient(m.adhesion, v_r(i), v_b(i), &ds_dr, &ds_db);
         mu(i) = mu_of_slip(m.adhesion, s.slip(i), &d);
-        slip_gradient(m.adhesion, v_r(i), v_b(i), &ds_dr, &ds_db);
-        dmu_dr(i) = d * ds_dr;
-        dmu_db(i) = d * ds_db;
+        e->dmu_dr(i) = d * ds_dr;
+        e->dmu_db(i) = d * ds_db;
     }
     const Mat3 Ainv = load_inverse(m, mu);
     wheel_forces(m, mu, Ainv, &s.f_r, &s.f_z);
-    double dF[3];
+    e->Af = Ainv * s.f_z.asDiagonal();
+    Vec6 phi_v;
     for (int i = 0; i < 3; i++)
-        (*phi_v)(i) = motor_force(m.wheel[i], u(i), v_r(i), m.v_coulomb, &dF[i]) - s.f_r(i);
-    const Mat3 Jt = Jb.transpose(), Jpt = Jp.transpose();
-    phi_v->tail<3>() = Jt * s.f_r - m.roller_damping * (Jpt * (Jp * body));
-    if (!jac)
-        return;
-    // df/dz = (E - mu F)^-1 diag(f_Z) dmu/dz, dmu/dz = [diag(dmu_dr), diag(dmu_db) Jb]
-    const Mat3 Af = Ainv * s.f_z.asDiagonal();
-    Eigen::Matrix<double, 3, 6> dfdz;
-    dfdz << Af * dmu_dr.asDiagonal(), Af * (dmu_db.asDiagonal() * Jb);
-    jac->topRows<3>() = -dfdz;
-    for (int i = 0; i < 3; i++)
-        (*jac)(i, i) += dF[i];
-    jac->bottomRows<3>() = Jt * dfdz;
-    jac->bottomRightCorner<3, 3>() -= fr.damp;
+        phi_v(i) = motor_force(m.wheel[i], u(i), v_r(i), m.v_coulomb, &e->dF(i)) - s.f_r(i);
+    phi_v.tail<3>() = Jb.transpose() * s.f_r - m.roller_damping * (Jp.transpose() * (Jp * body));
+    e->g = (z - z0) - dt * phi_v.cwiseProduct(fr.inv_mass);
+}
+
+// 3x3 Gaussian elimination with partial pivoting.
+Vec3 solve3(Mat3 a, Vec3 b)
+{
+    for (int c = 0; c < 3; c++) {
+        int p = c;
+        for (int r = c + 1; r < 3; r++)
+            if (std::fabs(a(r, c)) > std::fabs(a(p, c)))
+                p = r;
+        if (p != c) {
+            a.row(c).swap(a.row(p));
+            std::swap(b(c), b(p));
+        }
+        const double inv = 1 / a(c, c);
+        for (int r = c + 1; r < 3; r++) {
+            const double f = a(r, c) * inv;
+            for (int k = c + 1; k < 3; k++)
+                a(r, k) -= f * a(c, k);
+            b(r) -= f * b(c);
+        }
+        a(c, c) = inv;
+    }
+    Vec3 x;
+    for (int c = 2; c >= 0; c--) {
+        double v = b(c);
+        for (int k = c + 1; k < 3; k++)
+            v -= a(c, k) * x(k);
+        x(c) = v * a(c, c);
+    }
+    return x;
+}
+
+// The Newton step dz of (diag(mass) - dt jac) dz = -mass g.  Adding Jb^T
+// times the wheel rows to the body rows leaves [Jb^T diag(a), B] there
+// (a = K_J - dt dF, B = diag(M, M, inertia) + dt damp): the body unknowns
+// follow from the wheel ones through B^-1, a 3x3 system in the wheel speeds
+// remains (a 6x6 elimination before: the same step up to rounding).  With
+// T = rot(phi) on (x, y), Jb = Jb_robot T^T and B^-1 = T B_robot^-1 T^T.
+Vec6 newton_step(const StepFrame &fr, const Eval &e, double dt)
+{
+    const RobotModel::NewtonConstants &c = *fr.c;
+    const Vec6 r = -e.g.cwiseProduct(fr.mass);
+    const Vec3 r1 = r.head<3>();
+    Vec3 r2;  // body rows in the robot frame
+    r2.head<2>() = fr.R.transpose() * r.segment<2>(3);
+    r2(2) = r(5);
+    const Vec3 a = fr.mass.head<3>() - dt * e.dF;
+    const Mat3 dtAf = dt * e.Af;
+    // S = diag(a) + dt Af (diag(dmu_dr) - diag(dmu_db) H diag(a))
+    Mat3 S = dtAf * (Mat3(e.dmu_dr.asDiagonal()) - e.dmu_db.asDiagonal() * c.H * a.asDiagonal());
+    S.diagonal() += a;
+    const Vec3 rhs = r1 - dtAf * e.dmu_db.cwiseProduct(c.K * r2 + c.H * r1);
+    Vec6 dz;
+    dz.head<3>() = solve3(S, rhs);
+    const Vec3 q = r1 - a.cwiseProduct(dz.head<3>());
+    // B^-1 (r2 + Jb^T q) = B^-1 r2 + K^T q (B is symmetric), back to the field frame
+    const Vec3 body = c.Binv * r2 + c.K.transpose() * q;
+    dz.segment<2>(3) = fr.R * body.head<2>();
+    dz(5) = body(2);
+    return dz;
+}
+
+// Newton's iteration from z with the evaluation e there: leaves the root in
+// z and the evaluation at it in e, or where it stopped (20 iterations, or a
+// line search that could not reduce the residual).  Returns whether it
+// converged with every full step reducing the residual.
+bool newton(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Vec3 &u, double dt, RobotState &s,
+            Vec6 &z, Eval &e)
+{
+    Eval e1;
+    bool clean = true;
+    for (int it = 0; it < 20; it++) {
+        if (e.g.cwiseAbs().maxCoeff() <= 1e-10)
+            return clean;
+        const Vec6 dz = newton_step(fr, e, dt);
+        double alpha = 1;
+        Vec6 z1 = z + dz;
+        evaluate(m, fr, z0, z1, u, dt, s, &e1);
+        const double g_norm = e.g.norm();
+        while (e1.g.norm() >= g_norm && alpha > 1e-3) {
+            alpha *= 0.5;
+            z1 = z + alpha * dz;
+            evaluate(m, fr, z0, z1, u, dt, s, &e1);
+            clean = false;
+        }
+        z = z1;
+        e = e1;
+        if (alpha * dz.cwiseAbs().maxCoeff() < 1e-9)
+            return clean;
+    }
+    return false;
 }
 
 }  // namespace
@@ -235,6 +324,12 @@ void forces(const RobotModel &m, const StepFrame &fr, const Vec6 &z, const Vec3 
 // equations can have other roots far from the current state (a wheel at
 // rest was thrown to -1.3 m/s in one step by 0.15 V); a backtracking line
 // search on the residual keeps Newton on the root next to the state.
+// Warm start: the iteration begins at the velocities plus the last step's
+// change (1e-5..1e-4 from the root instead of 1e-3..1e-2: 2.0 iterations a
+// step instead of 3.0).  Only a start that nearly solves the equations
+// already is kept, and only an iteration that never needed the line search:
+// otherwise the step is solved from the state itself, as without it, so the
+// root is the one next to the state.
 void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
 {
     Vec6 z0;
@@ -246,48 +341,26 @@ void step_dynamic(const RobotModel &m, RobotState &s, const Vec3 &u, double dt)
         s.f_r.setZero();
         s.f_z = m.G.cwiseMax(0.0);
         s.voltage = u;
+        s.last_dz.setZero();
         return;
     }
-    StepFrame fr;
-    const Eigen::Matrix2d R = robot_rotation(s);
-    fr.Jb = ground_jacobian(m, R, false);
-    fr.Jp = ground_jacobian(m, R, true);
-    fr.damp = m.roller_damping * (fr.Jp.transpose() * fr.Jp);
-    Vec6 mass;
-    mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
-    // Residual in velocity units (each row over its mass), so rows compare.
-    // Each evaluation leaves its slips and forces in s: the last one is at
-    // the solution.
-    auto residual = [&](const Vec6 &z, Mat6 *jac) {
-        Vec6 phi_v;
-        forces(m, fr, z, u, s, &phi_v, jac);
-        return Vec6((mass.cwiseProduct(z - z0) - dt * phi_v).cwiseQuotient(mass));
-    };
-    Vec6 z = z0;
-    Mat6 jac, jac1;
-    Vec6 g = residual(z, &jac);
-    for (int it = 0; it < 20 && g.cwiseAbs().maxCoeff() > 1e-10; it++) {
-        const Vec6 dz = newton_solve(mass, dt, jac, -g.cwiseProduct(mass));
-        double alpha = 1;
-        // The full step usually holds: its Jacobian is the next iteration's.
-        Vec6 z1 = z + dz, g1 = residual(z1, &jac1);
-        bool full = true;
-        while (g1.norm() >= g.norm() && alpha > 1e-3) {
-            alpha *= 0.5;
-            z1 = z + alpha * dz;
-            g1 = residual(z1, nullptr);
-            full = false;
-        }
-        z = z1;
-        if (full) {
-            g = g1;
-            jac = jac1;
-        } else {
-            g = residual(z, &jac);
-        }
-        if (alpha * dz.cwiseAbs().maxCoeff() < 1e-9)
-            break;
+    const StepFrame fr = step_frame(m, s, dt);
+    // Each evaluation leaves its slips and forces in s and its Jacobian's
+    // parts in e: the last one is at the solution.
+    constexpr double kWarmResidual = 1e-3;  // m/s: a tenth of a cold start's
+    Eval e;
+    Vec6 z = z0 + s.last_dz;
+    bool warm = false;
+    if (!s.last_dz.isZero(0)) {
+        evaluate(m, fr, z0, z, u, dt, s, &e);
+        warm = e.g.cwiseAbs().maxCoeff() < kWarmResidual && newton(m, fr, z0, u, dt, s, z, e);
     }
+    if (!warm) {
+        z = z0;
+        evaluate(m, fr, z0, z, u, dt, s, &e);
+        newton(m, fr, z0, u, dt, s, z, e);
+    }
+    s.last_dz = z - z0;
     const Vec3 body0 = z0.tail<3>(), body1 = z.tail<3>();
     s.v_r = z.head<3>();
     s.cog_vel = body1.head<2>();
@@ -318,6 +391,7 @@ void step_kinematic(const RobotModel &m, RobotState &s, const Vec3 &w, double dt
     s.v_r = w * m.p.wheel_radius;
     s.wheel_angle += w * dt;
     s.slip.setZero();
+    s.last_dz.setZero();
 }
 
 }  // namespace sim

@@ -44,6 +44,15 @@ struct RobotModel {
     Vec3 arm;          // torque about S per unit rim force: (p_i - S) x d_i
     double v_coulomb;  // m/s, smoothing of sgn() in the Coulomb term
     double roller_damping;  // N per m/s across each wheel (omni-roller losses)
+    // step_dynamic()'s constants for one step length, in the robot frame
+    // (they do not depend on the heading), computed on the first step of
+    // that length: B^-1 with B = diag(M, M, inertia) + dt roller damping,
+    // Jb B^-1 and Jb B^-1 Jb^T (Jb: the body's ground-speed Jacobian).
+    struct NewtonConstants {
+        double dt = std::numeric_limits<double>::quiet_NaN();
+        Mat3 Binv, K, H;
+    };
+    mutable NewtonConstants newton;
 };
 
 // Chosen values that xb_robot_params_t does not carry are arguments here.
@@ -59,6 +68,9 @@ struct RobotState {
     Vec3 wheel_angle = Vec3::Zero();  // rad, integrated wheel rotation
     // Results of the last step, for SIM_TRUTH and tests.
     Vec3 slip = Vec3::Zero(), f_r = Vec3::Zero(), f_z = Vec3::Zero(), voltage = Vec3::Zero();
+    // The last dynamic step's change of (v_r, V_x, V_y, omega): the next
+    // step's Newton iteration starts from the velocities plus this.
+    Eigen::Matrix<double, 6, 1> last_dz = Eigen::Matrix<double, 6, 1>::Zero();
     // robot_rotation()'s cache: rot(phi) for the phi it was computed at.
     mutable double rot_phi = std::numeric_limits<double>::quiet_NaN();
     mutable Eigen::Matrix2d rot = Eigen::Matrix2d::Identity();

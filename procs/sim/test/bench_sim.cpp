@@ -8,11 +8,13 @@
  * the default scenario rendering frames.  Baselines in the same run: one
  * robot, and 22 robots with the brute-force contact loops (every robot pair
  * and robot-wall pair through the full narrow phase, as before the broad
- * phase; WorldParams::broad_phase = false gives the same trajectory). */
+ * phase; WorldParams::broad_phase = false gives the same trajectory).
+ * `bench_sim --only-22 SECONDS` runs the 22-robot line alone (for perf). */
 #include <chrono>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "radio_util.h"
@@ -84,7 +86,7 @@ Speed sim_speed(const Scenario &sc, bool render, bool drive, double sim_s)
 
 }  // namespace
 
-int main()
+int main(int argc, char **argv)
 {
     Scenario sc;
     std::string err;
@@ -101,6 +103,12 @@ int main()
         return 1;
     }
     const double secs = 10;
+    if (argc == 3 && std::string(argv[1]) == "--only-22") {
+        // for profilers: the 22-robot line alone, for the given simulated seconds
+        const Speed v = sim_speed(match_scenario(sc, diva, cam, 22), false, true, std::atof(argv[2]));
+        printf("22 robots (11 v 11): %.1f per wall s, %.1f per CPU s\n", v.wall, v.cpu);
+        return 0;
+    }
     auto line = [](const char *what, Speed v) {
         printf("%-46s %7.1f  %7.1f\n", what, v.wall, v.cpu);
         return v;

@@ -104,7 +104,9 @@ void ContactLog::observe(const World &w)
         rb_.assign(n, 0);
         prev_.resize(n);
     }
-    std::vector<Vec3> pose(n), vel(n);
+    std::vector<Eigen::Vector3d> &pose = pose_, &vel = vel_;
+    pose.resize(n);
+    vel.resize(n);
     for (int i = 0; i < n; i++) {
         pose[i] = robot_pose(w.robot(i).model, w.robot(i).state);
         vel[i] = robot_velocity(w.robot(i).model, w.robot(i).state);

@@ -55,6 +55,7 @@ private:
     Eigen::Vector2d prev_ball_vel_ = Eigen::Vector2d::Zero();
     std::vector<uint8_t> rr_, rw_, rb_;  // touching state per robot pair, robot x wall, robot
     std::vector<ContactEvent> pending_;
+    std::vector<Eigen::Vector3d> pose_, vel_;  // observe()'s scratch: every robot's pose and velocity
     int64_t robot_contacts_ = 0, by_kind_[3] = {0, 0, 0};
 };
 

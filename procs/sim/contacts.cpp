@@ -87,10 +87,13 @@ void World::collide()
     double depth;
     Vec2 n;
     const bool broad = wp_.broad_phase;
+    bounds_.resize(robots_.size());
+    for (size_t i = 0; i < robots_.size(); i++)
+        bounds_[i] = bound_radius(*robots_[i]);
     // robots against the walls (discs)
-    for (auto &rp : robots_) {
-        SimRobot &r = *rp;
-        const double bound = bound_radius(r);
+    for (size_t i = 0; i < robots_.size(); i++) {
+        SimRobot &r = *robots_[i];
+        const double bound = bounds_[i];
         for (const Wall &w : walls_) {
             if (broad && far_from_wall(r.state.cog_pos, bound, w))
                 continue;
@@ -106,7 +109,7 @@ void World::collide()
     for (size_t i = 0; i < robots_.size(); i++)
         for (size_t k = i + 1; k < robots_.size(); k++) {
             SimRobot &a = *robots_[i], &b = *robots_[k];
-            if (broad && far_apart(a.state.cog_pos, b.state.cog_pos, bound_radius(a) + bound_radius(b)))
+            if (broad && far_apart(a.state.cog_pos, b.state.cog_pos, bounds_[i] + bounds_[k]))
                 continue;
             const Vec3 pa = robot_pose(a.model, a.state), pb = robot_pose(b.model, b.state);
             const Vec2 d = pb.head<2>() - pa.head<2>();
@@ -124,9 +127,9 @@ void World::collide()
     if (ball_.held)
         return;
     // ball against robots
-    for (auto &rp : robots_) {
-        SimRobot &r = *rp;
-        if (broad && far_apart(r.state.cog_pos, ball_.pos, bound_radius(r) + wp_.ball.radius))
+    for (size_t i = 0; i < robots_.size(); i++) {
+        SimRobot &r = *robots_[i];
+        if (broad && far_apart(r.state.cog_pos, ball_.pos, bounds_[i] + wp_.ball.radius))
             continue;
         const Contact c = hull_contact(r, wp_.front, ball_.pos, wp_.ball.radius);
         if (c.depth <= 0)

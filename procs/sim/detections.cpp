@@ -40,6 +40,10 @@ xb::detections_t DetectionModel::capture(const World &w)
     d.seq = 0;
     d.frame_utime = epoch_us_ + w.time_us();
     d.camera_id = (int16_t)n_.camera_id;
+    // Pixel coordinates in one projection call at the end: per point, the
+    // OpenCV setup cost more than the physics of a step.
+    std::vector<double> &xyz = project_xyz_, &uv = project_uv_;
+    xyz.clear();
     for (int i = 0; i < w.num_robots(); i++) {
         const SimRobot &r = w.robot(i);
         // Draw every number whether or not the robot is dropped, so one
@@ -59,7 +63,7 @@ xb::detections_t DetectionModel::capture(const World &w)
         rd.confidence = 1.0;
         rd.markers_seen = 0x1F;
         rd.reconstructed = false;
-        xb_camera_project(&cam_, rd.x, rd.y, r.model.p.height, &rd.pixel_x, &rd.pixel_y);
+        xyz.insert(xyz.end(), {rd.x, rd.y, r.model.p.height});
         d.robots.push_back(rd);
     }
     d.num_robots = (int32_t)d.robots.size();
@@ -71,14 +75,25 @@ xb::detections_t DetectionModel::capture(const World &w)
         bd.y = b.pos.y() + n_.sigma_xy * by;
         bd.z = w.params().ball.radius;
         bd.confidence = 1.0;
-        xb_camera_project(&cam_, bd.x, bd.y, bd.z, &bd.pixel_x, &bd.pixel_y);
-        double ux, uy;  // image radius of the ball from a point on its rim
-        xb_camera_project(&cam_, bd.x + bd.z, bd.y, bd.z, &ux, &uy);
-        const double rpx = std::hypot(ux - bd.pixel_x, uy - bd.pixel_y);
-        bd.area = (int32_t)std::lround(M_PI * rpx * rpx);
+        // the centre, and a point on the rim for the image radius
+        xyz.insert(xyz.end(), {bd.x, bd.y, bd.z, bd.x + bd.z, bd.y, bd.z});
         d.balls.push_back(bd);
     }
     d.num_balls = (int32_t)d.balls.size();
+    uv.resize(xyz.size() / 3 * 2);
+    xb_camera_project_n(&cam_, xyz.data(), xyz.size() / 3, uv.data());
+    size_t k = 0;
+    for (xb::robot_detection_t &rd : d.robots) {
+        rd.pixel_x = uv[k++];
+        rd.pixel_y = uv[k++];
+    }
+    for (xb::ball_detection_t &bd : d.balls) {
+        bd.pixel_x = uv[k++];
+        bd.pixel_y = uv[k++];
+        const double ux = uv[k++], uy = uv[k++];
+        const double rpx = std::hypot(ux - bd.pixel_x, uy - bd.pixel_y);
+        bd.area = (int32_t)std::lround(M_PI * rpx * rpx);
+    }
     return d;
 }
 

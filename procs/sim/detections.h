@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <deque>
 #include <random>
+#include <vector>
 
 #include "render.h"
 #include "world.h"
@@ -48,6 +49,7 @@ private:
     std::mt19937_64 rng_;
     int64_t epoch_us_, period_us_, next_frame_us_ = 0, seq_ = 0;
     std::deque<xb::detections_t> pending_;
+    std::vector<double> project_xyz_, project_uv_;  // capture()'s scratch: points to project, their pixels
 };
 
 }  // namespace sim

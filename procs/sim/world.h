@@ -106,6 +106,7 @@ private:
     std::vector<uint8_t> replies_;
     int64_t t_us_ = 0;
     ContactLog contacts_;
+    std::vector<double> bounds_;  // collide()'s scratch: each robot's bounding radius
 };
 
 // Ball centre in the robot frame.

@@ -107,14 +107,23 @@ int xb_camera_read_yaml(const char *path, xb_camera_model_t *cam, char *err, siz
     return 0;
 }
 
-void xb_camera_project(const xb_camera_model_t *cam, double x, double y, double z, double *u, double *v)
+void xb_camera_project_n(const xb_camera_model_t *cam, const double *xyz, size_t n, double *uv)
 {
-    std::vector<cv::Point3d> obj{{x, y, z}};
-    std::vector<cv::Point2d> img;
+    if (n == 0)
+        return;
+    const cv::Mat obj((int)n, 1, CV_64FC3, (void *)xyz);
+    cv::Mat img((int)n, 1, CV_64FC2, uv);
     cv::projectPoints(obj, cv::Mat(3, 1, CV_64F, (void *)cam->rvec), cv::Mat(3, 1, CV_64F, (void *)cam->tvec),
                       camera_matrix(cam), dist_coeffs(cam), img);
-    *u = img[0].x;
-    *v = img[0].y;
+}
+
+void xb_camera_project(const xb_camera_model_t *cam, double x, double y, double z, double *u, double *v)
+{
+    const double xyz[3] = {x, y, z};
+    double uv[2];
+    xb_camera_project_n(cam, xyz, 1, uv);
+    *u = uv[0];
+    *v = uv[1];
 }
 
 int xb_camera_backproject(const xb_camera_model_t *cam, double u, double v, double z, double *x, double *y)

@@ -84,6 +84,9 @@ int xb_camera_read_yaml(const char *path, xb_camera_model_t *cam, char *err, siz
 
 /* Field point (x, y, z) -> pixel (u, v) (distortion applied). */
 void xb_camera_project(const xb_camera_model_t *cam, double x, double y, double z, double *u, double *v);
+/* The same for n points at once, xyz[3i..3i+2] -> uv[2i], uv[2i+1] (the same
+ * numbers; one OpenCV call sets up the rotation and matrices for all). */
+void xb_camera_project_n(const xb_camera_model_t *cam, const double *xyz, size_t n, double *uv);
 /* Pixel -> the field point on the plane at height z; 0, or -1 if the ray misses it. */
 int xb_camera_backproject(const xb_camera_model_t *cam, double u, double v, double z, double *x, double *y);
 

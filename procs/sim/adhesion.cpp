@@ -7,7 +7,7 @@ namespace sim {
 
 double slip_scale(const Adhesion &a, double v_r, double v_b)
 {
-    return std::max({std::fabs(v_r), std::fabs(v_b), a.v_min});
+    return std::max(std::max(std::fabs(v_r), std::fabs(v_b)), a.v_min);
 }
 
 double slip(const Adhesion &a, double v_r, double v_b)
@@ -17,14 +17,14 @@ double slip(const Adhesion &a, double v_r, double v_b)
 
 double slip_with_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb)
 {
-    const double scale = slip_scale(a, v_r, v_b), s = (v_r - v_b) / scale;
-    *ds_dvr = 1 / scale;
-    *ds_dvb = -1 / scale;
+    const double scale = slip_scale(a, v_r, v_b), s = (v_r - v_b) / scale, inv = 1 / scale;
+    *ds_dvr = inv;
+    *ds_dvb = -inv;
     // d(scale)/dv is sign(v) for the speed that sets the denominator
     if (scale == std::fabs(v_r) && scale > a.v_min)
-        *ds_dvr -= s * (v_r < 0 ? -1 : 1) / scale;
+        *ds_dvr -= s * (v_r < 0 ? -inv : inv);
     else if (scale == std::fabs(v_b) && scale > a.v_min)
-        *ds_dvb -= s * (v_b < 0 ? -1 : 1) / scale;
+        *ds_dvb -= s * (v_b < 0 ? -inv : inv);
     return s;
 }
 

@@ -224,37 +224,6 @@ void evaluate(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Ve
     e->g = (z - z0) - dt * phi_v.cwiseProduct(fr.inv_mass);
 }
 
-// 3x3 Gaussian elimination with partial pivoting.
-Vec3 solve3(Mat3 a, Vec3 b)
-{
-    for (int c = 0; c < 3; c++) {
-        int p = c;
-        for (int r = c + 1; r < 3; r++)
-            if (std::fabs(a(r, c)) > std::fabs(a(p, c)))
-                p = r;
-        if (p != c) {
-            a.row(c).swap(a.row(p));
-            std::swap(b(c), b(p));
-        }
-        const double inv = 1 / a(c, c);
-        for (int r = c + 1; r < 3; r++) {
-            const double f = a(r, c) * inv;
-            for (int k = c + 1; k < 3; k++)
-                a(r, k) -= f * a(c, k);
-            b(r) -= f * b(c);
-        }
-        a(c, c) = inv;
-    }
-    Vec3 x;
-    for (int c = 2; c >= 0; c--) {
-        double v = b(c);
-        for (int k = c + 1; k < 3; k++)
-            v -= a(c, k) * x(k);
-        x(c) = v * a(c, c);
-    }
-    return x;
-}
-
 // The Newton step dz of (diag(mass) - dt jac) dz = -mass g.  Adding Jb^T
 // times the wheel rows to the body rows leaves [Jb^T diag(a), B] there
 // (a = K_J - dt dF, B = diag(M, M, inertia) + dt damp): the body unknowns
@@ -276,7 +245,11 @@ Vec6 newton_step(const StepFrame &fr, const Eval &e, double dt)
     S.diagonal() += a;
     const Vec3 rhs = r1 - dtAf * e.dmu_db.cwiseProduct(c.K * r2 + c.H * r1);
     Vec6 dz;
-    dz.head<3>() = solve3(S, rhs);
+    // By cofactors: no pivoting branches (S is dominated by its diagonal,
+    // the rim inertia plus the slip stiffness); pivoting if that failed.
+    dz.head<3>() = S.inverse() * rhs;
+    if (!dz.head<3>().allFinite())
+        dz.head<3>() = S.partialPivLu().solve(rhs);
     const Vec3 q = r1 - a.cwiseProduct(dz.head<3>());
     // B^-1 (r2 + Jb^T q) = B^-1 r2 + K^T q (B is symmetric), back to the field frame
     const Vec3 body = c.Binv * r2 + c.K.transpose() * q;
@@ -301,8 +274,8 @@ bool newton(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Vec3
         double alpha = 1;
         Vec6 z1 = z + dz;
         evaluate(m, fr, z0, z1, u, dt, s, &e1);
-        const double g_norm = e.g.norm();
-        while (e1.g.norm() >= g_norm && alpha > 1e-3) {
+        const double g_norm2 = e.g.squaredNorm();
+        while (e1.g.squaredNorm() >= g_norm2 && alpha > 1e-3) {
             alpha *= 0.5;
             z1 = z + alpha * dz;
             evaluate(m, fr, z0, z1, u, dt, s, &e1);

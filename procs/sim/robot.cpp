@@ -148,22 +148,23 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 struct StepFrame {
     Eigen::Matrix2d R;  // rot(phi): robot frame -> field frame
     Mat3 Jb, Jp;        // ground-speed Jacobians along and across the wheels
-    Vec6 mass, inv_mass;  // K_J per wheel, M, M, inertia
     const RobotModel::NewtonConstants *c;
 };
 
-const RobotModel::NewtonConstants &newton_constants(const RobotModel &m, const Vec3 &body_mass, double dt)
+const RobotModel::NewtonConstants &newton_constants(const RobotModel &m, double dt)
 {
     RobotModel::NewtonConstants &c = m.newton;
     if (c.dt == dt)
         return c;
+    c.mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
+    c.inv_mass = c.mass.cwiseInverse();
     // B = diag(M, M, inertia) + dt roller_damping Jp^T Jp in any frame
     // rotated about z: the mass is the same along x and y, so B^-1 and
     // Jb B^-1 Jb^T are the robot frame's for every heading.
     const Eigen::Matrix2d I = Eigen::Matrix2d::Identity();
     const Mat3 Jb = ground_jacobian(m, I, false), Jp = ground_jacobian(m, I, true);
     Mat3 B = dt * m.roller_damping * (Jp.transpose() * Jp);
-    B.diagonal() += body_mass;
+    B.diagonal() += c.mass.tail<3>();
     c.Binv = B.inverse();
     c.K = Jb * c.Binv;
     c.H = c.K * Jb.transpose();
@@ -177,9 +178,7 @@ StepFrame step_frame(const RobotModel &m, const RobotState &s, double dt)
     fr.R = robot_rotation(s);
     fr.Jb = ground_jacobian(m, fr.R, false);
     fr.Jp = ground_jacobian(m, fr.R, true);
-    fr.mass << m.wheel[0].K_J, m.wheel[1].K_J, m.wheel[2].K_J, m.p.mass, m.p.mass, m.p.inertia;
-    fr.inv_mass = fr.mass.cwiseInverse();
-    fr.c = &newton_constants(m, fr.mass.tail<3>(), dt);
+    fr.c = &newton_constants(m, dt);
     return fr;
 }
 
@@ -221,7 +220,7 @@ void evaluate(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Ve
     for (int i = 0; i < 3; i++)
         phi_v(i) = motor_force(m.wheel[i], u(i), v_r(i), m.v_coulomb, &e->dF(i)) - s.f_r(i);
     phi_v.tail<3>() = Jb.transpose() * s.f_r - m.roller_damping * (Jp.transpose() * (Jp * body));
-    e->g = (z - z0) - dt * phi_v.cwiseProduct(fr.inv_mass);
+    e->g = (z - z0) - dt * phi_v.cwiseProduct(fr.c->inv_mass);
 }
 
 // The Newton step dz of (diag(mass) - dt jac) dz = -mass g.  Adding Jb^T
@@ -233,12 +232,12 @@ void evaluate(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Ve
 Vec6 newton_step(const StepFrame &fr, const Eval &e, double dt)
 {
     const RobotModel::NewtonConstants &c = *fr.c;
-    const Vec6 r = -e.g.cwiseProduct(fr.mass);
+    const Vec6 r = -e.g.cwiseProduct(c.mass);
     const Vec3 r1 = r.head<3>();
     Vec3 r2;  // body rows in the robot frame
     r2.head<2>() = fr.R.transpose() * r.segment<2>(3);
     r2(2) = r(5);
-    const Vec3 a = fr.mass.head<3>() - dt * e.dF;
+    const Vec3 a = c.mass.head<3>() - dt * e.dF;
     const Mat3 dtAf = dt * e.Af;
     // S = diag(a) + dt Af (diag(dmu_dr) - diag(dmu_db) H diag(a))
     Mat3 S = dtAf * (Mat3(e.dmu_dr.asDiagonal()) - e.dmu_db.asDiagonal() * c.H * a.asDiagonal());

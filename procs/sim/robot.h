@@ -46,11 +46,14 @@ struct RobotModel {
     double roller_damping;  // N per m/s across each wheel (omni-roller losses)
     // step_dynamic()'s constants for one step length, in the robot frame
     // (they do not depend on the heading), computed on the first step of
-    // that length: B^-1 with B = diag(M, M, inertia) + dt roller damping,
-    // Jb B^-1 and Jb B^-1 Jb^T (Jb: the body's ground-speed Jacobian).
+    // that length (a model is not changed after make_robot_model()):
+    // B^-1 with B = diag(M, M, inertia) + dt roller damping, Jb B^-1 and
+    // Jb B^-1 Jb^T (Jb: the body's ground-speed Jacobian); the masses of
+    // the six velocities (K_J per wheel, M, M, inertia).
     struct NewtonConstants {
         double dt = std::numeric_limits<double>::quiet_NaN();
         Mat3 Binv, K, H;
+        Eigen::Matrix<double, 6, 1> mass, inv_mass;
     };
     mutable NewtonConstants newton;
 };

@@ -5,6 +5,11 @@
 
 namespace sim {
 
+Adhesion make_adhesion(double mu_max, double slip_at_max, double mu_slide, double v_min)
+{
+    return {mu_max, slip_at_max, mu_slide, v_min, 1 / slip_at_max, 1 / (1 - slip_at_max)};
+}
+
 double slip_scale(const Adhesion &a, double v_r, double v_b)
 {
     return std::max(std::max(std::fabs(v_r), std::fabs(v_b)), a.v_min);
@@ -34,15 +39,15 @@ double mu_of_slip(const Adhesion &a, double s, double *dmu_ds)
     double mu, d;
     if (x <= a.slip_at_max) {
         // parabola through 0 with its vertex at the adhesion limit
-        const double t = x / a.slip_at_max;
+        const double t = x * a.inv_peak;
         mu = a.mu_max * t * (2 - t);
-        d = a.mu_max * (2 - 2 * t) / a.slip_at_max;
+        d = a.mu_max * (2 - 2 * t) * a.inv_peak;
     } else {
         // smoothstep from mu_max down to the sliding value
-        const double w = 1 - a.slip_at_max, t = (x - a.slip_at_max) / w;
+        const double t = (x - a.slip_at_max) * a.inv_fall;
         const double h = t * t * (3 - 2 * t);
         mu = a.mu_max + (a.mu_slide - a.mu_max) * h;
-        d = (a.mu_slide - a.mu_max) * 6 * t * (1 - t) / w;
+        d = (a.mu_slide - a.mu_max) * 6 * t * (1 - t) * a.inv_fall;
     }
     if (std::fabs(s) > 1)
         d = 0;

@@ -15,7 +15,10 @@ namespace sim {
 struct Adhesion {
     double mu_max, slip_at_max, mu_slide;
     double v_min;  // m/s, regularisation of eq. 3.30
+    double inv_peak, inv_fall;  // 1 / slip_at_max, 1 / (1 - slip_at_max)
 };
+
+Adhesion make_adhesion(double mu_max, double slip_at_max, double mu_slide, double v_min);
 
 double slip(const Adhesion &a, double v_r, double v_b);
 // Denominator of eq. 3.30 as used by slip().

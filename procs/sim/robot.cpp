@@ -49,7 +49,7 @@ RobotModel make_robot_model(const xb_robot_params_t &p, double wheel_mass, doubl
     m.p = p;
     for (auto &w : m.wheel)
         w = wheel_coeffs(p.motor, p.wheel_radius, wheel_mass);
-    m.adhesion = {p.adhesion.mu_max, p.adhesion.slip_at_max, p.adhesion.mu_slide, 0.02};
+    m.adhesion = make_adhesion(p.adhesion.mu_max, p.adhesion.slip_at_max, p.adhesion.mu_slide, 0.02);
     m.pos << 0, 0, -p.wheel_b,  //
         -p.wheel_a, p.wheel_a, 0;
     m.dir << 1, 1, 0,  //

@@ -55,6 +55,7 @@ void place_robot(SimRobot &r, double x, double y, double phi, double vx, double 
     s.omega = omega;
     s.v_r = ground_speeds(r.model, s);
     s.slip.setZero();
+    s.last_dz.setZero();  // the next step's Newton starts cold, as for a robot just added
 }
 
 void place_ball(World &w, double x, double y, double vx, double vy)

@@ -15,14 +15,17 @@ namespace sim {
 struct Adhesion {
     double mu_max, slip_at_max, mu_slide;
     double v_min;  // m/s, regularisation of eq. 3.30
+    double inv_peak, inv_fall;  // 1 / slip_at_max, 1 / (1 - slip_at_max)
 };
+
+Adhesion make_adhesion(double mu_max, double slip_at_max, double mu_slide, double v_min);
 
 double slip(const Adhesion &a, double v_r, double v_b);
 // Denominator of eq. 3.30 as used by slip().
 double slip_scale(const Adhesion &a, double v_r, double v_b);
-// ds/dv_r and ds/dv_b of slip(), the denominator's change included (Newton
-// converges quadratically on it).
-void slip_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb);
+// slip() and its derivatives ds/dv_r and ds/dv_b, the denominator's change
+// included (Newton converges quadratically on it).
+double slip_with_gradient(const Adhesion &a, double v_r, double v_b, double *ds_dvr, double *ds_dvb);
 // mu(s) and its derivative dmu/ds.
 double mu_of_slip(const Adhesion &a, double s, double *dmu_ds);
 

@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "act_minmax.h"
+
 /* Parts shorter than this are dropped (their effect is below 1e-12 m). */
 #define BB_EPS_T 1e-9
 
@@ -49,7 +51,7 @@ void act_bb1_plan(act_bb1_t *b, double x0, double v0, double xt, double vmax, do
     if (peak > vmax) {
         const double cruise = D - (vmax * vmax - u * u) / (2 * amax) - vmax * vmax / (2 * amax);
         add_part(b, &t, &x, &v, (vmax - u) / amax, s * amax);
-        add_part(b, &t, &x, &v, fmax(cruise, 0) / vmax, 0);
+        add_part(b, &t, &x, &v, act_fmax(cruise, 0) / vmax, 0);
         add_part(b, &t, &x, &v, vmax / amax, -s * amax);
     } else {
         add_part(b, &t, &x, &v, (peak - u) / amax, s * amax);
@@ -92,7 +94,7 @@ void act_bb2_plan(act_bb2_t *b, act_xy_t p0, act_xy_t v0, act_xy_t pt, double vm
     const double lo_lim = 1e-3, hi_lim = 1.5707963267948966 - 1e-3;
     double lo = lo_lim, hi = hi_lim;
     double alpha = atan2(fabs(pt.y - p0.y), fabs(pt.x - p0.x));
-    alpha = fmin(fmax(alpha, lo_lim), hi_lim);
+    alpha = act_fmin(act_fmax(alpha, lo_lim), hi_lim);
     for (int it = 0; it < 16; it++) {
         const double c = cos(alpha), s = sin(alpha);
         act_bb1_plan(&b->x, p0.x, v0.x, pt.x, vmax * c, amax * c);
@@ -106,7 +108,7 @@ void act_bb2_plan(act_bb2_t *b, act_xy_t p0, act_xy_t v0, act_xy_t pt, double vm
             lo = alpha;
         alpha = 0.5 * (lo + hi);
     }
-    b->T = fmax(act_bb1_duration(&b->x), act_bb1_duration(&b->y));
+    b->T = act_fmax(act_bb1_duration(&b->x), act_bb1_duration(&b->y));
 }
 
 void act_bb2_state(const act_bb2_t *b, double t, act_xy_t *p, act_xy_t *v)

@@ -2,6 +2,8 @@
 
 #include <math.h>
 
+#include "act_minmax.h"
+
 void act_motion_direct(act_motion_t *m, act_xy_t p0, act_xy_t v0, act_xy_t goal, double vmax, double amax)
 {
     m->via = false;
@@ -14,10 +16,18 @@ void act_motion_direct(act_motion_t *m, act_xy_t p0, act_xy_t v0, act_xy_t goal,
 void act_motion_via(act_motion_t *m, act_xy_t p0, act_xy_t v0, act_xy_t sub, double t_switch, act_xy_t goal,
                     double vmax, double amax)
 {
+    act_bb2_t to_sub;
+    act_bb2_plan(&to_sub, p0, v0, sub, vmax, amax);
+    act_motion_via_from(m, &to_sub, sub, t_switch, goal, vmax, amax);
+}
+
+void act_motion_via_from(act_motion_t *m, const act_bb2_t *to_sub, act_xy_t sub, double t_switch, act_xy_t goal,
+                         double vmax, double amax)
+{
     m->via = true;
     m->sub = sub;
-    act_bb2_plan(&m->to_sub, p0, v0, sub, vmax, amax);
-    m->t_switch = fmin(fmax(t_switch, 0), m->to_sub.T);
+    m->to_sub = *to_sub;
+    m->t_switch = act_fmin(act_fmax(t_switch, 0), m->to_sub.T);
     act_xy_t p, v;
     act_bb2_state(&m->to_sub, m->t_switch, &p, &v);
     act_bb2_plan(&m->to_goal, p, v, goal, vmax, amax);

@@ -22,5 +22,8 @@ void act_motion_direct(act_motion_t *m, act_xy_t p0, act_xy_t v0, act_xy_t goal,
 /* Via sub: toward sub until t_switch (at most the arrival there), then to goal. */
 void act_motion_via(act_motion_t *m, act_xy_t p0, act_xy_t v0, act_xy_t sub, double t_switch, act_xy_t goal,
                     double vmax, double amax);
+/* The same with the first part already planned (to_sub: act_bb2_plan from p0, v0 to sub). */
+void act_motion_via_from(act_motion_t *m, const act_bb2_t *to_sub, act_xy_t sub, double t_switch, act_xy_t goal,
+                         double vmax, double amax);
 void act_motion_state(const act_motion_t *m, double t, act_xy_t *p, act_xy_t *v);
 #endif

@@ -12,7 +12,9 @@
  * SSL 2008 "D"), into a goal.
  *
  * act_checker_prepare() tabulates every obstacle's position at the sample
- * times once; act_check_motion() then tests any number of candidate motions
+ * times once (a row whose obstacle is unchanged since the last prepare on
+ * the same checker is kept: the opponents for every robot of a frame);
+ * act_check_motion() then tests any number of candidate motions
  * against the table: the first sample where the robot comes closer to an
  * obstacle than the radii plus margins, or leaves the allowed zone.  A robot
  * that already overlaps something at t = 0 (noise, a robot standing on the
@@ -55,6 +57,16 @@ typedef struct {
     double goal_x, goal_half;   /* goal boxes for the centre: |x| > goal_x and |y| < goal_half */
 } act_zones_t;
 
+/* What row j of the table was computed from (act_checker_prepare keeps a
+ * row's positions while its obstacle stays the same). */
+typedef struct {
+    int n_pos, n_rr;        /* samples of ox/oy, of rr valid (0: none) */
+    act_obstacle_t o;       /* the obstacle (its motion pointer is not compared: ...) */
+    act_motion_t motion;    /* ... MOTION: the motion's content */
+    double robot_radius;    /* rr's */
+} act_row_key_t;
+
+/* Zeroed before its first use (static, calloc, memset): the row keys start empty. */
 typedef struct {
     int n_obs, n_t;
     double t[ACT_CHECK_SAMPLES];
@@ -66,6 +78,7 @@ typedef struct {
     double start_zone;                               /* zone clearance at t = 0 */
     act_zones_t zones;
     double robot_radius;
+    act_row_key_t key[ACT_MAX_OBSTACLES];
 } act_checker_t;
 
 typedef struct {
@@ -86,6 +99,11 @@ act_xy_t act_zone_project(const act_zones_t *z, act_xy_t p, double extra);
 /* Samples: every 20 ms up to 1 s, then every 50 ms up to horizon (at most 4.05 s). */
 void act_checker_prepare(act_checker_t *c, const act_obstacle_t *obs, int n, const act_zones_t *zones,
                          double robot_radius, act_xy_t start, double horizon);
+/* Drops the kept rows: the next prepare computes every row afresh. */
+void act_checker_forget(act_checker_t *c);
 /* Checks m from t = 0 to until (s). */
 void act_check_motion(const act_checker_t *c, const act_motion_t *m, double until, act_check_t *out);
+/* The same, but it stops at the first collision (min_gap then covers only
+ * the samples up to it): for a motion that only matters when free. */
+void act_check_motion_free(const act_checker_t *c, const act_motion_t *m, double until, act_check_t *out);
 #endif

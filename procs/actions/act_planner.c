@@ -3,6 +3,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "act_minmax.h"
+
 #define PI 3.14159265358979323846
 
 typedef struct {
@@ -37,7 +39,7 @@ static bool is_free(const cand_t *c) { return isinf(c->c.t_hit); }
  * clearances (the real robot deviates from the plan by centimetres). */
 #define GRAZE_GAP 0.05   /* m */
 #define GRAZE_COST 10.0  /* s per m closer than GRAZE_GAP */
-static double free_cost(const cand_t *c) { return c->m.T + GRAZE_COST * fmax(0, GRAZE_GAP - c->c.min_gap); }
+static double free_cost(const cand_t *c) { return c->m.T + GRAZE_COST * act_fmax(0, GRAZE_GAP - c->c.min_gap); }
 
 /* a better than b: free first (earliest arrival); of two that collide, the
  * one that digs less deep into the clearances (a brush of the margin beats
@@ -57,7 +59,24 @@ static bool better(const cand_t *a, const cand_t *b)
 
 static void check(const act_planner_params_t *pp, const act_checker_t *ck, cand_t *c)
 {
-    act_check_motion(ck, &c->m, fmin(c->m.T + 0.5, pp->horizon), &c->c);
+    act_check_motion(ck, &c->m, act_fmin(c->m.T + 0.5, pp->horizon), &c->c);
+}
+
+/* Checks c as a rival of best and keeps the better.  A free best is beaten
+ * only by a free motion that costs less: one arriving no earlier cannot
+ * (free_cost >= T), so it is not checked at all, and a rival's check may
+ * stop at its first collision (its min_gap then decides nothing). */
+static void compete(const act_planner_params_t *pp, const act_checker_t *ck, cand_t *c, cand_t *best)
+{
+    if (is_free(best)) {
+        if (c->m.T >= free_cost(best))
+            return;
+        act_check_motion_free(ck, &c->m, act_fmin(c->m.T + 0.5, pp->horizon), &c->c);
+    } else {
+        check(pp, ck, c);
+    }
+    if (better(c, best))
+        *best = *c;
 }
 
 /* Moves the goal out of the zones, then out of robots that stand on it (a
@@ -99,16 +118,13 @@ static void try_via(const act_planner_params_t *pp, const act_checker_t *ck, con
     cand_t c;
     sub = act_zone_project(z, sub, 0.01);
     const act_xy_t p0 = {s->x, s->y}, v0 = {s->vx, s->vy};
-    if (frac >= 0) {
-        act_bb2_t probe;
-        act_bb2_plan(&probe, p0, v0, sub, pp->vmax, pp->amax);
-        t_switch = frac * probe.T;
-    }
-    act_motion_via(&c.m, p0, v0, sub, t_switch, goal, pp->vmax, pp->amax);
-    check(pp, ck, &c);
+    act_bb2_t to_sub;
+    act_bb2_plan(&to_sub, p0, v0, sub, pp->vmax, pp->amax);
+    if (frac >= 0)
+        t_switch = frac * to_sub.T;
+    act_motion_via_from(&c.m, &to_sub, sub, t_switch, goal, pp->vmax, pp->amax);
     (*count)++;
-    if (better(&c, best))
-        *best = c;
+    compete(pp, ck, &c, best);
 }
 
 /* Sub-goal candidates (last frame's, a ring around the robot, beside the
@@ -137,7 +153,7 @@ static void search_via(const act_planner_params_t *pp, const act_checker_t *ck, 
             k++;
         const act_xy_t o = {ck->ox[k][j], ck->oy[k][j]};
         const double r = sqrt(ck->rr[k][j]) + 0.15;
-        const double ox = o.x - p0.x, oy = o.y - p0.y, d = fmax(hypot(ox, oy), 1e-6);
+        const double ox = o.x - p0.x, oy = o.y - p0.y, d = act_fmax(hypot(ox, oy), 1e-6);
         for (int side = -1; side <= 1; side += 2)
             try_via(pp, ck, zones, s, (act_xy_t){o.x - side * oy / d * r, o.y + side * ox / d * r}, 0.8, 0, goal,
                     via, count);
@@ -160,7 +176,7 @@ static void search_via(const act_planner_params_t *pp, const act_checker_t *ck, 
 static double stuck_cost(const act_checker_t *ck, act_xy_t p, act_xy_t goal)
 {
     double c = hypot(goal.x - p.x, goal.y - p.y);
-    c += OVERLAP_WEIGHT * fmax(0, EDGE_CLEARANCE - act_zone_clearance(&ck->zones, p));
+    c += OVERLAP_WEIGHT * act_fmax(0, EDGE_CLEARANCE - act_zone_clearance(&ck->zones, p));
     for (int j = 0; j < ck->n_obs; j++) {
         const double in = sqrt(ck->rr[0][j]) - hypot(p.x - ck->ox[0][j], p.y - ck->oy[0][j]);
         if (in > 0)
@@ -258,7 +274,7 @@ void act_plan(const act_planner_params_t *pp, act_checker_t *ck, const act_obsta
     if (!is_free(&best)) {
         /* nothing free: braking to a stop competes (hard braking too) */
         act_planner_params_t hard = *pp;
-        hard.amax *= fmax(pp->emergency, 1);
+        hard.amax *= act_fmax(pp->emergency, 1);
         for (int k = 0; k < 2; k++) {
             cand_t brake;
             brake_candidate(k ? &hard : pp, ck, s, &brake);

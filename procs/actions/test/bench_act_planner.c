@@ -24,6 +24,7 @@
 #define N 11
 
 static uint64_t rng = 88172645463325252ULL;
+static int mismatches; /* plans that differ with the obstacle table computed afresh */
 static double uni(double a, double b)
 {
     rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
@@ -74,7 +75,7 @@ static act_zones_t zones_of(const act_config_t *cfg)
 
 /* act_plan for robot k of team 0 of the scene, and the direct-only baseline. */
 static void plan_one(const act_config_t *cfg, act_checker_t *ck, const xb_robot_state_t *r, const xb_ball_state_t *b,
-                     int k, double *t_plan, double *t_direct, bool *sampled, long *sum)
+                     int k, double *t_plan, double *t_fresh, double *t_direct, bool *sampled, long *sum)
 {
     act_obstacle_t obs[2 * N];
     int n = 0;
@@ -87,22 +88,32 @@ static void plan_one(const act_config_t *cfg, act_checker_t *ck, const xb_robot_
     const act_zones_t z = zones_of(cfg);
     const act_state_t s = {r[k].x, r[k].y, r[k].phi, r[k].vx, r[k].vy, r[k].omega};
     const double gx = uni(-z.x_max, z.x_max), gy = uni(-z.y_max, z.y_max), gphi = uni(-M_PI, M_PI);
-    act_plan_memory_t mem;
+    act_plan_memory_t mem, mem_fresh;
     act_plan_memory_init(&mem, (uint64_t)k + 1);
-    act_plan_t plan;
+    mem_fresh = mem;
+    act_plan_t plan, fresh;
     double t0 = xb_bench_now_us();
     act_plan(&cfg->plan, ck, obs, n, &z, cfg->robot.radius, &s, 0, gx, gy, gphi, &mem, &plan);
     double t1 = xb_bench_now_us();
+    /* again with every row of the obstacle table computed afresh (as for
+     * the first robot of a frame), and the direct-only baseline alike */
+    act_checker_forget(ck);
+    act_plan(&cfg->plan, ck, obs, n, &z, cfg->robot.radius, &s, 0, gx, gy, gphi, &mem_fresh, &fresh);
+    act_checker_forget(ck);
+    double t2 = xb_bench_now_us();
     act_motion_t m;
     act_check_t chk;
     act_checker_prepare(ck, obs, n, &z, cfg->robot.radius, (act_xy_t){s.x, s.y}, cfg->plan.horizon);
     act_motion_direct(&m, (act_xy_t){s.x, s.y}, (act_xy_t){s.vx, s.vy}, (act_xy_t){gx, gy}, cfg->plan.vmax,
                       cfg->plan.amax);
     act_check_motion(ck, &m, cfg->plan.horizon, &chk);
-    double t2 = xb_bench_now_us();
-    *t_plan = t1 - t0, *t_direct = t2 - t1;
+    double t3 = xb_bench_now_us();
+    *t_plan = t1 - t0, *t_fresh = t2 - t1, *t_direct = t3 - t2;
     *sampled = plan.candidates > 1;
     *sum += plan.result + plan.candidates + (isinf(chk.t_hit) ? 0 : 1);
+    if (fresh.result != plan.result || fresh.candidates != plan.candidates || fresh.vx != plan.vx ||
+        fresh.vy != plan.vy || fresh.omega != plan.omega)
+        mismatches++; /* a kept row of the table changed the plan */
 }
 
 int main(void)
@@ -122,7 +133,7 @@ int main(void)
     }
     const double hl = cfg.field.length / 2, hw = cfg.field.width / 2;
     static act_checker_t ck;
-    static double t_plan[SCENES * N], t_sampled[SCENES * N], t_direct[SCENES * N];
+    static double t_plan[SCENES * N], t_fresh[SCENES * N], t_sampled[SCENES * N], t_direct[SCENES * N];
     static double t_frame[SCENES], t_codec[SCENES];
     int n_plan = 0, n_sampled = 0;
     long sum = 0;
@@ -132,7 +143,7 @@ int main(void)
         scene(r, &b, hl, hw);
         for (int k = 0; k < N; k += 3) { /* planner alone: 4 robots a scene */
             bool sampled;
-            plan_one(&cfg, &ck, r, &b, k, &t_plan[n_plan], &t_direct[n_plan], &sampled, &sum);
+            plan_one(&cfg, &ck, r, &b, k, &t_plan[n_plan], &t_fresh[n_plan], &t_direct[n_plan], &sampled, &sum);
             if (sampled)
                 t_sampled[n_sampled++] = t_plan[n_plan];
             n_plan++;
@@ -172,9 +183,14 @@ int main(void)
            "%d scenes (checksum %ld)\n", SCENES, sum);
     xb_bench_report("act_plan, one robot", t_plan, n_plan);
     xb_bench_report("act_plan, one robot, direct collides (sub-goals sampled)", t_sampled, n_sampled);
+    xb_bench_report("act_plan, one robot, obstacle table computed afresh", t_fresh, n_plan);
     xb_bench_report("baseline: check of the direct trajectory only", t_direct, n_plan);
     xb_bench_report("actions frame, 11 robots GOTO, per robot", t_frame, SCENES);
     xb_bench_report("baseline: OBJECTS encode + decode (22 robots)", t_codec, SCENES);
     printf("goal: < 200 us per robot (median and p99 of act_plan above)\n");
+    if (mismatches) {
+        printf("bench_act_planner: %d plans differ with the obstacle table computed afresh\n", mismatches);
+        return 1;
+    }
     return 0;
 }

@@ -255,16 +255,22 @@ static void check_motion(const act_checker_t *c, const act_motion_t *m, double u
         act_xy_t p, v;
         act_motion_state(m, c->t[k], &p, &v);
         const float px = (float)p.x, py = (float)p.y;
-        double speed = -1; /* our speed, when an obstacle is near enough to need it */
+        double speed = -1; /* our speed, when an obstacle near enough needs it */
+        const bool finite_v = isfinite(v.x) && isfinite(v.y);
         for (int j = 0; j < c->n_obs; j++) {
             const float dx = px - c->ox[k][j], dy = py - c->oy[k][j];
             const float d2 = dx * dx + dy * dy;
             const float rr = c->rr[k][j];
             if (d2 >= rr + 0.25f) /* more than ~0.5 m clear: no need for the root */
                 continue;
-            if (speed < 0)
-                speed = hypot(v.x, v.y);
-            double gap = sqrt((double)d2) - sqrt((double)rr) - c->speed_margin[j] * speed;
+            double gap = sqrt((double)d2) - sqrt((double)rr);
+            /* the speed term; a margin of +0 adds nothing when the speed is finite */
+            const double sm = c->speed_margin[j];
+            if (sm != 0 || signbit(sm) || !finite_v) {
+                if (speed < 0)
+                    speed = hypot(v.x, v.y);
+                gap -= sm * speed;
+            }
             if (c->start_gap[j] < 0) /* overlapping at the start: only digging in counts */
                 gap = act_fmin(gap - c->start_gap[j] + ACT_DIG_IN, 0.5);
             if (gap < out->min_gap)

@@ -17,6 +17,13 @@ $(BUILD)/bench/bench_regie: $(BUILD)/obj/procs/regie/test/bench_regie.o $(BUILD)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libregie.a $(XB_LIBS) $(XB_LDLIBS)
 BENCHES += $(BUILD)/bench/bench_regie
+# The regie + actions cycle of a team per frame (regie's decision into the actions core).
+$(BUILD)/obj/procs/regie/test/bench_cycle.o: CFLAGS += -Iprocs/actions -Ifirmware
+$(BUILD)/bench/bench_cycle: $(BUILD)/obj/procs/regie/test/bench_cycle.o $(BUILD)/libregie.a $(BUILD)/libactions.a \
+                            $(BUILD)/librobocon-host.a $(XB_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS) -o $@ $< $(BUILD)/libregie.a $(BUILD)/libactions.a $(BUILD)/librobocon-host.a $(XB_LIBS) $(XB_LDLIBS)
+BENCHES += $(BUILD)/bench/bench_cycle
 BENCHES += procs/regie/test/bench_match_sim.sh
 
 INTEG_TESTS += procs/regie/test/integ_regie_lockstep.sh

@@ -52,7 +52,7 @@ typedef struct {
     double vx, vy, omega;   /* command, field frame */
     int result;             /* ACT_PLAN_* */
     act_check_t check;      /* of the chosen motion */
-    int candidates;         /* motions checked */
+    int candidates;         /* motions considered (one that cannot beat the best free one is not checked) */
 } act_plan_t;
 
 void act_plan_memory_init(act_plan_memory_t *m, uint64_t seed);

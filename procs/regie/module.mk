@@ -34,6 +34,8 @@ ifneq ($(filter $(BUILD)/bin/actions,$(BINS)),)
 ifneq ($(shell grep -l -- '--speed' scripts/launch 2>/dev/null),)
 INTEG_TESTS += procs/regie/test/integ_match_pingpong.sh procs/regie/test/integ_match_5v5.sh
 BENCHES += procs/regie/test/bench_match_chain.sh
+# CPU seconds per simulated second of every process of the chain (load-independent).
+BENCHES += procs/regie/test/bench_chain_cpu.sh
 endif
 endif
 

@@ -3,7 +3,8 @@
  * as modelled; the checker finds a crossing and allows leaving an overlap;
  * the planner goes around a wall of robots, arrives as fast as the direct
  * motion when nothing is in the way, moves goals out of zones and robots,
- * and brakes when everything is blocked. */
+ * and brakes when everything is blocked; rows of the obstacle table kept
+ * between prepares are exact, and the plans with them the same. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -275,6 +276,89 @@ START_TEST(planner_brakes_when_boxed_in)
 }
 END_TEST
 
+/* The tables of two checkers agree on every entry the check reads. */
+static void same_tables(const act_checker_t *a, const act_checker_t *b)
+{
+    ck_assert_int_eq(a->n_obs, b->n_obs);
+    ck_assert_int_eq(a->n_t, b->n_t);
+    for (int j = 0; j < a->n_obs; j++) {
+        ck_assert(a->start_gap[j] == b->start_gap[j]);
+        for (int k = 0; k < a->n_t; k++)
+            ck_assert(a->ox[k][j] == b->ox[k][j] && a->oy[k][j] == b->oy[k][j] && a->rr[k][j] == b->rr[k][j]);
+    }
+}
+
+/* Rows kept from an earlier prepare (the opponents for every robot of a
+ * frame) give the table a fresh checker computes, whatever changed in
+ * between: a mate's plan in place (the same pointer), an opponent's speed,
+ * the robot's radius, more samples than before. */
+START_TEST(checker_kept_rows_are_exact)
+{
+    static act_checker_t kept, fresh;
+    const act_zones_t z = open_zones();
+    act_motion_t mate;
+    act_motion_direct(&mate, (act_xy_t){1, 1}, (act_xy_t){0.5, 0}, (act_xy_t){2, 0}, 2, 3);
+    act_obstacle_t o[4] = {
+        {.kind = ACT_OBS_BRAKING, .p = {1, -1}, .v = {0, 1}, .a = {0.5, 0}, .radius = 0.09, .margin = 0.02,
+         .grow = 0.1, .grow_max = 0.05, .decel = 2, .react = 0.5, .speed_margin = 0.05},
+        {.kind = ACT_OBS_MOTION, .radius = 0.09, .margin = 0.04, .motion = &mate, .motion_t0 = 0.02},
+        {.kind = ACT_OBS_ROLLING, .p = {-1, 0}, .v = {1, 1}, .radius = 0.0215, .margin = 0.05, .decel = 0.3},
+        {.kind = ACT_OBS_STATIC, .p = {0, 2}, .radius = 0.09, .margin = 0.02}};
+    act_checker_prepare(&kept, o, 4, &z, 0.09, (act_xy_t){0, 0}, 1.0); /* velocity_safe's short table */
+    for (int step = 0; step < 8; step++) {
+        if (step == 1)
+            act_motion_direct(&mate, (act_xy_t){1, 1}, (act_xy_t){0.5, 0}, (act_xy_t){2, 0.5}, 2, 3);
+        if (step == 2)
+            act_motion_via(&mate, (act_xy_t){1, 1}, (act_xy_t){0, 0}, (act_xy_t){1.5, 1.5}, 0.3, (act_xy_t){2, 0}, 2, 3);
+        if (step == 3)
+            act_motion_via(&mate, (act_xy_t){1, 1}, (act_xy_t){0, 0}, (act_xy_t){1.5, 1.0}, 0.3, (act_xy_t){2, 0}, 2, 3);
+        if (step == 4)
+            o[0].v.x = 0.25;
+        if (step == 5)
+            o[2].margin = 0.2, o[1].motion_t0 = 0;
+        if (step == 7) /* only the first part differs (a white-box change: its end is the same) */
+            mate.to_sub.x.v[0] += 0.1;
+        const double radius = step == 6 ? 0.1 : 0.09;
+        act_checker_prepare(&kept, o, 4, &z, radius, (act_xy_t){0.1, 0}, 3.0);
+        act_checker_forget(&fresh);
+        act_checker_prepare(&fresh, o, 4, &z, radius, (act_xy_t){0.1, 0}, 3.0);
+        same_tables(&kept, &fresh);
+    }
+}
+END_TEST
+
+/* A plan with the rows kept from the robot planned before equals the plan
+ * with every row fresh (the pruned candidates could not have won). */
+START_TEST(planner_same_plan_with_kept_rows)
+{
+    static act_checker_t kept, fresh;
+    const act_planner_params_t pp = params();
+    const act_zones_t z = open_zones();
+    unsigned seed = 11;
+    for (int scene = 0; scene < 200; scene++) {
+        act_obstacle_t o[12];
+        for (int j = 0; j < 12; j++)
+            o[j] = (act_obstacle_t){.kind = ACT_OBS_BRAKING, .p = {4 * urand(&seed) - 2, 3 * urand(&seed) - 1.5},
+                                    .v = {2 * urand(&seed) - 1, 2 * urand(&seed) - 1}, .radius = 0.09,
+                                    .margin = 0.03, .decel = 2, .react = 0.5, .speed_margin = 0.05};
+        for (int robot = 0; robot < 2; robot++) { /* two robots of one frame share the opponents' rows */
+            const act_state_t s = {.x = 4 * urand(&seed) - 2, .y = 3 * urand(&seed) - 1.5, .vx = urand(&seed)};
+            const double gx = 4 * urand(&seed) - 2, gy = 3 * urand(&seed) - 1.5;
+            act_plan_memory_t m1, m2;
+            act_plan_memory_init(&m1, 5);
+            m2 = m1;
+            act_plan_t a, b;
+            act_plan(&pp, &kept, o, 12, &z, 0.09, &s, 0, gx, gy, 0, &m1, &a);
+            act_checker_forget(&fresh);
+            act_plan(&pp, &fresh, o, 12, &z, 0.09, &s, 0, gx, gy, 0, &m2, &b);
+            ck_assert_int_eq(a.result, b.result);
+            ck_assert_int_eq(a.candidates, b.candidates);
+            ck_assert(a.vx == b.vx && a.vy == b.vy && a.omega == b.omega && a.motion.T == b.motion.T);
+        }
+    }
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("act_planner");
@@ -286,6 +370,8 @@ int main(void)
     tcase_add_test(tc, obstacle_models);
     tcase_add_test(tc, zones_and_projection);
     tcase_add_test(tc, checker_crossing_and_leaving);
+    tcase_add_test(tc, checker_kept_rows_are_exact);
+    tcase_add_test(tc, planner_same_plan_with_kept_rows);
     tcase_add_test(tc, planner_goes_around_a_wall);
     tcase_add_test(tc, planner_direct_when_free);
     tcase_add_test(tc, planner_moves_goal_out_of_zone_and_robot);

@@ -53,6 +53,9 @@ int64_t xb_mono_utime(void)
  * turns it on). */
 #define XB_SIM_MAX_SKEW_US 2000000
 
+/* -1 (after a one-line error naming the variable) when $XB_MAX_SKEW is set
+ * but not a number of seconds: a typo must not silently leave the check at
+ * its default (docs/robustness.md, options are errors, exit 1). */
 static int64_t default_max_skew(const char *name)
 {
     const char *env = getenv("XB_MAX_SKEW");
@@ -61,7 +64,8 @@ static int64_t default_max_skew(const char *name)
         double s = strtod(env, &end);
         if (!*end && s >= 0 && s < 1e9)
             return (int64_t)(s * 1e6);
-        fprintf(stderr, "%s: XB_MAX_SKEW '%s' is not a number of seconds; using the default\n", name, env);
+        fprintf(stderr, "%s: XB_MAX_SKEW '%s' is not a number of seconds (0 = off)\n", name, env);
+        return -1;
     }
     const char *clock = getenv("XB_CLOCK");
     return clock && !strcmp(clock, "sim") ? XB_SIM_MAX_SKEW_US : 0;
@@ -96,7 +100,8 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     memset(p, 0, sizeof *p);
     p->extra_fd = -1;
     snprintf(p->name, sizeof p->name, "%s", name);
-    if (load_keys(p))
+    p->max_skew_us = default_max_skew(p->name);
+    if (p->max_skew_us < 0 || load_keys(p))
         return -1;
     p->lcm = lcm_create(lcm_url);
     if (!p->lcm) {
@@ -109,7 +114,6 @@ int xb_proc_init(xb_proc_t *p, const char *name, const char *lcm_url)
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
     signal(SIGPIPE, SIG_IGN);
-    p->max_skew_us = default_max_skew(p->name);
     if (xb_proc_clock_init(p)) {
         xb_proc_destroy(p);
         return -1;

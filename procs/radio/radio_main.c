@@ -4,6 +4,7 @@
  * pushed as soon as they are complete (radio_frames), the periodic cycle is
  * the keep-alive.  Thin wiring around radio_core; see docs/radio.md. */
 #include <getopt.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,7 @@
 #include "radio_core.h"
 #include "radio_frames.h"
 #include "radio_link.h"
+#include "radio_noise.h"
 #include "xb_params.h"
 #include "xb_msg_types.h"
 #include "xb_opt.h"
@@ -29,6 +31,8 @@ typedef struct {
     radio_link_t link;
     bool link_was_up;
     int64_t packets_seq;
+    radio_noise_t noise;      /* --line-noise: SIGUSR1 switches it on and off */
+    uint8_t reply_buf[65536]; /* a PACKETS_REPLY's bytes, copied to be corrupted */
     double stats_every;
     int64_t next_stats_utime, report_window_utime;
     int report_lines;
@@ -47,6 +51,9 @@ static void usage(FILE *f)
             "  --config FILE    ownership and timing, default $XB_CONFIG_DIR/radio.cfg\n"
             "  --lcm-url URL    LCM provider, default $LCM_DEFAULT_URL\n"
             "  --stats-every S  print the counters to stderr every S seconds (0: at exit only)\n"
+            "  --line-noise P   FAULT INJECTION (--sim only): each SIGUSR1 switches on or off (off at\n"
+            "                   start) a noise replacing each byte of PACKETS and PACKETS_REPLY with\n"
+            "                   probability P (make soak: 0.01)\n"
             XB_PROC_TIME_USAGE
             "  --help\n");
 }
@@ -93,7 +100,13 @@ static void on_reply(void *ctx, const char *channel, const void *msg, int64_t re
     if (m->num_bytes % XB_FRAME_LEN)
         xb_proc_bad_input(&a->proc, "PACKETS_REPLY: %d bytes, not a multiple of %d (decoding them anyway)",
                           m->num_bytes, XB_FRAME_LEN);
-    publish_statuses(a, m->bytes, (size_t)m->num_bytes, xb_proc_now(&a->proc));
+    const uint8_t *bytes = m->bytes;
+    if (a->noise.on) { /* [max 65536] in the type: the buffer holds every reply */
+        memcpy(a->reply_buf, m->bytes, (size_t)m->num_bytes);
+        radio_noise_apply(&a->noise, a->reply_buf, (size_t)m->num_bytes);
+        bytes = a->reply_buf;
+    }
+    publish_statuses(a, bytes, (size_t)m->num_bytes, xb_proc_now(&a->proc));
 }
 
 static void serial_cycle(radio_app_t *a, const uint8_t *buf, size_t n, int64_t now)
@@ -115,11 +128,35 @@ static void serial_cycle(radio_app_t *a, const uint8_t *buf, size_t n, int64_t n
     a->link_was_up = a->link.fd >= 0;
 }
 
+/* SIGUSR1 only sets a flag; the cycle timer switches the noise (and says so). */
+static volatile sig_atomic_t noise_toggles;
+static void on_usr1(int sig)
+{
+    (void)sig;
+    noise_toggles++;
+}
+
+static void switch_noise(radio_app_t *a, int64_t now)
+{
+    static sig_atomic_t seen;
+    if (seen == noise_toggles || !(a->noise.p > 0))
+        return;
+    if ((noise_toggles - seen) % 2)
+        a->noise.on = !a->noise.on;
+    seen = noise_toggles;
+    fprintf(stderr, "radio: line noise %s at utime %lld (p=%g per byte; %lld of %lld bytes corrupted so far)\n",
+            a->noise.on ? "on" : "off", (long long)now, a->noise.p, (long long)a->noise.corrupted,
+            (long long)a->noise.bytes);
+}
+
 static void print_stats(radio_app_t *a)
 {
     char line[2048];
     radio_stats_format(&a->core.st, line, sizeof line);
     fprintf(stderr, "radio: stats %s frames_late=%lld", line, (long long)a->frames.late);
+    if (a->noise.p > 0)
+        fprintf(stderr, " noise_bytes=%lld noise_corrupted=%lld", (long long)a->noise.bytes,
+                (long long)a->noise.corrupted);
     if (!a->sim)
         fprintf(stderr, " link_opens=%lld link_losses=%lld bytes_dropped=%lld", (long long)a->link.opens,
                 (long long)a->link.losses, (long long)a->link.bytes_dropped);
@@ -127,10 +164,11 @@ static void print_stats(radio_app_t *a)
 }
 
 /* Bytes of a push or cycle onto the line (frame 0: the keep-alive cycle). */
-static void send_bytes(radio_app_t *a, const uint8_t *buf, size_t n, int64_t now, int64_t frame)
+static void send_bytes(radio_app_t *a, uint8_t *buf, size_t n, int64_t now, int64_t frame)
 {
     if (a->sim) {
         if (n) {
+            radio_noise_apply(&a->noise, buf, n);
             xb_radio_packet_t m = {.utime = now, .seq = a->packets_seq++, .frame_utime = frame,
                                    .num_bytes = (int32_t)n, .bytes = (uint8_t *)buf};
             xb_proc_publish(&a->proc, "PACKETS", XB_MSG(radio_packet_t), &m);
@@ -181,6 +219,7 @@ static void on_lockstep(void *ctx, const char *channel, const void *msg, int64_t
 static void on_cycle(void *ctx, int64_t now)
 {
     radio_app_t *a = ctx;
+    switch_noise(a, now);
     size_t n = radio_core_cycle(&a->core, now, a->cycle_buf);
     send_bytes(a, a->cycle_buf, n, now, 0);
     if (a->stats_every > 0 && now >= a->next_stats_utime) {
@@ -218,7 +257,7 @@ typedef struct {
     const char *serial, *tty_raw, *config, *lcm_url;
     int baud;
     bool sim;
-    double stats_every;
+    double stats_every, line_noise;
 } radio_opts_t;
 
 static int parse_opts(int argc, char **argv, radio_opts_t *o)
@@ -227,7 +266,8 @@ static int parse_opts(int argc, char **argv, radio_opts_t *o)
         {"serial", required_argument, 0, 's'},  {"baud", required_argument, 0, 'b'},
         {"sim", no_argument, 0, 'S'},           {"tty-raw", required_argument, 0, 't'},
         {"config", required_argument, 0, 'c'},  {"lcm-url", required_argument, 0, 'l'},
-        {"stats-every", required_argument, 0, 'e'}, {"help", no_argument, 0, 'h'}, XB_PROC_TIME_LONGOPTS,
+        {"stats-every", required_argument, 0, 'e'}, {"line-noise", required_argument, 0, 'n'},
+        {"help", no_argument, 0, 'h'},          XB_PROC_TIME_LONGOPTS,
         {0, 0, 0, 0},
     };
     memset(o, 0, sizeof *o);
@@ -248,6 +288,10 @@ static int parse_opts(int argc, char **argv, radio_opts_t *o)
             if (xb_opt_double("radio", "--stats-every", optarg, 0, 86400, &o->stats_every))
                 return 1;
             break;
+        case 'n':
+            if (xb_opt_double("radio", "--line-noise", optarg, 0, 1, &o->line_noise))
+                return 1;
+            break;
         case 'h': usage(stdout); exit(0);
         default: {
             int t = xb_proc_time_option(c, optarg);
@@ -265,6 +309,10 @@ static int parse_opts(int argc, char **argv, radio_opts_t *o)
         usage(stderr);
         return 2;
     }
+    if (o->line_noise > 0 && !o->sim) {
+        fprintf(stderr, "radio: --line-noise is for the simulator link (--sim); a serial line has pty-relay\n");
+        return 2;
+    }
     return 0;
 }
 
@@ -279,6 +327,9 @@ static int setup(radio_app_t *a, const radio_opts_t *o)
     }
     a->sim = o->sim;
     a->stats_every = o->stats_every;
+    radio_noise_init(&a->noise, o->line_noise, (uint64_t)xb_now_utime());
+    if (o->line_noise > 0)
+        signal(SIGUSR1, on_usr1);
     radio_core_init(&a->core, &a->cfg, on_report, a);
     if (!a->sim) {
         radio_core_set_line(&a->core, o->baud);

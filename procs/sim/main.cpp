@@ -423,6 +423,20 @@ int run(App *a)
     return 0;
 }
 
+/* --duration counts from the match's start, not from a restart: what is
+ * left of it after the simulated time already run (at least 1 ms, so the
+ * restarted simulator still ends the run by itself). */
+void resume_duration(App *a, int64_t resume_utime, int64_t first_utime)
+{
+    int64_t start = a->opt.have_epoch ? a->opt.epoch : a->opt.lockstep ? kLockstepEpoch : first_utime;
+    double ran = (double)(resume_utime + 1000 - start) * 1e-6;
+    if (start <= 0 || ran <= 0)
+        return;
+    double left = std::max(a->opt.duration - ran, 1e-3);
+    fprintf(stderr, "sim: %.3f of the %.3f simulated seconds already ran: %.3f left\n", ran, a->opt.duration, left);
+    a->opt.duration = left;
+}
+
 int setup(App *a, Scenario *sc)
 {
     std::string err;
@@ -430,13 +444,15 @@ int setup(App *a, Scenario *sc)
         fprintf(stderr, "sim: %s\n", err.c_str());
         return 1;
     }
-    int64_t resume_utime = 0;
+    int64_t resume_utime = 0, first_utime = 0;
     if (!a->opt.resume.empty()) {
-        if (resume_from_log(a->opt.resume, sc, &resume_utime, &err))
-            fprintf(stderr, "sim: %s: starting from the scenario\n", err.c_str());
+        if (resume_from_log(a->opt.resume, sc, &resume_utime, &first_utime, &err))
+            fprintf(stderr, "sim: %s: starting from the scenario (reset)\n", err.c_str());
         else
             fprintf(stderr, "sim: resuming from %s at utime %lld\n", a->opt.resume.c_str(), (long long)resume_utime);
     }
+    if (resume_utime && a->opt.duration > 0)
+        resume_duration(a, resume_utime, first_utime);
     xb_camera_model_t cam;
     char cerr[512];
     if (!a->opt.camera_in.empty()) {

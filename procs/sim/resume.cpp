@@ -13,7 +13,7 @@ extern "C" {
 
 namespace sim {
 
-int resume_from_log(const std::string &log, Scenario *sc, int64_t *utime, std::string *err)
+int resume_from_log(const std::string &log, Scenario *sc, int64_t *utime, int64_t *first_utime, std::string *err)
 {
     xb_logread_t r;
     char why[512];
@@ -21,14 +21,21 @@ int resume_from_log(const std::string &log, Scenario *sc, int64_t *utime, std::s
         *err = why;
         return -1;
     }
-    std::vector<uint8_t> last;
+    std::vector<uint8_t> first, last;
     xb_log_event_t ev;
     while (xb_logread_next(&r, &ev) == 1)
         if (std::string(ev.channel) == "SIM_TRUTH" && xb_msg_check_values(XB_MSG(sim_truth_t), ev.data, ev.datalen,
-                                                                          nullptr, 0) == 0)
+                                                                          nullptr, 0) == 0) {
             last.assign(ev.data, ev.data + ev.datalen);
+            if (first.empty())
+                first = last;
+        }
     xb_logread_close(&r);
     xb_sim_truth_t t;
+    if (!first.empty() && xb_msg_decode(XB_MSG(sim_truth_t), first.data(), (int)first.size(), &t, why, sizeof why) == 0) {
+        *first_utime = t.utime;
+        xb_sim_truth_t_decode_cleanup(&t);
+    }
     if (last.empty() || xb_msg_decode(XB_MSG(sim_truth_t), last.data(), (int)last.size(), &t, why, sizeof why)) {
         *err = log + ": no SIM_TRUTH to resume from";
         return -1;

@@ -14,9 +14,10 @@
 namespace sim {
 
 /* Moves the scenario's robots (matched by team and id) and ball to the last
- * SIM_TRUTH of log; *utime = its time.  0, or -1 with the reason (no
- * readable log, no SIM_TRUTH in it). */
-int resume_from_log(const std::string &log, Scenario *sc, int64_t *utime, std::string *err);
+ * SIM_TRUTH of log; *utime = its time, *first_utime = the first SIM_TRUTH's
+ * (where the match began: a --duration counts from there).  0, or -1 with
+ * the reason (no readable log, no SIM_TRUTH in it). */
+int resume_from_log(const std::string &log, Scenario *sc, int64_t *utime, int64_t *first_utime, std::string *err);
 
 }  // namespace sim
 #endif

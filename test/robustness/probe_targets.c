@@ -388,6 +388,11 @@ static int monitor_base(int k, int64_t now, uint8_t *buf, int cap)
 {
     if (k == 1)
         return objects(now, 0, 0.0, buf, cap);
+    return probe_proc_status(now, buf, cap);
+}
+
+int probe_proc_status(int64_t now, uint8_t *buf, int cap)
+{
     xb_proc_status_t st = {.utime = now, .seq = 0, .name = "probe-peer", .pid = 1, .loop_time = 1e-4,
                            .loop_time_max = 2e-4, .rate = 50, .messages_in = 10, .messages_out = 10,
                            .last_error = "none"};
@@ -396,17 +401,17 @@ static int monitor_base(int k, int64_t now, uint8_t *buf, int cap)
 
 static const probe_target_t targets[] = {
     {"tracker", 2, {{"DETECTIONS", XB_MSG(detections_t)}, {"COMMANDS_YELLOW", XB_MSG(robot_cmd_t)}}, tracker_base,
-     tracker_follow, "OBJECTS", XB_MSG(objects_t), tracker_answers, tracker_value, 6000},
+     tracker_follow, "OBJECTS", XB_MSG(objects_t), tracker_answers, tracker_value, 6000, 0},
     {"radio", 2, {{"COMMANDS_YELLOW", XB_MSG(robot_cmd_t)}, {"PACKETS_REPLY", XB_MSG(radio_packet_t)}}, radio_base,
-     radio_follow, "STATUS", XB_MSG(robot_status_t), radio_answers, radio_value, 0},
+     radio_follow, "STATUS", XB_MSG(robot_status_t), radio_answers, radio_value, 0, 0},
     {"sim", 1, {{"PACKETS", XB_MSG(radio_packet_t)}}, sim_base, sim_follow, "PACKETS_REPLY", XB_MSG(radio_packet_t),
-     sim_answers, sim_value, 0},
+     sim_answers, sim_value, 0, 0},
     {"vision", 1, {{"FRAME", XB_MSG(frame_t)}}, vision_base, vision_follow, "DETECTIONS", XB_MSG(detections_t),
-     vision_answers, vision_value, 0},
+     vision_answers, vision_value, 0, 0},
     {"control-yellow-0", 1, {{"OBJECTS", XB_MSG(objects_t)}}, control_base, control_follow, "COMMANDS_YELLOW",
-     XB_MSG(robot_cmd_t), control_answers, control_value, 0},
+     XB_MSG(robot_cmd_t), control_answers, control_value, 0, 0},
     {"xb-monitor", 2, {{"PROC_STATUS", XB_MSG(proc_status_t)}, {"OBJECTS", XB_MSG(objects_t)}}, monitor_base, NULL,
-     NULL, NULL, NULL, NULL, 0},
+     NULL, NULL, NULL, NULL, 0, 0},
 };
 
 const probe_target_t *probe_target(const char *name)
@@ -417,11 +422,13 @@ const probe_target_t *probe_target(const char *name)
     for (int i = 0; i < probe_num_match_targets; i++)
         if (!strcmp(probe_match_targets[i].name, name))
             return &probe_match_targets[i];
+    if (!strcmp(probe_viewer_target.name, name))
+        return &probe_viewer_target;
     return NULL;
 }
 
 const char *probe_target_names(void)
 {
     return "tracker radio sim vision control-yellow-0 xb-monitor referee regie-YELLOW actions-YELLOW match-monitor \
-           ssl-bridge";
+ssl-bridge viewer";
 }

@@ -9,7 +9,7 @@
 
 #include "xb_msg.h"
 
-#define PROBE_MAX_INPUTS 4
+#define PROBE_MAX_INPUTS 12
 
 typedef struct {
     const char *channel;
@@ -36,6 +36,9 @@ typedef struct {
     /* Follow-ups closer than this are one input to the process (the
      * tracker's frame_tolerance): the driver waits, us. */
     int64_t min_gap_us;
+    /* Bits (1 << probe_kind) of probes sent but not required to be counted,
+     * each with its reason at the target (the viewer's time probes). */
+    unsigned uncounted_kinds;
 } probe_target_t;
 
 const probe_target_t *probe_target(const char *name);

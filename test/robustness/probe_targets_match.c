@@ -19,7 +19,7 @@
 
 #define ENCODE(T, m, buf, cap) xb_##T##_encode(buf, 0, cap, m)
 
-static int referee_msg(int64_t utime, int8_t command, uint8_t *buf, int cap)
+int probe_referee(int64_t utime, int8_t command, uint8_t *buf, int cap)
 {
     xb_referee_team_t team = {.name = "probe", .score = 0, .red_cards = 0, .yellow_cards = 0, .timeouts = 4,
                               .timeout_time = 300000000, .goalkeeper = 0, .max_allowed_bots = 11};
@@ -39,7 +39,7 @@ static int user_msg(int64_t utime, int8_t team, int8_t kind, const char *name, u
     return ENCODE(user_cmd_t, &u, buf, cap);
 }
 
-static int sim_truth_msg(int64_t utime, uint8_t *buf, int cap)
+int probe_sim_truth(int64_t utime, uint8_t *buf, int cap)
 {
     xb_sim_robot_t r;
     memset(&r, 0, sizeof r);
@@ -64,7 +64,7 @@ static int referee_base(int k, int64_t now, uint8_t *buf, int cap)
     if (k == 0)
         return probe_objects_v(0, &(const char *){0}, now, 0, -0.5, buf, cap);
     if (k == 1)
-        return sim_truth_msg(now, buf, cap);
+        return probe_sim_truth(now, buf, cap);
     return user_msg(now, -1, XB_USER_CMD_T_KIND_REFEREE, "halt", buf, cap);
 }
 
@@ -87,8 +87,18 @@ static int regie_base(int k, int64_t now, uint8_t *buf, int cap)
     if (k == 0)
         return probe_objects_v(0, &(const char *){0}, now, 0, -0.5, buf, cap);
     if (k == 1)
-        return referee_msg(now, XB_REFEREE_T_COMMAND_STOP, buf, cap);
+        return probe_referee(now, XB_REFEREE_T_COMMAND_STOP, buf, cap);
     return user_msg(now, 0, XB_USER_CMD_T_KIND_REGIE, "auto", buf, cap);
+}
+
+int probe_paths(int64_t now, uint8_t *buf, int cap)
+{
+    double x[2] = {0, 0.1}, y[2] = {0, 0.1};
+    int64_t t[2] = {now - 20000, now};
+    xb_path_t path = {.kind = XB_PATH_T_KIND_RECORDED, .object = XB_PATH_T_OBJECT_ROBOT, .team = 1, .id = 7,
+                      .num_points = 2, .x = x, .y = y, .t = t};
+    xb_paths_t m = {.utime = now, .num_paths = 1, .paths = &path};
+    return ENCODE(paths_t, &m, buf, cap);
 }
 
 /* ---- actions (YELLOW): OBJECTS, ACTIONS_YELLOW, USER_YELLOW, PATHS; answers each frame with COMMANDS ---- */
@@ -109,12 +119,7 @@ static int actions_base(int k, int64_t now, uint8_t *buf, int cap)
     }
     if (k == 2)
         return user_msg(now, 0, XB_USER_CMD_T_KIND_TARGET, "", buf, cap);
-    double x[2] = {0, 0.1}, y[2] = {0, 0.1};
-    int64_t t[2] = {now - 20000, now};
-    xb_path_t path = {.kind = XB_PATH_T_KIND_RECORDED, .object = XB_PATH_T_OBJECT_ROBOT, .team = 1, .id = 7,
-                      .num_points = 2, .x = x, .y = y, .t = t};
-    xb_paths_t m = {.utime = now, .num_paths = 1, .paths = &path};
-    return ENCODE(paths_t, &m, buf, cap);
+    return probe_paths(now, buf, cap);
 }
 
 static int actions_follow(int64_t i, int64_t now, uint8_t *buf, int cap, const char **ch)
@@ -134,7 +139,12 @@ static bool actions_answers(const void *m, int64_t i)
 static int monitor_base(int k, int64_t now, uint8_t *buf, int cap)
 {
     if (k == 0)
-        return referee_msg(now, XB_REFEREE_T_COMMAND_HALT, buf, cap);
+        return probe_referee(now, XB_REFEREE_T_COMMAND_HALT, buf, cap);
+    return probe_regie_state(now, buf, cap);
+}
+
+int probe_regie_state(int64_t now, uint8_t *buf, int cap)
+{
     xb_regie_role_t role;
     memset(&role, 0, sizeof role);
     role.id = 0, role.role = "keeper", role.action = 1;
@@ -151,7 +161,7 @@ static int bridge_base(int k, int64_t now, uint8_t *buf, int cap)
     switch (k) {
     case 0: return probe_detections_v(0, &what, now - 10000, now, 0, buf, cap);
     case 1: return probe_objects_v(0, &what, now, 0, -0.5, buf, cap);
-    case 2: return referee_msg(now, XB_REFEREE_T_COMMAND_STOP, buf, cap);
+    case 2: return probe_referee(now, XB_REFEREE_T_COMMAND_STOP, buf, cap);
     default: return probe_commands(now, 0, buf, cap);
     }
 }
@@ -166,17 +176,17 @@ static int bridge_value(int k, int v, int64_t now, uint8_t *buf, int cap, const 
 const probe_target_t probe_match_targets[] = {
     {"referee", 3, {{"OBJECTS", XB_MSG(objects_t)}, {"SIM_TRUTH", XB_MSG(sim_truth_t)},
                     {"USER_REFEREE", XB_MSG(user_cmd_t)}},
-     referee_base, referee_follow, "REFEREE", XB_MSG(referee_t), referee_answers, objects_value, 0},
+     referee_base, referee_follow, "REFEREE", XB_MSG(referee_t), referee_answers, objects_value, 0, 0},
     {"regie-YELLOW", 3, {{"OBJECTS", XB_MSG(objects_t)}, {"REFEREE", XB_MSG(referee_t)},
                          {"USER_YELLOW", XB_MSG(user_cmd_t)}},
-     regie_base, NULL, NULL, NULL, NULL, objects_value, 0},
+     regie_base, NULL, NULL, NULL, NULL, objects_value, 0, 0},
     {"actions-YELLOW", 4, {{"OBJECTS", XB_MSG(objects_t)}, {"ACTIONS_YELLOW", XB_MSG(action_cmd_t)},
                            {"USER_YELLOW", XB_MSG(user_cmd_t)}, {"PATHS", XB_MSG(paths_t)}},
-     actions_base, actions_follow, "COMMANDS_YELLOW", XB_MSG(robot_cmd_t), actions_answers, objects_value, 0},
+     actions_base, actions_follow, "COMMANDS_YELLOW", XB_MSG(robot_cmd_t), actions_answers, objects_value, 0, 0},
     {"match-monitor", 2, {{"REFEREE", XB_MSG(referee_t)}, {"REGIE_STATE_YELLOW", XB_MSG(regie_state_t)}},
-     monitor_base, NULL, NULL, NULL, NULL, NULL, 0},
+     monitor_base, NULL, NULL, NULL, NULL, NULL, 0, 0},
     {"ssl-bridge", 4, {{"DETECTIONS", XB_MSG(detections_t)}, {"OBJECTS", XB_MSG(objects_t)},
                        {"REFEREE", XB_MSG(referee_t)}, {"COMMANDS_YELLOW", XB_MSG(robot_cmd_t)}},
-     bridge_base, NULL, NULL, NULL, NULL, bridge_value, 0},
+     bridge_base, NULL, NULL, NULL, NULL, bridge_value, 0, 0},
 };
 const int probe_num_match_targets = sizeof probe_match_targets / sizeof probe_match_targets[0];

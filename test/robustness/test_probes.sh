@@ -83,6 +83,8 @@ probe referee referee "$BIN/referee"
 probe regie regie-YELLOW "$BIN/regie" --team YELLOW
 probe actions actions-YELLOW "$BIN/actions" --team YELLOW
 probe match-monitor match-monitor "$BIN/match-monitor"
+# the live viewer without a display (Qt's offscreen platform draws into memory)
+probe viewer viewer env QT_QPA_PLATFORM=offscreen "$BIN/viewer"
 probe ssl-bridge ssl-bridge "$BIN/ssl-bridge" --vision-out --tracked-out --referee-out --commands-out --sim-host 127.0.0.1
 [ "$failed" = 0 ] || { echo "RESULT probe suite FAILED"; exit 1; }
 echo "RESULT probe suite: $(grep -h '^RESULT' "$WORK"/*.probe | sed 's/^RESULT //; s/;.*//' | paste -sd ',' -)"

@@ -245,6 +245,12 @@ int main(int argc, char **argv)
     }
     /* the reports of the last second */
     g_need = total;
+    for (int k = 0; k < PROBE_KINDS; k++)
+        if (d.t->uncounted_kinds & 1u << k) {
+            g_need -= kinds[k];
+            printf("%s: the %d %s probes need not be counted (probe_targets)\n", d.t->name, kinds[k],
+                   probe_kind_names[k]);
+        }
     bool all_counted = pump(&d, 3500000, counted);
     int64_t last = mono_us() + 1100000;
     while (mono_us() < last)

@@ -172,6 +172,29 @@ static void on_timer_mark(void *ctx, int64_t now)
     xb_proc_publish(ctx, "LOCKSTEP", XB_MSG(lockstep_t), &m);
 }
 
+/* XB_MAX_SKEW (docs/robustness.md): seconds, 0 = off; anything else is an
+ * error of xb_proc_init (the process exits 1), never a silent default. */
+START_TEST(max_skew_from_the_environment)
+{
+    set_env("sim", NULL);
+    xb_proc_t p;
+    ck_assert_int_eq(xb_proc_init(&p, "test-proc", "memq://"), 0);
+    ck_assert_int_eq(p.max_skew_us, 2000000); /* the sim clock's default */
+    xb_proc_destroy(&p);
+    setenv("XB_MAX_SKEW", "0.5", 1);
+    ck_assert_int_eq(xb_proc_init(&p, "test-proc", "memq://"), 0);
+    ck_assert_int_eq(p.max_skew_us, 500000);
+    xb_proc_destroy(&p);
+    const char *bad[] = {"two", "2s", "-1", "1e12"};
+    for (int i = 0; i < 4; i++) {
+        setenv("XB_MAX_SKEW", bad[i], 1);
+        ck_assert_int_eq(xb_proc_init(&p, "test-proc", "memq://"), -1);
+        ck_assert_ptr_null(p.lcm);
+    }
+    unsetenv("XB_MAX_SKEW");
+}
+END_TEST
+
 START_TEST(lockstep_join_answer_leave)
 {
     set_env("sim", "1");
@@ -391,6 +414,7 @@ int main(void)
     tcase_add_test(tc, wall_clock_is_the_wall);
     tcase_add_test(tc, sim_clock_drives_timers_in_lockstep);
     tcase_add_test(tc, sim_clock_runs_on_at_real_time_but_not_far);
+    tcase_add_test(tc, max_skew_from_the_environment);
     tcase_add_test(tc, lockstep_join_answer_leave);
     tcase_add_test(tc, lockstep_off_sends_nothing);
     tcase_add_test(tc, inputs_are_recorded_in_order_with_their_hash);

@@ -7,7 +7,7 @@ $(BUILD)/test/test_radio_%: $(BUILD)/obj/procs/radio/test/test_radio_%.o $(RADIO
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(RADIO_TEST_UTIL) $(RADIO_LIBS) $(XB_LIBS) $(XB_LDLIBS) $(SERIAL_LIBS) $(CHECK_LIBS) -lutil
 UNIT_TESTS += $(BUILD)/test/test_radio_map $(BUILD)/test/test_radio_core $(BUILD)/test/test_radio_link \
-              $(BUILD)/test/test_radio_frames
+              $(BUILD)/test/test_radio_frames $(BUILD)/test/test_radio_noise
 
 # Test tools: radio-cmd (an agent publishing COMMANDS_*), pty-relay (a lossy line).
 $(BUILD)/bin/radio-cmd: $(BUILD)/obj/procs/radio/test/radio_cmd.o $(BUILD)/obj/procs/radio/test/radio_cmd_parse.o $(XB_LIBS)

@@ -28,6 +28,10 @@ ifeq ($(SAN),1)
 CC := clang-14
 CXX := clang++-14
 SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# Leaks inside system libraries (test/lsan.supp lists each, with why); ours are never suppressed.
+export LSAN_OPTIONS := suppressions=$(CURDIR)/test/lsan.supp:print_suppressions=0
+# The sanitized code runs 2-3 times slower: the unit tests' own timeouts (a few s) scaled with it.
+export CK_TIMEOUT_MULTIPLIER ?= 4
 endif
 
 PKGS := lcm libconfig check libserialport

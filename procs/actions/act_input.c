@@ -137,7 +137,8 @@ static void copy_action(act_action_t *a, const xb_robot_action_t *r)
     a->ref_team = r->ref_team;
     a->ref_id = r->ref_id;
     a->n_params = r->num_params < ACT_MAX_PARAMS ? r->num_params : ACT_MAX_PARAMS;
-    memcpy(a->p, r->params, sizeof(double) * (size_t)a->n_params);
+    if (a->n_params > 0) /* params is NULL for none: memcpy from NULL is undefined even for 0 bytes */
+        memcpy(a->p, r->params, sizeof(double) * (size_t)a->n_params);
 }
 
 /* Same action with other numbers (a moving target) keeps its phase. */

@@ -16,6 +16,11 @@
 source "$(cd "$(dirname "$0")/../.." && pwd)/test/integ/lib.sh"
 MINUTES=${SOAK_MINUTES:-30}
 SPEED=${SOAK_SPEED:-1}
+# SOAK_SPEED=wall: no lockstep, the set on the simulator's real-time clock.  In
+# lockstep the set waits (up to 2 s wall) for a killed member, so its restart
+# leaves no gap of simulated time; without it a kill stops a command stream.
+speed_opt=(--speed "$SPEED")
+[ "$SPEED" = wall ] && speed_opt=()
 SEED=${SOAK_SEED:-$$}
 RANDOM=$SEED
 cat >"$WORK/soak.profile" <<'PROFILE'
@@ -28,7 +33,7 @@ proc regie --team BLUE
 proc control --team YELLOW --id 0 velocity 0.6 0 1.2
 proc control --team BLUE --id 0 velocity 0.6 0 -1.2
 PROFILE
-LOGDIR=$WORK "$TOP/scripts/launch" "$WORK/soak.profile" --log "$WORK/soak.lcm" --quiet --speed "$SPEED" \
+LOGDIR=$WORK "$TOP/scripts/launch" "$WORK/soak.profile" --log "$WORK/soak.lcm" --quiet "${speed_opt[@]}" \
     --duration $((MINUTES * 60)) >"$WORK/launch.out" 2>&1 &
 LAUNCH=$!
 PIDS+=("$LAUNCH")
@@ -103,6 +108,7 @@ while kill -0 "$LAUNCH" 2>/dev/null; do
     sleep 1
 done
 wait "$LAUNCH" || true
+faults=$(grep -c " fault " "$WORK/faults.txt" || true) # drawn but not injected: a victim between its restarts
 echo "soak: launch ended after ${SECONDS} s wall, $faults faults"
 grep -E "exited|gaps|events" "$WORK/soak.events" | tail -40 || true
 grep -h "^radio: line noise" "$WORK/soak.radio.out" | tail -30 >"$WORK/noise.txt" || true
@@ -140,6 +146,9 @@ def need(cond, what):
     if not cond:
         fail.append(what)
 
+if not truth:
+    print("FAIL no SIM_TRUTH in the log's dump (lcm-dump failed?)")
+    sys.exit(1)
 t0, t1 = truth[0]["utime"], truth[-1]["utime"]
 need((t1 - t0) / 60e6 >= float(sys.argv[5]) * 0.95, "the match ran %.1f simulated minutes" % ((t1 - t0) / 60e6))
 need(ref and ref[-1] > t1 - 10e6, "the referee was still publishing in the last 10 s")
@@ -213,8 +222,10 @@ sim_restarts = len(re.findall(r"launch: sim exited", events))
 resumed = len(re.findall(r"^sim: resuming from", sim_out, re.M))
 need(resumed == sim_restarts, "%d simulator restarts, %d resumed from the log (none reset)" % (sim_restarts, resumed))
 restarts = len(re.findall(r"xb-logger exited", events))
-reported = re.search(r"log gaps \(logger restarted\): (\d+) at", events)
-need(restarts == (int(reported.group(1)) if reported else 0), "%d logger restarts, all reported as gaps" % restarts)
+# launch's summary: "log gaps (logger restarted): 1 at HH:MM:SS: 0.43 s, 2 at ...: 0.43 s"
+line = re.search(r"log gaps \(logger restarted\): (.*)", events)
+reported = len(re.findall(r"\d+ at \d\d:\d\d:\d\d: [\d.]+ s", line.group(1))) if line else 0
+need(restarts == reported, "%d logger restarts, %d reported as gaps" % (restarts, reported))
 need(sys.argv[4] in ("0", "3"), "xb-logcheck read the log to its end (exit %s)" % sys.argv[4])
 
 rss = collections.defaultdict(list)

@@ -63,6 +63,7 @@ typedef struct {
     int n_ours, n_theirs;
     int opp_by_ball[REGIE_MAX_ROBOTS]; /* indices of theirs, nearest to the ball first */
     int their_goalie;      /* index into theirs, -1 */
+    double last_open_y;    /* last frame's open_y (own frame), NAN none: the aim keeps its gap */
     double vals[V_COUNT];
     /* decisions */
     strategy_t strategy;

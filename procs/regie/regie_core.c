@@ -15,6 +15,7 @@ void regie_init(regie_t *g, const team_config_t *cfg, const xb_field_params_t *f
     g->robot_radius = robot_radius;
     g->team = team;
     g->play = -1;
+    g->last_open_y = NAN;
     g->command = g->prev_command = g->next_command = -1;
     g->blue_on_positive = true;
     g->keeper[0] = g->keeper[1] = cfg->keeper;

@@ -16,6 +16,8 @@
     X(possession) X(our_near_ball) X(their_near_ball) X(held_by_us)                                        \
     /* opponents nearest the ball, nearest our goal */                                                      \
     X(opp1_x) X(opp1_y) X(opp2_x) X(opp2_y) X(opp3_x) X(opp3_y) X(opp_goalie_y) X(aim_y)                   \
+    /* the open goal (aim.h): from the ball, from the robot */                                           \
+    X(open_y) X(open_angle) X(me_open_y) X(me_open_angle)                                                  \
     /* match */                                                                                            \
     X(our_score) X(their_score) X(score_diff) X(time_left) X(half) X(stance) X(may_kick) X(stop)           \
     X(designated_x) X(designated_y) X(designated_valid) X(n_ours) X(n_theirs) X(play_time)                 \

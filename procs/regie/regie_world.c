@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "aim.h"
 #include "regie.h"
 #include "xb_field.h"
 #include "xb_sane.h"
@@ -133,6 +134,41 @@ static void opponent_vars(regie_t *g)
     v[V_aim_y] = g->their_goalie < 0 ? 0 : (gy >= 0 ? -post : post);
 }
 
+/* The open goal from (px, py): every robot but `skip` (an index into ours,
+ * -1 none) and our robots at the ball (the shooter) is in the way; opponents
+ * grown by their reach while the ball gets to them. */
+static aim_open_t open_from(const regie_t *g, double px, double py, int skip, double prefer_y)
+{
+    const double br = g->field.ball_radius, r0 = g->robot_radius + br;
+    aim_blocker_t b[2 * REGIE_MAX_ROBOTS];
+    int n = 0;
+    for (int i = 0; i < g->n_ours; i++) {
+        const regie_robot_t *r = &g->ours[i];
+        if (i != skip && hypot(r->x - g->vals[V_ball_x], r->y - g->vals[V_ball_y]) > 0.2)
+            b[n++] = (aim_blocker_t){r->x, r->y, r0};
+    }
+    for (int i = 0; i < g->n_theirs; i++) {
+        const regie_robot_t *r = &g->theirs[i];
+        const double t = hypot(r->x - px, r->y - py) / aim_default_model.ball_speed;
+        b[n++] = (aim_blocker_t){r->x, r->y, r0 + aim_reach(&aim_default_model, t)};
+    }
+    /* the ball centre passes a ball radius and 2 cm inside a post */
+    return aim_open_goal(px, py, g->field.length / 2, g->field.goal_width / 2 - br - 0.02, b, n, prefer_y);
+}
+
+static void open_goal_vars(regie_t *g)
+{
+    double *v = g->vals;
+    if (!v[V_ball_valid]) {
+        v[V_open_y] = v[V_open_angle] = 0;
+        g->last_open_y = NAN;
+        return;
+    }
+    const aim_open_t o = open_from(g, v[V_ball_x], v[V_ball_y], -1, g->last_open_y);
+    v[V_open_y] = o.y, v[V_open_angle] = o.angle;
+    g->last_open_y = o.angle > 0 ? o.y : NAN;
+}
+
 static void match_vars(regie_t *g)
 {
     double *v = g->vals, s = g->s;
@@ -168,6 +204,8 @@ void regie_set_me(regie_t *g, const regie_robot_t *r, int k, int kn)
     double *v = g->vals;
     v[V_me_x] = r->x, v[V_me_y] = r->y, v[V_me_phi] = r->phi;
     v[V_me_ball] = hypot(r->x - v[V_ball_x], r->y - v[V_ball_y]);
+    const aim_open_t o = open_from(g, r->x, r->y, r >= g->ours && r < g->ours + g->n_ours ? (int)(r - g->ours) : -1, NAN);
+    v[V_me_open_y] = o.y, v[V_me_open_angle] = o.angle;
     v[V_me_id] = r->id;
     v[V_me_keeper] = r->id == (g->have_ref ? g->keeper[g->team] : g->cfg->keeper);
     v[V_me_action] = g->held_action[r->id];
@@ -204,6 +242,7 @@ int regie_world(regie_t *g, const xb_objects_t *o)
     field_vars(g);
     ball_vars(g, b, ok);
     opponent_vars(g);
+    open_goal_vars(g);
     match_vars(g);
     return dropped;
 }

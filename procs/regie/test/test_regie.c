@@ -8,6 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "aim.h"
 #include "hungarian.h"
 #include "regie.h"
 #include "xb_check.h"
@@ -506,6 +507,84 @@ START_TEST(a_person_pins_a_play)
 }
 END_TEST
 
+/* ---- the open goal (aim.h) ---- */
+
+/* A shot from (1.5, 0) at a goal 0.6 wide (|y| <= 0.3) at x = 3. */
+START_TEST(open_goal_aims_into_the_largest_gap)
+{
+    const double gx = 3.0, hw = 0.3, r = 0.11;
+    /* empty goal: the middle, the whole angle between the posts */
+    aim_open_t o = aim_open_goal(1.5, 0, gx, hw, NULL, 0, NAN);
+    ck_assert_double_eq_tol(o.y, 0, 1e-9);
+    ck_assert_double_eq_tol(o.angle, 2 * atan2(0.3, 1.5), 1e-9);
+    /* keeper 0.1 left of the middle on its line: the right gap is larger,
+     * the aim is its middle (between the keeper's shadow and the right post) */
+    aim_blocker_t k = {2.85, 0.1, r};
+    o = aim_open_goal(1.5, 0, gx, hw, &k, 1, NAN);
+    const double c = atan2(0.1, 1.35), w = asin(r / hypot(1.35, 0.1)), lo = atan2(-0.3, 1.5);
+    ck_assert_double_eq_tol(o.angle, c - w - lo, 1e-9);
+    ck_assert_double_eq_tol(o.y, 1.5 * tan(0.5 * (c - w + lo)), 1e-9);
+    ck_assert(o.y < 0 && o.y > -0.3);
+    /* mirrored keeper: mirrored aim */
+    k.y = -0.1;
+    aim_open_t m = aim_open_goal(1.5, 0, gx, hw, &k, 1, NAN);
+    ck_assert_double_eq_tol(m.y, -o.y, 1e-9);
+    /* a keeper in the middle leaves two equal gaps: last frame's aim keeps its
+     * side even when the other is a little larger */
+    k.y = 0.01;
+    const aim_open_t right = aim_open_goal(1.5, 0, gx, hw, &k, 1, NAN);
+    ck_assert(right.y < 0);
+    const aim_open_t kept = aim_open_goal(1.5, 0, gx, hw, &k, 1, 0.2);
+    ck_assert(kept.y > 0);
+    /* keeper at -0.1 (the larger gap is on +y) and a defender in that gap:
+     * the smaller gap between the keeper and the -y post is the aim */
+    aim_blocker_t two[2] = {{2.85, -0.1, r}, {2.2, 0.1, r}};
+    o = aim_open_goal(1.5, 0, gx, hw, two, 2, NAN);
+    ck_assert_msg(o.y < -0.1 && o.y > -0.3 && o.angle > 0.02, "aim %.3f angle %.3f", o.y, o.angle);
+    /* robots behind the shooter or behind the goal line are not in the way */
+    aim_blocker_t behind[2] = {{1.2, 0, r}, {3.3, 0, r}};
+    o = aim_open_goal(1.5, 0, gx, hw, behind, 2, NAN);
+    ck_assert_double_eq_tol(o.angle, 2 * atan2(0.3, 1.5), 1e-9);
+    /* a wall of three: closed */
+    aim_blocker_t wall[3] = {{2.5, -0.2, r}, {2.5, 0, r}, {2.5, 0.2, r}};
+    o = aim_open_goal(1.5, 0, gx, hw, wall, 3, NAN);
+    ck_assert_double_eq(o.angle, 0);
+    /* a robot on the ball, or a point beyond the goal line: closed */
+    aim_blocker_t on = {1.55, 0, r};
+    ck_assert_double_eq(aim_open_goal(1.5, 0, gx, hw, &on, 1, NAN).angle, 0);
+    ck_assert_double_eq(aim_open_goal(3.1, 0, gx, hw, NULL, 0, NAN).angle, 0);
+}
+END_TEST
+
+START_TEST(open_goal_grows_opponents_by_their_reach)
+{
+    const aim_model_t *m = &aim_default_model;
+    ck_assert_double_eq(aim_reach(m, m->react), 0);
+    ck_assert_double_eq_tol(aim_reach(m, m->react + 0.2), 0.5 * m->accel * 0.04, 1e-12);
+    const double ta = m->vmax / m->accel;
+    ck_assert_double_eq_tol(aim_reach(m, m->react + ta + 1), 0.5 * m->accel * ta * ta + m->vmax, 1e-12);
+    /* in the engine: a goalie 0.12 m beside the middle of its line.  From
+     * 0.9 m the gap beside it stays open; from 2.8 m the goalie has the time
+     * to close either side and the goal counts as (nearly) closed. */
+    team_config_t *t;
+    regie_t *g = new_regie("bold", 0, &t);
+    world_t w;
+    world_init(&w);
+    w.ref.blue_on_positive_half = true; /* yellow attacks +x */
+    add_robot(&w, 0, 0, -2.8, 0);
+    add_robot(&w, 1, 0, 3.025 - 0.15, 0.12);
+    w.o.ball.x = 3.025 - 0.9, w.o.ball.y = 0;
+    step(g, &w, 1);
+    const double near_angle = g->vals[V_open_angle], near_y = g->vals[V_open_y];
+    ck_assert_msg(near_angle > 0.1, "open angle from 0.9 m %.3f", near_angle);
+    ck_assert_msg(near_y < -0.05 && near_y > -0.35 + 0.0215, "aim %.3f beside the goalie, inside the post", near_y);
+    w.o.ball.x = 3.025 - 2.8;
+    step(g, &w, 1);
+    ck_assert_msg(g->vals[V_open_angle] < 0.3 * near_angle, "open angle from 2.8 m %.3f", g->vals[V_open_angle]);
+    end_regie(g, t);
+}
+END_TEST
+
 START_TEST(messages_and_change_detection)
 {
     team_config_t *t;
@@ -560,6 +639,8 @@ int main(void)
     tcase_add_test(tc, strategy_agent_chooses_the_stance);
     tcase_add_test(tc, a_person_pins_a_play);
     tcase_add_test(tc, messages_and_change_detection);
+    tcase_add_test(tc, open_goal_aims_into_the_largest_gap);
+    tcase_add_test(tc, open_goal_grows_opponents_by_their_reach);
     suite_add_tcase(s, tc);
     return xb_check_run(s);
 }

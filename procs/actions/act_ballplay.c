@@ -139,8 +139,19 @@ static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, 
     const act_ball_t *b = &c->w->ball;
     o->kick_mode = XB_ROBOT_COMMAND_T_KICK_OFF;
     if (s->phase == 3) {
-        o->mode = ACT_OUT_BRAKE;
-        return;
+        /* kicked: the robot waits while the ball runs toward the aim; once it
+         * is slow or turned away (saved, blocked, deflected) the same SHOOT
+         * plays it again (a regie repeats the action, so the phase would
+         * otherwise keep the robot braking beside a loose ball for good) */
+        const double v = b->valid ? hypot(b->vx, b->vy) : 0;
+        const act_xy_t ua = act_unit(act_sub(aim, ball_xy(c)), (act_xy_t){1, 0});
+        const bool away = b->valid && v > 0.5 && act_dot(ball_v(c), ua) > 0.7 * v;
+        if (!b->valid || away || c->w->t - s->t_phase < 300000) {
+            o->mode = ACT_OUT_BRAKE;
+            return;
+        }
+        s->latched = false;
+        act_phase(s, c->w->t, 1, "behind ball", RUNNING);
     }
     if (!b->valid) {
         o->mode = ACT_OUT_BRAKE;

@@ -203,6 +203,63 @@ START_TEST(cli_words)
 }
 END_TEST
 
+/* The phase of robot id in this frame's ACTION_STATE. */
+static const char *phase_of(const act_output_t *o, int id)
+{
+    for (int i = 0; i < o->state.num_robots; i++)
+        if (o->state.robots[i].id == id)
+            return o->state.robots[i].phase_name;
+    return "-";
+}
+
+static void ball_frame(act_core_t *c, xb_robot_state_t *r, double bx, double bvx, int64_t t, act_output_t *out)
+{
+    xb_objects_t m = {0};
+    m.utime = m.predict_utime = t;
+    m.frame_utime = t - 30000;
+    m.num_robots = 1;
+    m.robots = r;
+    m.ball = (xb_ball_state_t){.valid = true, .visible = true, .x = bx, .y = 0, .vx = bvx, .moving = bvx != 0,
+                               .last_touch_team = 0, .last_touch_id = 0};
+    act_core_on_objects(c, &m, t, out);
+}
+
+/* A regie repeats its SHOOT every frame: after the kick the robot waits while
+ * the ball runs toward the aim, and plays it again once it lies still (a
+ * saved or blocked shot) instead of braking beside it for good. */
+START_TEST(shoot_plays_a_stopped_ball_again)
+{
+    act_core_t *c = make_core();
+    xb_robot_state_t r = robot(0, 0, 0.8, 0, 0); /* lined up 0.2 m behind the ball, facing the goal */
+    xb_robot_action_t a = {.id = 0, .action = XB_ROBOT_ACTION_T_ACTION_SHOOT, .target_x = 3.025, .ref_team = -1,
+                           .ref_id = -1};
+    act_output_t out;
+    int64_t t = 1000000;
+    give(c, 0, &a, 1);
+    ball_frame(c, &r, 1.0, 0, t, &out);
+    ck_assert_str_eq(phase_of(&out, 0), "kick");
+    /* kicked: the ball leaves toward the goal at 2.5 m/s */
+    give(c, 0, &a, 1);
+    ball_frame(c, &r, 1.2, 2.5, t += 20000, &out);
+    ck_assert_str_eq(phase_of(&out, 0), "kicked");
+    for (int k = 0; k < 50; k++) { /* 1 s running toward the goal: it waits */
+        give(c, 0, &a, 1);
+        ball_frame(c, &r, 1.25 + 0.025 * k, 1.25, t += 20000, &out);
+        ck_assert_msg(!strcmp(phase_of(&out, 0), "kicked"), "frame %d: %s", k, phase_of(&out, 0));
+    }
+    /* saved: the ball lies still in front of the goal; 0.3 s later the robot goes for it */
+    for (int k = 0; k < 20; k++) {
+        give(c, 0, &a, 1);
+        ball_frame(c, &r, 2.5, 0, t += 20000, &out);
+    }
+    ck_assert_str_eq(phase_of(&out, 0), "behind ball");
+    const xb_robot_command_t *m = cmd_for(&out, 0);
+    ck_assert(m != NULL);
+    act_core_free(c);
+    free(c);
+}
+END_TEST
+
 START_TEST(wedged_robot_gets_out)
 {
     /* a scene of the 5v5 match (mirrored to our team 0): robot 1 stands inside
@@ -265,6 +322,7 @@ int main(void)
     tcase_add_test(tc, referee_flags);
     tcase_add_test(tc, cli_words);
     tcase_add_test(tc, wedged_robot_gets_out);
+    tcase_add_test(tc, shoot_plays_a_stopped_ball_again);
     suite_add_tcase(s, tc);
     return xb_check_run(s);
 }

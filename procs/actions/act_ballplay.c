@@ -132,21 +132,25 @@ static void wall_shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t 
 /* Tab. 4.5 "gezielter Ballschuss": a moving ball is met where a linear
  * prediction puts it, else the robot gets behind the ball in the shot
  * direction; standing there it arms the light barrier and drives through
- * the ball.  kick: the ball speed wanted; returns when kicked (DONE). */
-static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, double ball_speed)
+ * the ball.  kick: the ball speed wanted; returns when kicked (DONE);
+ * again: play a saved or blocked ball once more (SHOOT, not PASS). */
+static void shot(const act_ctx_t *c, act_slot_t *s, act_out_t *o, act_xy_t aim, double ball_speed, bool again)
 {
     const act_config_t *cfg = c->cfg;
     const act_ball_t *b = &c->w->ball;
     o->kick_mode = XB_ROBOT_COMMAND_T_KICK_OFF;
     if (s->phase == 3) {
         /* kicked: the robot waits while the ball runs toward the aim; once it
-         * is slow or turned away (saved, blocked, deflected) the same SHOOT
-         * plays it again (a regie repeats the action, so the phase would
-         * otherwise keep the robot braking beside a loose ball for good) */
+         * is slow or turned away short of the aim (saved, blocked, deflected)
+         * a SHOOT plays it again (a regie repeats the action, so the phase
+         * would otherwise keep the robot braking beside a loose ball for
+         * good).  A ball past the aim (a goal) stays done, and so does a
+         * PASS (the ball is the mate's now). */
         const double v = b->valid ? hypot(b->vx, b->vy) : 0;
         const act_xy_t ua = act_unit(act_sub(aim, ball_xy(c)), (act_xy_t){1, 0});
         const bool away = b->valid && v > 0.5 && act_dot(ball_v(c), ua) > 0.7 * v;
-        if (!b->valid || away || c->w->t - s->t_phase < 300000) {
+        const bool past = act_dot(act_sub(ball_xy(c), aim), act_sub(aim, me_xy(c))) > 0;
+        if (!again || !b->valid || away || past || c->w->t - s->t_phase < 300000) {
             o->mode = ACT_OUT_BRAKE;
             return;
         }
@@ -274,7 +278,7 @@ void act_run_shoot(const act_ctx_t *c, act_slot_t *s, act_out_t *o)
         want = fmax(act_kick_speed_for(d, 1.0, c->cfg->ball_slide_decel, c->cfg->ball_roll_decel),
                     c->cfg->kick_speed_max + c->cfg->shot_approach);
     }
-    shot(c, s, o, aim, want);
+    shot(c, s, o, aim, want, true);
 }
 
 /* A pass: a shot at the receive point, the kick chosen so that the ball
@@ -296,7 +300,7 @@ void act_run_pass(const act_ctx_t *c, act_slot_t *s, act_out_t *o)
     const double d = c->w->ball.valid ? act_norm(act_sub(to, ball_xy(c))) : 0;
     const double want = act_param(a, 0, c->cfg->pass_speed);
     const double v0 = act_kick_speed_for(d, want, c->cfg->ball_slide_decel, c->cfg->ball_roll_decel);
-    shot(c, s, o, to, v0);
+    shot(c, s, o, to, v0, false);
     if (s->status == RUNNING && v0 > c->cfg->kick_speed_max + c->cfg->shot_approach_max)
         snprintf(s->reason, sizeof s->reason, "out of range: %.2f m/s needed, %.2f possible", v0,
                  c->cfg->kick_speed_max + c->cfg->shot_approach_max);

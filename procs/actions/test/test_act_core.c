@@ -255,6 +255,16 @@ START_TEST(shoot_plays_a_stopped_ball_again)
     ck_assert_str_eq(phase_of(&out, 0), "behind ball");
     const xb_robot_command_t *m = cmd_for(&out, 0);
     ck_assert(m != NULL);
+    /* a goal: the ball lies in the net, past the aim, and the SHOOT stays done */
+    ball_frame(c, &r, 1.0, 0, t += 20000, &out);
+    for (int k = 0; k < 10 && strcmp(phase_of(&out, 0), "kick"); k++)
+        ball_frame(c, &r, 1.0, 0, t += 20000, &out);
+    ck_assert_str_eq(phase_of(&out, 0), "kick");
+    ball_frame(c, &r, 1.2, 2.5, t += 20000, &out);
+    ck_assert_str_eq(phase_of(&out, 0), "kicked");
+    for (int k = 0; k < 30; k++)
+        ball_frame(c, &r, 3.1, 0, t += 20000, &out);
+    ck_assert_str_eq(phase_of(&out, 0), "kicked");
     act_core_free(c);
     free(c);
 }

@@ -32,6 +32,7 @@ typedef struct {
     bool link_was_up;
     int64_t packets_seq;
     radio_noise_t noise;      /* --line-noise: SIGUSR1 switches it on and off */
+    sig_atomic_t noise_seen;  /* the SIGUSR1 count the noise state answers */
     uint8_t reply_buf[65536]; /* a PACKETS_REPLY's bytes, copied to be corrupted */
     double stats_every;
     int64_t next_stats_utime, report_window_utime;
@@ -138,12 +139,12 @@ static void on_usr1(int sig)
 
 static void switch_noise(radio_app_t *a, int64_t now)
 {
-    static sig_atomic_t seen;
-    if (seen == noise_toggles || !(a->noise.p > 0))
+    const sig_atomic_t toggles = noise_toggles; /* read once: a signal may come meanwhile */
+    if (toggles == a->noise_seen || !(a->noise.p > 0))
         return;
-    if ((noise_toggles - seen) % 2)
+    if ((toggles - a->noise_seen) % 2)
         a->noise.on = !a->noise.on;
-    seen = noise_toggles;
+    a->noise_seen = toggles;
     fprintf(stderr, "radio: line noise %s at utime %lld (p=%g per byte; %lld of %lld bytes corrupted so far)\n",
             a->noise.on ? "on" : "off", (long long)now, a->noise.p, (long long)a->noise.corrupted,
             (long long)a->noise.bytes);

@@ -1,8 +1,10 @@
 # Lockstep determinism (issue #11): the same profile, scenario and seed, run
 # twice with `launch --speed max`, give byte-identical OBJECTS, COMMANDS,
-# PACKETS, DETECTIONS, STATUS and SIM_TRUTH (no wall-clock field is left in them: a lockstep run
-# has a fixed epoch), but for one message at the very end that the shutdown may cut.  Both chains: rendered frames through vision, and the
-# simulator's DETECTIONS with 12 robots; a control pose sequence closes the loop.
+# PACKETS, DETECTIONS, STATUS and SIM_TRUTH (no wall-clock field is left in
+# them: a lockstep run has a fixed epoch), but for one message at the very end
+# that the shutdown may cut.  Both chains: rendered frames through vision, and
+# the simulator's DETECTIONS with 12 robots; a control pose sequence closes the
+# loop.
 source "$(dirname "$0")/lib.sh"
 cat >"$WORK/poses.txt" <<'S'
 30 poses 0.9,0.4,90 -0.8,0.6,-135

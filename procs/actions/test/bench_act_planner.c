@@ -19,6 +19,7 @@
 
 #include "act_core.h"
 #include "xb_bench.h"
+#include "xb_bench_objects.h"
 
 #define SCENES 3000
 #define N 11
@@ -161,11 +162,9 @@ int main(void)
         xb_objects_t o = {.utime = 1700000000000000LL + f * 20000LL, .num_robots = 2 * N, .robots = r, .ball = b};
         o.frame_utime = o.utime - 30000, o.predict_utime = o.utime + 40000;
         double t0 = xb_bench_now_us();
-        const int size = xb_objects_t_encoded_size(&o);
-        void *buf = malloc((size_t)size);
-        xb_objects_t_encode(buf, 0, size, &o);
         xb_objects_t d;
-        xb_objects_t_decode(buf, 0, size, &d);
+        void *buf;
+        xb_bench_objects_receive(&o, &d, &buf);
         double t1 = xb_bench_now_us();
         act_output_t out;
         act_core_on_objects(c, &d, o.utime, &out);
@@ -173,8 +172,7 @@ int main(void)
         t_codec[f] = t1 - t0;
         t_frame[f] = (t2 - t1) / N;
         sum += out.cmd.num_commands;
-        xb_objects_t_decode_cleanup(&d);
-        free(buf);
+        xb_bench_objects_free(&d, buf);
         act_core_free(c);
         free(c);
         free(r);

@@ -19,6 +19,7 @@
 #include "act_core.h"
 #include "regie.h"
 #include "xb_bench.h"
+#include "xb_bench_objects.h"
 
 #define FRAMES 3000
 #define N 11
@@ -133,11 +134,9 @@ int main(void)
         xb_objects_t o;
         objects_of(&w, f, &o);
         double t0 = xb_bench_now_us();
-        const int size = xb_objects_t_encoded_size(&o);
-        void *buf = malloc((size_t)size);
-        xb_objects_t_encode(buf, 0, size, &o);
         xb_objects_t d;
-        xb_objects_t_decode(buf, 0, size, &d);
+        void *buf;
+        xb_bench_objects_receive(&o, &d, &buf);
         t_codec[f] = xb_bench_now_us() - t0;
         act_output_t out[2];
         for (int k = 0; k < 2; k++) {
@@ -161,8 +160,7 @@ int main(void)
         for (int i = 0; i < 2 * N; i++)
             moving += hypot(w.r[i].vx, w.r[i].vy) > 0.1;
         w.t += DT;
-        xb_objects_t_decode_cleanup(&d);
-        free(buf);
+        xb_bench_objects_free(&d, buf);
     }
     printf("bench_cycle: regie + actions, 11 v 11 on the Division A field (bold vs cautious), %d frames: "
            "%ld commands (hash %016llx), robots moving > 0.1 m/s in %.0f %% of the frames\n",

@@ -11,6 +11,7 @@
 
 #include "regie.h"
 #include "xb_bench.h"
+#include "xb_bench_objects.h"
 
 #define FRAMES 3000
 #define N 11
@@ -60,11 +61,9 @@ int main(void)
         xb_objects_t o = {0};
         scene(&o, r, f);
         double t0 = xb_bench_now_us();
-        int size = xb_objects_t_encoded_size(&o);
-        void *buf = malloc((size_t)size);
-        xb_objects_t_encode(buf, 0, size, &o);
         xb_objects_t d;
-        xb_objects_t_decode(buf, 0, size, &d);
+        void *buf;
+        xb_bench_objects_receive(&o, &d, &buf);
         double t1 = xb_bench_now_us();
         for (int k = 0; k < 2; k++) {
             regie_referee(g[k], &ref);
@@ -75,8 +74,7 @@ int main(void)
         t_regie[f] = (t2 - t1) / 2;
         for (int k = 0; k < 2; k++)
             checksum += g[k]->num_actions + g[k]->actions[0].action;
-        xb_objects_t_decode_cleanup(&d);
-        free(buf);
+        xb_bench_objects_free(&d, buf);
         free(r);
     }
     printf("bench_regie: 11 v 11, play %s / %s, %d frames (checksum %ld)\n",

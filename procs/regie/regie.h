@@ -64,6 +64,11 @@ typedef struct {
     int opp_by_ball[REGIE_MAX_ROBOTS]; /* indices of theirs, nearest to the ball first */
     int their_goalie;      /* index into theirs, -1 */
     double last_open_y;    /* last frame's open_y (own frame), NAN none: the aim keeps its gap */
+    /* me_open_y / me_open_angle of each of ours, computed at its first
+     * regie_set_me of the frame (the cost matrix asks every robot once per
+     * slot: 11 x 11 open-goal scans a frame otherwise) */
+    bool me_open_known[REGIE_MAX_ROBOTS];
+    double me_open_y[REGIE_MAX_ROBOTS], me_open_angle[REGIE_MAX_ROBOTS];
     double vals[V_COUNT];
     /* decisions */
     strategy_t strategy;

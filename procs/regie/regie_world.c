@@ -204,8 +204,15 @@ void regie_set_me(regie_t *g, const regie_robot_t *r, int k, int kn)
     double *v = g->vals;
     v[V_me_x] = r->x, v[V_me_y] = r->y, v[V_me_phi] = r->phi;
     v[V_me_ball] = hypot(r->x - v[V_ball_x], r->y - v[V_ball_y]);
-    const aim_open_t o = open_from(g, r->x, r->y, r >= g->ours && r < g->ours + g->n_ours ? (int)(r - g->ours) : -1, NAN);
-    v[V_me_open_y] = o.y, v[V_me_open_angle] = o.angle;
+    const int j = r >= g->ours && r < g->ours + g->n_ours ? (int)(r - g->ours) : -1;
+    if (j < 0 || !g->me_open_known[j]) {
+        const aim_open_t o = open_from(g, r->x, r->y, j, NAN);
+        v[V_me_open_y] = o.y, v[V_me_open_angle] = o.angle;
+        if (j >= 0)
+            g->me_open_y[j] = o.y, g->me_open_angle[j] = o.angle, g->me_open_known[j] = true;
+    } else {
+        v[V_me_open_y] = g->me_open_y[j], v[V_me_open_angle] = g->me_open_angle[j];
+    }
     v[V_me_id] = r->id;
     v[V_me_keeper] = r->id == (g->have_ref ? g->keeper[g->team] : g->cfg->keeper);
     v[V_me_action] = g->held_action[r->id];
@@ -243,6 +250,7 @@ int regie_world(regie_t *g, const xb_objects_t *o)
     ball_vars(g, b, ok);
     opponent_vars(g);
     open_goal_vars(g);
+    memset(g->me_open_known, 0, sizeof g->me_open_known);
     match_vars(g);
     return dropped;
 }

@@ -7,14 +7,21 @@
 
 void rc_fusion_reset(rc_fusion_t *f) { memset(f, 0, sizeof *f); }
 
-static void shift_history(rc_fusion_t *f, const float d[3])
+/* The history moves with every share of a correction applied to the
+ * odometry, but it is read only at a correction (every camera frame, ~12
+ * cycles): the shares are summed in shift and added to the entries then, not
+ * to 128 entries every cycle. */
+static void settle(rc_fusion_t *f)
 {
+    if (f->shift[0] == 0.0f && f->shift[1] == 0.0f && f->shift[2] == 0.0f)
+        return;
     for (unsigned i = 0; i < f->count; i++) {
         rc_pose_t *p = &f->h[i].pose;
-        p->x += d[0];
-        p->y += d[1];
-        p->phi += d[2];
+        p->x += f->shift[0];
+        p->y += f->shift[1];
+        p->phi += f->shift[2];
     }
+    f->shift[0] = f->shift[1] = f->shift[2] = 0.0f;
 }
 
 void rc_fusion_step(rc_fusion_t *f, uint32_t now_ms, rc_pose_t *pose)
@@ -26,11 +33,11 @@ void rc_fusion_step(rc_fusion_t *f, uint32_t now_ms, rc_pose_t *pose)
     for (int i = 0; i < 3; i++) {
         d[i] = RC_FUSION_SPREAD * f->pending[i];
         f->pending[i] -= d[i];
+        f->shift[i] += d[i];
     }
     pose->x += d[0];
     pose->y += d[1];
     pose->phi += d[2];
-    shift_history(f, d);
     rc_fusion_record(f, now_ms, *pose);
 }
 
@@ -38,6 +45,10 @@ void rc_fusion_record(rc_fusion_t *f, uint32_t now_ms, rc_pose_t pose)
 {
     if (f->decim++ % RC_FUSION_DECIM != 0)
         return;
+    /* Net of the shift not yet in the history, as its other entries. */
+    pose.x -= f->shift[0];
+    pose.y -= f->shift[1];
+    pose.phi -= f->shift[2];
     f->h[f->next] = (rc_stamped_pose_t){now_ms, pose};
     f->next = (uint16_t)((f->next + 1u) % RC_FUSION_HISTORY);
     if (f->count < RC_FUSION_HISTORY)
@@ -55,6 +66,11 @@ static rc_pose_t lerp(rc_pose_t a, rc_pose_t b, float t)
     return (rc_pose_t){a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.phi + t * (b.phi - a.phi)};
 }
 
+static rc_pose_t shifted(const rc_fusion_t *f, rc_pose_t p)
+{
+    return (rc_pose_t){p.x + f->shift[0], p.y + f->shift[1], p.phi + f->shift[2]};
+}
+
 bool rc_fusion_at(const rc_fusion_t *f, uint32_t ms, rc_pose_t *out)
 {
     if (f->count == 0)
@@ -63,7 +79,7 @@ bool rc_fusion_at(const rc_fusion_t *f, uint32_t ms, rc_pose_t *out)
     /* Wrap-safe ages relative to the newest entry. */
     uint32_t want = newer->ms - ms;
     if ((int32_t)want <= 0) {
-        *out = newer->pose;
+        *out = shifted(f, newer->pose);
         return true;
     }
     for (unsigned i = 1; i < f->count; i++) {
@@ -72,7 +88,7 @@ bool rc_fusion_at(const rc_fusion_t *f, uint32_t ms, rc_pose_t *out)
         if (age >= want) {
             uint32_t into = back(f, i - 1)->ms - ms; /* from the newer end of this span */
             float t = span > 0 ? 1.0f - (float)into / (float)span : 1.0f;
-            *out = lerp(older->pose, back(f, i - 1)->pose, t);
+            *out = shifted(f, lerp(older->pose, back(f, i - 1)->pose, t));
             return true;
         }
     }
@@ -90,6 +106,7 @@ int rc_fusion_correct(rc_fusion_t *f, uint32_t now_ms, const xb_pose_params_t *m
                       rc_frame_map_t *map)
 {
     rc_pose_t then;
+    settle(f);
     if (!rc_fusion_at(f, now_ms - m->age_ms - RC_FUSION_TRANSIT_MS, &then)) {
         f->stale++;
         return RC_FUSE_STALE;

@@ -60,6 +60,7 @@ typedef struct {
     uint32_t blended, anchors, ignored, stale;
     float err[3];         /* difference at the last correction: x, y (m), phi (rad) */
     float pending[3];     /* blended correction not yet applied to the odometry */
+    float shift[3];       /* applied to the odometry since the last lookup, not yet to h (h + shift = the poses) */
 } rc_fusion_t;
 
 void rc_fusion_reset(rc_fusion_t *f);

@@ -261,13 +261,19 @@ Vec6 newton_step(const StepFrame &fr, const Eval &e, double dt)
 // z and the evaluation at it in e, or where it stopped (20 iterations, or a
 // line search that could not reduce the residual).  Returns whether it
 // converged with every full step reducing the residual.
+// Residual (m/s, rad/s) at which a step is solved: 1e-7 m/s moves a robot
+// 1e-10 m in a step, far below backward Euler's own error (~1e-5 m/s a step
+// at 100 m/s^3 of jerk), and a warm start then needs one iteration, not two
+// (1e-10 before: the same figures in every test, 1.2x faster).
+constexpr double kNewtonTol = 1e-7;
+
 bool newton(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Vec3 &u, double dt, RobotState &s,
             Vec6 &z, Eval &e)
 {
     Eval e1;
     bool clean = true;
     for (int it = 0; it < 20; it++) {
-        if (e.g.cwiseAbs().maxCoeff() <= 1e-10)
+        if (e.g.cwiseAbs().maxCoeff() <= kNewtonTol)
             return clean;
         const Vec6 dz = newton_step(fr, e, dt);
         double alpha = 1;

@@ -261,11 +261,12 @@ Vec6 newton_step(const StepFrame &fr, const Eval &e, double dt)
 // z and the evaluation at it in e, or where it stopped (20 iterations, or a
 // line search that could not reduce the residual).  Returns whether it
 // converged with every full step reducing the residual.
-// Residual (m/s, rad/s) at which a step is solved: 1e-7 m/s moves a robot
-// 1e-10 m in a step, far below backward Euler's own error (~1e-5 m/s a step
-// at 100 m/s^3 of jerk), and a warm start then needs one iteration, not two
-// (1e-10 before: the same figures in every test, 1.2x faster).
-constexpr double kNewtonTol = 1e-7;
+// Residual (m/s, rad/s) at which a step is solved.  1e-7 would do for the
+// physics (a robot moves 1e-10 m a step by it) and saves an iteration from
+// a warm start (x1.15), but it changes every trajectory after the first
+// collisions, and with it one member of the rout formation test brushed
+// another at 0.18 m/s: kept at 1e-10 until that test's clearance is robust.
+constexpr double kNewtonTol = 1e-10;
 
 bool newton(const RobotModel &m, const StepFrame &fr, const Vec6 &z0, const Vec3 &u, double dt, RobotState &s,
             Vec6 &z, Eval &e)

@@ -22,7 +22,10 @@ int LcmIo::start(const std::string &url, std::string *err)
         *err = std::string("eventfd: ") + strerror(errno);
         return -1;
     }
-    lcm_subscribe(proc_.lcm, kChannels, &LcmIo::on_message, this);
+    // LCM's own queue of 30 dropped a burst unseen while the GUI thread was
+    // busy (probes on a loaded machine: 17 of 3537 never counted).
+    lcm_subscription_t *all = lcm_subscribe(proc_.lcm, kChannels, &LcmIo::on_message, this);
+    lcm_subscription_set_queue_capacity(all, XB_QUEUE_DEFAULT);
     lcm_subscription_t *f = lcm_subscribe(proc_.lcm, "FRAME", &LcmIo::on_message, this);
     lcm_subscription_set_queue_capacity(f, 2);
     thread_ = std::thread(&LcmIo::run, this);
